@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(flm-fmu VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Flexible-link manipulator study as FMI 2.0 co-simulation FMUs and a C++ master")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLM_WARNINGS_AS_ERRORS "Treat warnings in flm-fmu's own code as errors" ON)
+set(FLM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(FLM_BUILD_TESTS "Build the test suites" ON)
+option(FLM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(FLM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "Read-only shared material (paper, FMI 2.0 XSD); optional")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(flm_compile_options)
+
+# Debian 12 packages only; nothing is downloaded at configure time.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(LibXml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(Threads REQUIRED)
+if(FLM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+endif()
+if(FLM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+set(FLM_FMU_OUTPUT_DIR "${PROJECT_BINARY_DIR}/fmus")
+
+add_subdirectory(modelDescription)
+add_subdirectory(fmu_plant)
+add_subdirectory(fmu_controllers)
+add_subdirectory(master)
+add_subdirectory(examples)
+if(FLM_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
