@@ -1,1 +1,27 @@
-# filled by the framework
+# The FMU framework: FMI 2.0 headers, the variable table, the fmi2 entry points, and the
+# build-time generator of modelDescription.xml. It knows nothing of Eigen or SUNDIALS.
+
+add_library(flm_fmi2_headers INTERFACE)
+target_include_directories(flm_fmi2_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+add_library(flm_fmu_core STATIC
+  src/variable.cpp src/rules.cpp src/variable_table.cpp src/model.cpp src/state_io.cpp
+  src/number_format.cpp src/units.cpp src/guid.cpp src/instance.cpp)
+target_include_directories(flm_fmu_core PUBLIC include PRIVATE src)
+target_link_libraries(flm_fmu_core PUBLIC flm_fmi2_headers PRIVATE flm_warnings)
+
+add_library(flm_fmu_entry OBJECT src/fmi2_entry_points.cpp)
+target_include_directories(flm_fmu_entry PRIVATE src)
+target_link_libraries(flm_fmu_entry PRIVATE flm_fmu_core flm_warnings)
+
+set_target_properties(flm_fmu_core flm_fmu_entry PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(flm_fmu_xml STATIC xml/model_description_writer.cpp xml/documentation_writer.cpp)
+target_include_directories(flm_fmu_xml PUBLIC xml)
+target_link_libraries(flm_fmu_xml PUBLIC flm_fmu_core LibXml2::LibXml2 PRIVATE flm_warnings)
+
+add_executable(flm_xsd_validate tools/flm_xsd_validate.cpp)
+target_link_libraries(flm_xsd_validate PRIVATE LibXml2::LibXml2 flm_warnings)
+
+include(cmake/flm_add_fmu.cmake)
+add_subdirectory(test_lag)

@@ -1,0 +1,118 @@
+#include "flm/fmu/variable_table.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "flm/fmu/errors.hpp"
+#include "flm/fmu/rules.hpp"
+#include "flm/fmu/units.hpp"
+
+namespace flm::fmu {
+
+var_type type_of(const binding& b) {
+    switch (b.index()) {
+    case 0: return var_type::real;
+    case 1: return var_type::integer;
+    case 2: return var_type::boolean;
+    default: return var_type::string;
+    }
+}
+
+variable_spec& variable_builder::spec() { return table_->entries_[index_].spec; }
+variable_builder& variable_builder::unit(std::string u) {
+    spec().unit = std::move(u);
+    return *this;
+}
+variable_builder& variable_builder::display_unit(std::string u) {
+    spec().display_unit = std::move(u);
+    return *this;
+}
+variable_builder& variable_builder::describe(std::string text) {
+    spec().description = std::move(text);
+    return *this;
+}
+variable_builder& variable_builder::min(double v) {
+    spec().min = v;
+    return *this;
+}
+variable_builder& variable_builder::max(double v) {
+    spec().max = v;
+    return *this;
+}
+variable_builder& variable_builder::initial(initial_kind i) {
+    spec().initial = i;
+    return *this;
+}
+variable_builder& variable_builder::variability(enum variability v) {
+    spec().variability = v;
+    return *this;
+}
+variable_builder& variable_builder::depends_on(std::initializer_list<std::string_view> inputs) {
+    for (auto name : inputs) spec().dependencies.emplace_back(name);
+    return *this;
+}
+
+variable_builder variable_table::add(std::string name, binding ref, enum causality c, enum variability v) {
+    if (name.empty()) throw declaration_error("a variable needs a name");
+    if (find(name) != npos) throw declaration_error("variable '" + name + "' is declared twice");
+    const auto vr = static_cast<unsigned>(entries_.size());
+    variable var;
+    var.spec.name = std::move(name);
+    var.spec.value_reference = vr;
+    var.spec.type = type_of(ref);
+    var.spec.causality = c;
+    var.spec.variability = v;
+    var.ref = ref;
+    entries_.push_back(std::move(var));
+    by_vr_[vr] = entries_.size() - 1;
+    return {*this, entries_.size() - 1};
+}
+
+std::size_t variable_table::find(unsigned value_reference) const {
+    const auto it = by_vr_.find(value_reference);
+    return it == by_vr_.end() ? npos : it->second;
+}
+
+std::size_t variable_table::find(std::string_view name) const {
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+        if (entries_[i].spec.name == name) return i;
+    }
+    return npos;
+}
+
+void variable_table::validate() const {
+    for (const auto& v : entries_) {
+        validate_declaration(v.spec);
+        for (const auto* u : {&v.spec.unit, &v.spec.display_unit}) {
+            if (u->empty()) continue;
+            if (u == &v.spec.unit && !find_unit(*u)) {
+                throw declaration_error("variable '" + v.spec.name + "': unit '" + *u +
+                                        "' has no definition in modelDescription/src/units.cpp");
+            }
+        }
+        if (!v.spec.display_unit.empty()) {
+            const auto def = find_unit(v.spec.unit);
+            bool known = false;
+            for (const auto& d : def->display_units) known = known || d.name == v.spec.display_unit;
+            if (!known) {
+                throw declaration_error("variable '" + v.spec.name + "': displayUnit '" + v.spec.display_unit +
+                                        "' is not defined for unit '" + v.spec.unit + "'");
+            }
+        }
+        for (const auto& dep : v.spec.dependencies) {
+            const auto i = find(dep);
+            if (i == npos || entries_[i].spec.causality != causality::input) {
+                throw declaration_error("variable '" + v.spec.name + "': dependency '" + dep +
+                                        "' is not an input of this model");
+            }
+        }
+        if (type_of(v.ref) == var_type::real) {
+            const double start = *std::get<double*>(v.ref);
+            if (start_required(v.spec.causality, v.spec.variability, v.spec.initial) && !std::isfinite(start)) {
+                throw declaration_error("variable '" + v.spec.name + "': start value is not finite");
+            }
+        }
+    }
+}
+
+}  // namespace flm::fmu
