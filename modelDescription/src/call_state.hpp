@@ -18,14 +18,22 @@ using phase_mask = unsigned;
 
 inline const char* phase_name(unsigned p) {
     switch (p) {
-    case instantiated: return "Instantiated";
-    case initialization_mode: return "InitializationMode";
-    case step_complete: return "StepComplete";
-    case step_failed: return "StepFailed";
-    case terminated: return "Terminated";
-    case error_state: return "Error";
-    case fatal_state: return "Fatal";
-    default: return "unknown";
+    case instantiated:
+        return "Instantiated";
+    case initialization_mode:
+        return "InitializationMode";
+    case step_complete:
+        return "StepComplete";
+    case step_failed:
+        return "StepFailed";
+    case terminated:
+        return "Terminated";
+    case error_state:
+        return "Error";
+    case fatal_state:
+        return "Fatal";
+    default:
+        return "unknown";
     }
 }
 
@@ -41,15 +49,16 @@ inline constexpr phase_mask enter_initialization_mode = instantiated;
 inline constexpr phase_mask exit_initialization_mode = initialization_mode;
 inline constexpr phase_mask terminate = step_complete | step_failed;
 inline constexpr phase_mask reset = all_but_fatal;
-inline constexpr phase_mask get_values = initialization_mode | step_complete | step_failed | terminated | error_state;
+inline constexpr phase_mask get_values =
+    initialization_mode | step_complete | step_failed | terminated | error_state;
 inline constexpr phase_mask set_values = instantiated | initialization_mode | step_complete;
 inline constexpr phase_mask fmu_state = all_but_fatal;
 inline constexpr phase_mask directional_derivative = get_values;
 inline constexpr phase_mask set_input_derivatives = instantiated | initialization_mode | step_complete;
 inline constexpr phase_mask get_output_derivatives = step_complete | step_failed | terminated | error_state;
 inline constexpr phase_mask do_step = step_complete;
-inline constexpr phase_mask cancel_step = 0;  // stepInProgress is never entered
+inline constexpr phase_mask cancel_step = 0; // stepInProgress is never entered
 inline constexpr phase_mask get_status = step_complete | step_failed | terminated;
-}  // namespace allowed
+} // namespace allowed
 
-}  // namespace flm::fmu::detail
+} // namespace flm::fmu::detail

@@ -12,9 +12,11 @@ namespace allowed = flm::fmu::detail::allowed;
 
 namespace {
 
-template <class Body> fmi2Status guard(fmi2Component c, const char* fn, unsigned phases, Body&& body) noexcept {
+template <class Body>
+fmi2Status guard(fmi2Component c, const char* fn, unsigned phases, Body&& body) noexcept {
     instance* self = instance::from(c);
-    if (self == nullptr) return fmi2Error;  // no logger to tell: the handle itself is bad
+    if (self == nullptr)
+        return fmi2Error; // no logger to tell: the handle itself is bad
     return self->call(fn, phases, body);
 }
 
@@ -22,21 +24,27 @@ fmi2Status unsupported(fmi2Component c, const char* fn, unsigned phases, const c
     return guard(c, fn, phases, [&]() -> fmi2Status { throw flm::fmu::error(why); });
 }
 
-}  // namespace
+} // namespace
 
 extern "C" {
 
-const char* fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
-const char* fmi2GetVersion(void) { return "2.0"; }
+const char* fmi2GetTypesPlatform(void) {
+    return fmi2TypesPlatform;
+}
+const char* fmi2GetVersion(void) {
+    return "2.0";
+}
 
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions* functions,
                               fmi2Boolean visible, fmi2Boolean loggingOn) {
-    (void)visible;  // there is no window to show
+    (void)visible; // there is no window to show
     return instance::create(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, loggingOn);
 }
 
-void fmi2FreeInstance(fmi2Component c) { delete instance::from(c); }
+void fmi2FreeInstance(fmi2Component c) {
+    delete instance::from(c);
+}
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
                                const fmi2String categories[]) {
@@ -47,7 +55,8 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
     return guard(c, "fmi2SetupExperiment", allowed::setup_experiment, [&] {
-        return instance::from(c)->setup_experiment(toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
+        return instance::from(c)->setup_experiment(toleranceDefined, tolerance, startTime, stopTimeDefined,
+                                                   stopTime);
     });
 }
 
@@ -70,7 +79,8 @@ fmi2Status fmi2Reset(fmi2Component c) {
 }
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
-    return guard(c, "fmi2GetReal", allowed::get_values, [&] { return instance::from(c)->get_real(vr, nvr, value); });
+    return guard(c, "fmi2GetReal", allowed::get_values,
+                 [&] { return instance::from(c)->get_real(vr, nvr, value); });
 }
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
     return guard(c, "fmi2GetInteger", allowed::get_values,
@@ -85,26 +95,32 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
                  [&] { return instance::from(c)->get_string(vr, nvr, value); });
 }
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
-    return guard(c, "fmi2SetReal", allowed::set_values, [&] { return instance::from(c)->set_real(vr, nvr, value); });
+    return guard(c, "fmi2SetReal", allowed::set_values,
+                 [&] { return instance::from(c)->set_real(vr, nvr, value); });
 }
-fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          const fmi2Integer value[]) {
     return guard(c, "fmi2SetInteger", allowed::set_values,
                  [&] { return instance::from(c)->set_integer(vr, nvr, value); });
 }
-fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          const fmi2Boolean value[]) {
     return guard(c, "fmi2SetBoolean", allowed::set_values,
                  [&] { return instance::from(c)->set_boolean(vr, nvr, value); });
 }
-fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                         const fmi2String value[]) {
     return guard(c, "fmi2SetString", allowed::set_values,
                  [&] { return instance::from(c)->set_string(vr, nvr, value); });
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
-    return guard(c, "fmi2GetFMUstate", allowed::fmu_state, [&] { return instance::from(c)->get_fmu_state(FMUstate); });
+    return guard(c, "fmi2GetFMUstate", allowed::fmu_state,
+                 [&] { return instance::from(c)->get_fmu_state(FMUstate); });
 }
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
-    return guard(c, "fmi2SetFMUstate", allowed::fmu_state, [&] { return instance::from(c)->set_fmu_state(FMUstate); });
+    return guard(c, "fmi2SetFMUstate", allowed::fmu_state,
+                 [&] { return instance::from(c)->set_fmu_state(FMUstate); });
 }
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
     return guard(c, "fmi2FreeFMUstate", allowed::fmu_state,
@@ -114,7 +130,8 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, si
     return guard(c, "fmi2SerializedFMUstateSize", allowed::fmu_state,
                  [&] { return instance::from(c)->serialized_size(FMUstate, size); });
 }
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size) {
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
+                                 size_t size) {
     return guard(c, "fmi2SerializeFMUstate", allowed::fmu_state,
                  [&] { return instance::from(c)->serialize(FMUstate, serializedState, size); });
 }
@@ -130,23 +147,24 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
                        "directional derivatives are not provided (providesDirectionalDerivative=\"false\")");
 }
 
-fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2Integer[],
-                                       const fmi2Real[]) {
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
+                                       const fmi2Integer[], const fmi2Real[]) {
     return unsupported(c, "fmi2SetRealInputDerivatives", allowed::set_input_derivatives,
                        "input derivatives are not supported (canInterpolateInputs=\"false\")");
 }
 
-fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2Integer[],
-                                        fmi2Real[]) {
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
+                                        const fmi2Integer[], fmi2Real[]) {
     return unsupported(c, "fmi2GetRealOutputDerivatives", allowed::get_output_derivatives,
                        "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")");
 }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
-    (void)noSetFMUStatePriorToCurrentPoint;  // states are cheap to keep; the hint changes nothing
-    return guard(c, "fmi2DoStep", allowed::do_step,
-                 [&] { return instance::from(c)->do_step(currentCommunicationPoint, communicationStepSize); });
+    (void)noSetFMUStatePriorToCurrentPoint; // states are cheap to keep; the hint changes nothing
+    return guard(c, "fmi2DoStep", allowed::do_step, [&] {
+        return instance::from(c)->do_step(currentCommunicationPoint, communicationStepSize);
+    });
 }
 
 fmi2Status fmi2CancelStep(fmi2Component c) {
@@ -155,7 +173,8 @@ fmi2Status fmi2CancelStep(fmi2Component c) {
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
-    return guard(c, "fmi2GetStatus", allowed::get_status, [&] { return instance::from(c)->get_status(s, value); });
+    return guard(c, "fmi2GetStatus", allowed::get_status,
+                 [&] { return instance::from(c)->get_status(s, value); });
 }
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
     return guard(c, "fmi2GetRealStatus", allowed::get_status,
@@ -173,4 +192,4 @@ fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String
                        "no string status is provided (fmi2PendingStatus needs an asynchronous step)");
 }
 
-}  // extern "C"
+} // extern "C"

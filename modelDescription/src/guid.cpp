@@ -20,10 +20,14 @@ std::uint64_t fnv1a(std::string_view text, std::uint64_t basis) {
 
 std::string start_text(const binding& b) {
     switch (b.index()) {
-    case 0: return format_double(*std::get<double*>(b));
-    case 1: return std::to_string(*std::get<int*>(b));
-    case 2: return *std::get<bool*>(b) ? "true" : "false";
-    default: return *std::get<std::string*>(b);
+    case 0:
+        return format_double(*std::get<double*>(b));
+    case 1:
+        return std::to_string(*std::get<int*>(b));
+    case 2:
+        return *std::get<bool*>(b) ? "true" : "false";
+    default:
+        return *std::get<std::string*>(b);
     }
 }
 
@@ -35,7 +39,7 @@ void field(std::string& out, std::string_view v) {
     out += ';';
 }
 
-}  // namespace
+} // namespace
 
 std::string canonical_interface(const model_info& info, const variable_table& table) {
     std::string t;
@@ -60,7 +64,8 @@ std::string canonical_interface(const model_info& info, const variable_table& ta
         field(t, s.description);
         field(t, s.min ? format_double(*s.min) : "");
         field(t, s.max ? format_double(*s.max) : "");
-        for (const auto& d : s.dependencies) field(t, d);
+        for (const auto& d : s.dependencies)
+            field(t, d);
         field(t, "|");
     }
     return t;
@@ -77,4 +82,4 @@ std::string interface_guid(const model_info& info, const variable_table& table) 
     return buf;
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -13,13 +13,15 @@
 namespace flm::fmu::detail {
 namespace {
 
-constexpr std::uint64_t instance_tag = 0x464c4d2d464d5532ULL;  // "FLM-FMU2"
-constexpr std::uint64_t state_magic = 0x464c4d5354415445ULL;   // "FLMSTATE"
+constexpr std::uint64_t instance_tag = 0x464c4d2d464d5532ULL; // "FLM-FMU2"
+constexpr std::uint64_t state_magic = 0x464c4d5354415445ULL;  // "FLMSTATE"
 constexpr std::uint32_t state_format_version = 1;
 
 // FMI 2.0 gives no tolerance for communication points; Reference-FMUs compare with a
 // relative one. Ours: 1e-9 max(1, |t|), and within it the master's value is taken.
-bool close_to(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+bool close_to(double a, double b) {
+    return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b));
+}
 
 const std::vector<log_category>& framework_categories() {
     static const std::vector<log_category> cats = {
@@ -32,7 +34,8 @@ const std::vector<log_category>& framework_categories() {
 }
 
 std::string decode_file_uri(const char* uri) {
-    if (uri == nullptr || *uri == '\0') return {};
+    if (uri == nullptr || *uri == '\0')
+        return {};
     std::string s(uri);
     std::string path;
     if (s.rfind("file:///", 0) == 0) {
@@ -42,7 +45,7 @@ std::string decode_file_uri(const char* uri) {
     } else if (s.rfind("file:/", 0) == 0) {
         path = s.substr(5);
     } else {
-        return {};  // not a local file URI: the models here need no resources
+        return {}; // not a local file URI: the models here need no resources
     }
     std::string out;
     for (std::size_t i = 0; i < path.size(); ++i) {
@@ -57,23 +60,31 @@ std::string decode_file_uri(const char* uri) {
     return out;
 }
 
-std::string vr_text(fmi2ValueReference vr) { return "value reference " + std::to_string(vr); }
+std::string vr_text(fmi2ValueReference vr) {
+    return "value reference " + std::to_string(vr);
+}
 
-}  // namespace
+} // namespace
 
-instance::instance(std::string name, const fmi2CallbackFunctions& functions, model_info info, std::string resource_dir)
-    : tag_(instance_tag), name_(std::move(name)), logger_(functions.logger), env_(functions.componentEnvironment),
-      info_(std::move(info)), resource_dir_(std::move(resource_dir)) {
-    for (const auto& c : framework_categories()) categories_.push_back(c.name);
-    for (const auto& c : info_.extra_log_categories) categories_.push_back(c.name);
+instance::instance(std::string name, const fmi2CallbackFunctions& functions, model_info info,
+                   std::string resource_dir)
+    : tag_(instance_tag), name_(std::move(name)), logger_(functions.logger),
+      env_(functions.componentEnvironment), info_(std::move(info)), resource_dir_(std::move(resource_dir)) {
+    for (const auto& c : framework_categories())
+        categories_.push_back(c.name);
+    for (const auto& c : info_.extra_log_categories)
+        categories_.push_back(c.name);
     enabled_.assign(categories_.size(), true);
 }
 
-instance::~instance() { tag_ = 0; }
+instance::~instance() {
+    tag_ = 0;
+}
 
 instance* instance::from(fmi2Component c) noexcept {
     auto* self = static_cast<instance*>(c);
-    if (self == nullptr || self->tag_ != instance_tag) return nullptr;
+    if (self == nullptr || self->tag_ != instance_tag)
+        return nullptr;
     return self;
 }
 
@@ -81,7 +92,9 @@ void instance::make_model() {
     model_context ctx;
     ctx.resource_dir = resource_dir_;
     ctx.log = [this](log_level level, std::string_view category, std::string_view text) {
-        const fmi2Status s = level == log_level::error ? fmi2Error : level == log_level::warning ? fmi2Warning : fmi2OK;
+        const fmi2Status s = level == log_level::error     ? fmi2Error
+                             : level == log_level::warning ? fmi2Warning
+                                                           : fmi2OK;
         log(s, category, text);
     };
     model_ = create_model(std::move(ctx));
@@ -90,7 +103,8 @@ void instance::make_model() {
 
 instance* instance::create(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resource_location,
                            const fmi2CallbackFunctions* functions, fmi2Boolean logging_on) noexcept {
-    if (functions == nullptr || functions->logger == nullptr) return nullptr;
+    if (functions == nullptr || functions->logger == nullptr)
+        return nullptr;
     const char* shown = (name != nullptr && *name != '\0') ? name : "?";
     auto complain = [&](const std::string& text) {
         functions->logger(functions->componentEnvironment, shown, fmi2Error, "logStatusError", "%s",
@@ -128,14 +142,16 @@ instance* instance::create(fmi2String name, fmi2Type type, fmi2String guid, fmi2
 
 bool instance::category_enabled(std::string_view category) const noexcept {
     for (std::size_t i = 0; i < categories_.size(); ++i) {
-        if (categories_[i] == category) return enabled_[i];
+        if (categories_[i] == category)
+            return enabled_[i];
     }
     return true;
 }
 
 void instance::log(fmi2Status status, std::string_view category, std::string_view text) noexcept {
     const bool always = status == fmi2Error || status == fmi2Fatal;
-    if (!always && !(logging_on_ && category_enabled(category))) return;
+    if (!always && !(logging_on_ && category_enabled(category)))
+        return;
     try {
         const std::string cat(category);
         const std::string msg(text);
@@ -147,7 +163,8 @@ void instance::log(fmi2Status status, std::string_view category, std::string_vie
 }
 
 void instance::log_call(const char* fn) noexcept {
-    if (logging_on_ && category_enabled("logCalls")) log(fmi2OK, "logCalls", fn);
+    if (logging_on_ && category_enabled("logCalls"))
+        log(fmi2OK, "logCalls", fn);
 }
 
 fmi2Status instance::refuse(const char* fn) noexcept {
@@ -156,7 +173,8 @@ fmi2Status instance::refuse(const char* fn) noexcept {
             std::string(fn) + ": not allowed in state " + phase_name(phase_) + " (FMI 2.0 section 4.2.4)");
     } catch (...) {
     }
-    if (phase_ != fatal_state) phase_ = error_state;
+    if (phase_ != fatal_state)
+        phase_ = error_state;
     return fmi2Error;
 }
 
@@ -178,12 +196,20 @@ fmi2Status instance::fail(const char* fn, std::exception_ptr e) noexcept {
     } catch (...) {
     }
     switch (status) {
-    case fmi2Fatal: phase_ = fatal_state; break;
-    case fmi2Discard: phase_ = step_failed; break;
-    default: phase_ = error_state; break;
+    case fmi2Fatal:
+        phase_ = fatal_state;
+        break;
+    case fmi2Discard:
+        phase_ = step_failed;
+        break;
+    default:
+        phase_ = error_state;
+        break;
     }
     try {
-        const char* cat = status == fmi2Fatal ? "logStatusFatal" : status == fmi2Discard ? "logStatusWarning" : "logStatusError";
+        const char* cat = status == fmi2Fatal     ? "logStatusFatal"
+                          : status == fmi2Discard ? "logStatusWarning"
+                                                  : "logStatusError";
         log(status == fmi2Discard ? fmi2Warning : status, cat, std::string(fn) + ": " + what);
     } catch (...) {
     }
@@ -191,13 +217,15 @@ fmi2Status instance::fail(const char* fn, std::exception_ptr e) noexcept {
 }
 
 fmi2Status instance::set_debug_logging(fmi2Boolean on, size_t n, const fmi2String categories[]) {
-    if (n > 0 && categories == nullptr) throw error("categories is NULL with nCategories = " + std::to_string(n));
+    if (n > 0 && categories == nullptr)
+        throw error("categories is NULL with nCategories = " + std::to_string(n));
     std::vector<bool> enabled = enabled_;
     if (n == 0) {
         enabled.assign(categories_.size(), on != fmi2False);
     } else {
         for (size_t i = 0; i < n; ++i) {
-            if (categories[i] == nullptr) throw error("category " + std::to_string(i) + " is NULL");
+            if (categories[i] == nullptr)
+                throw error("category " + std::to_string(i) + " is NULL");
             const auto it = std::find(categories_.begin(), categories_.end(), categories[i]);
             if (it == categories_.end()) {
                 throw error(std::string("unknown log category '") + categories[i] +
@@ -208,13 +236,15 @@ fmi2Status instance::set_debug_logging(fmi2Boolean on, size_t n, const fmi2Strin
     }
     enabled_ = std::move(enabled);
     logging_on_ = on != fmi2False || std::find(enabled_.begin(), enabled_.end(), true) != enabled_.end();
-    if (on == fmi2False && n == 0) logging_on_ = false;
+    if (on == fmi2False && n == 0)
+        logging_on_ = false;
     return fmi2OK;
 }
 
-fmi2Status instance::setup_experiment(fmi2Boolean tol_defined, fmi2Real tol, fmi2Real start, fmi2Boolean stop_defined,
-                                      fmi2Real stop) {
-    if (!std::isfinite(start)) throw error("startTime is not finite: " + format_double(start));
+fmi2Status instance::setup_experiment(fmi2Boolean tol_defined, fmi2Real tol, fmi2Real start,
+                                      fmi2Boolean stop_defined, fmi2Real stop) {
+    if (!std::isfinite(start))
+        throw error("startTime is not finite: " + format_double(start));
     if (tol_defined && (!std::isfinite(tol) || tol <= 0.0)) {
         throw error("tolerance must be finite and positive, got " + format_double(tol));
     }
@@ -285,7 +315,8 @@ fmi2Status instance::reset() {
 std::size_t instance::lookup(const char* fn, fmi2ValueReference vr, var_type expected) const {
     const auto& table = model_->variables();
     const std::size_t i = table.find(vr);
-    if (i == variable_table::npos) throw error(std::string(fn) + ": unknown " + vr_text(vr));
+    if (i == variable_table::npos)
+        throw error(std::string(fn) + ": unknown " + vr_text(vr));
     const auto& v = table.entries()[i];
     if (v.spec.type != expected) {
         throw error(std::string(fn) + ": " + vr_text(vr) + " ('" + v.spec.name + "') is of type " +
@@ -296,33 +327,38 @@ std::size_t instance::lookup(const char* fn, fmi2ValueReference vr, var_type exp
 
 void instance::check_settable(const char* fn, const variable& v) const {
     const auto& s = v.spec;
-    const std::string who = std::string(fn) + ": '" + s.name + "' (" + std::string(to_string(s.causality)) + ", " +
-                            std::string(to_string(s.variability)) + ")";
-    if (s.causality == causality::input) return;
+    const std::string who = std::string(fn) + ": '" + s.name + "' (" + std::string(to_string(s.causality)) +
+                            ", " + std::string(to_string(s.variability)) + ")";
+    if (s.causality == causality::input)
+        return;
     if (s.causality == causality::parameter && s.variability != variability::constant) {
-        if (s.variability == variability::tunable || phase_ != step_complete) return;
+        if (s.variability == variability::tunable || phase_ != step_complete)
+            return;
         throw error(who + " is a fixed parameter and cannot be set after initialisation");
     }
     throw error(who + " cannot be set: only inputs and parameters can");
 }
 
 template <class T, class Read>
-fmi2Status instance::get_values(const char* fn, var_type type, const fmi2ValueReference vr[], size_t nvr, T value[],
-                                Read read) {
-    if (nvr == 0) return fmi2OK;
+fmi2Status instance::get_values(const char* fn, var_type type, const fmi2ValueReference vr[], size_t nvr,
+                                T value[], Read read) {
+    if (nvr == 0)
+        return fmi2OK;
     if (vr == nullptr || value == nullptr) {
         throw error(std::string(fn) + ": vr or value is NULL with nvr = " + std::to_string(nvr));
     }
     refresh();
     const auto& entries = model_->variables().entries();
-    for (size_t k = 0; k < nvr; ++k) value[k] = read(entries[lookup(fn, vr[k], type)].ref);
+    for (size_t k = 0; k < nvr; ++k)
+        value[k] = read(entries[lookup(fn, vr[k], type)].ref);
     return fmi2OK;
 }
 
 template <class T, class Check, class Write>
 fmi2Status instance::set_values(const char* fn, var_type type, const fmi2ValueReference vr[], size_t nvr,
                                 const T value[], Check check, Write write) {
-    if (nvr == 0) return fmi2OK;
+    if (nvr == 0)
+        return fmi2OK;
     if (vr == nullptr || value == nullptr) {
         throw error(std::string(fn) + ": vr or value is NULL with nvr = " + std::to_string(nvr));
     }
@@ -336,14 +372,16 @@ fmi2Status instance::set_values(const char* fn, var_type type, const fmi2ValueRe
     for (size_t k = 0; k < nvr; ++k) {
         auto& v = entries[model_->variables().find(vr[k])];
         write(v.ref, value[k]);
-        if (v.spec.causality == causality::parameter) parameters_dirty_ = true;
+        if (v.spec.causality == causality::parameter)
+            parameters_dirty_ = true;
         outputs_dirty_ = true;
     }
     return fmi2OK;
 }
 
 fmi2Status instance::get_real(const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
-    return get_values("fmi2GetReal", var_type::real, vr, nvr, value, [](const binding& b) { return *std::get<double*>(b); });
+    return get_values("fmi2GetReal", var_type::real, vr, nvr, value,
+                      [](const binding& b) { return *std::get<double*>(b); });
 }
 fmi2Status instance::get_integer(const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
     return get_values("fmi2GetInteger", var_type::integer, vr, nvr, value,
@@ -362,11 +400,12 @@ fmi2Status instance::set_real(const fmi2ValueReference vr[], size_t nvr, const f
         "fmi2SetReal", var_type::real, vr, nvr, value,
         [](const char* fn, const variable& v, double x) {
             if (!std::isfinite(x)) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + format_double(x) + " is not finite");
+                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + format_double(x) +
+                            " is not finite");
             }
             if ((v.spec.min && x < *v.spec.min) || (v.spec.max && x > *v.spec.max)) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + format_double(x) + " is outside [" +
-                            (v.spec.min ? format_double(*v.spec.min) : "-inf") + ", " +
+                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + format_double(x) +
+                            " is outside [" + (v.spec.min ? format_double(*v.spec.min) : "-inf") + ", " +
                             (v.spec.max ? format_double(*v.spec.max) : "inf") + "]");
             }
         },
@@ -377,7 +416,8 @@ fmi2Status instance::set_integer(const fmi2ValueReference vr[], size_t nvr, cons
         "fmi2SetInteger", var_type::integer, vr, nvr, value,
         [](const char* fn, const variable& v, int x) {
             if ((v.spec.min && x < *v.spec.min) || (v.spec.max && x > *v.spec.max)) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + std::to_string(x) + " is out of range");
+                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + std::to_string(x) +
+                            " is out of range");
             }
         },
         [](binding& b, int x) { *std::get<int*>(b) = x; });
@@ -397,15 +437,18 @@ fmi2Status instance::set_string(const fmi2ValueReference vr[], size_t nvr, const
     return set_values(
         "fmi2SetString", var_type::string, vr, nvr, value,
         [](const char* fn, const variable& v, fmi2String x) {
-            if (x == nullptr) throw error(std::string(fn) + ": '" + v.spec.name + "' is set to a NULL string");
+            if (x == nullptr)
+                throw error(std::string(fn) + ": '" + v.spec.name + "' is set to a NULL string");
         },
         [](binding& b, fmi2String x) { *std::get<std::string*>(b) = x; });
 }
 
 fmi2Status instance::do_step(fmi2Real t, fmi2Real h) {
     if (!std::isfinite(t) || !std::isfinite(h) || h <= 0.0) {
-        throw error("communicationStepSize must be finite and positive and currentCommunicationPoint finite; got "
-                    "t = " + format_double(t) + ", h = " + format_double(h));
+        throw error(
+            "communicationStepSize must be finite and positive and currentCommunicationPoint finite; got "
+            "t = " +
+            format_double(t) + ", h = " + format_double(h));
     }
     if (!close_to(t, next_point_)) {
         throw error("currentCommunicationPoint " + format_double(t) + " is not the expected " +
@@ -413,8 +456,8 @@ fmi2Status instance::do_step(fmi2Real t, fmi2Real h) {
     }
     const double t_end = t + h;
     if (stop_time_ && t_end > *stop_time_ && !close_to(t_end, *stop_time_)) {
-        throw error("the step [" + format_double(t) + ", " + format_double(t_end) + "] ends beyond stopTime " +
-                    format_double(*stop_time_));
+        throw error("the step [" + format_double(t) + ", " + format_double(t_end) +
+                    "] ends beyond stopTime " + format_double(*stop_time_));
     }
     refresh();
     model_->do_step(t, h);
@@ -443,10 +486,18 @@ std::vector<char> instance::capture() const {
     w.put_u64(entries.size());
     for (const auto& v : entries) {
         switch (v.ref.index()) {
-        case 0: w.put_double(*std::get<double*>(v.ref)); break;
-        case 1: w.put_u32(static_cast<std::uint32_t>(*std::get<int*>(v.ref))); break;
-        case 2: w.put_u32(*std::get<bool*>(v.ref) ? 1U : 0U); break;
-        default: w.put_string(*std::get<std::string*>(v.ref)); break;
+        case 0:
+            w.put_double(*std::get<double*>(v.ref));
+            break;
+        case 1:
+            w.put_u32(static_cast<std::uint32_t>(*std::get<int*>(v.ref)));
+            break;
+        case 2:
+            w.put_u32(*std::get<bool*>(v.ref) ? 1U : 0U);
+            break;
+        default:
+            w.put_string(*std::get<std::string*>(v.ref));
+            break;
         }
     }
     model_->save_internal_state(w);
@@ -457,7 +508,8 @@ void instance::apply(const std::vector<char>& payload) {
     state_reader r(payload);
     const std::uint32_t p = r.get_u32();
     const phase_mask valid = allowed::all_but_fatal | fatal_state;
-    if (p == 0 || (p & (p - 1)) != 0 || (p & valid) != p) throw error("FMU state holds an invalid call state");
+    if (p == 0 || (p & (p - 1)) != 0 || (p & valid) != p)
+        throw error("FMU state holds an invalid call state");
     const double start = r.get_double();
     const bool has_stop = r.get_u32() != 0;
     const double stop = r.get_double();
@@ -467,19 +519,30 @@ void instance::apply(const std::vector<char>& payload) {
     const double next = r.get_double();
     const std::uint32_t dirty = r.get_u32();
     const std::uint32_t last = r.get_u32();
-    if (last > static_cast<std::uint32_t>(fmi2Pending)) throw error("FMU state holds an invalid step status");
+    if (last > static_cast<std::uint32_t>(fmi2Pending))
+        throw error("FMU state holds an invalid step status");
     auto& entries = model_->variables().entries();
-    if (r.get_u64() != entries.size()) throw error("FMU state was saved by a model with other variables");
+    if (r.get_u64() != entries.size())
+        throw error("FMU state was saved by a model with other variables");
     for (auto& v : entries) {
         switch (v.ref.index()) {
-        case 0: *std::get<double*>(v.ref) = r.get_double(); break;
-        case 1: *std::get<int*>(v.ref) = static_cast<int>(r.get_u32()); break;
-        case 2: *std::get<bool*>(v.ref) = r.get_u32() != 0; break;
-        default: *std::get<std::string*>(v.ref) = r.get_string(); break;
+        case 0:
+            *std::get<double*>(v.ref) = r.get_double();
+            break;
+        case 1:
+            *std::get<int*>(v.ref) = static_cast<int>(r.get_u32());
+            break;
+        case 2:
+            *std::get<bool*>(v.ref) = r.get_u32() != 0;
+            break;
+        default:
+            *std::get<std::string*>(v.ref) = r.get_string();
+            break;
         }
     }
     model_->load_internal_state(r);
-    if (r.remaining() != 0) throw error("FMU state has " + std::to_string(r.remaining()) + " unexpected trailing bytes");
+    if (r.remaining() != 0)
+        throw error("FMU state has " + std::to_string(r.remaining()) + " unexpected trailing bytes");
     phase_ = static_cast<phase>(p);
     start_time_ = start;
     stop_time_ = has_stop ? std::optional<double>(stop) : std::nullopt;
@@ -493,21 +556,25 @@ void instance::apply(const std::vector<char>& payload) {
 
 saved_state* instance::owned(fmi2FMUstate state, const char* fn) const {
     for (const auto& s : states_) {
-        if (s.get() == state) return s.get();
+        if (s.get() == state)
+            return s.get();
     }
     throw error(std::string(fn) + ": the FMU state was not created by this instance or was already freed");
 }
 
 saved_state* instance::adopt(fmi2FMUstate* state, const char* fn) {
-    if (state == nullptr) throw error(std::string(fn) + ": FMUstate pointer is NULL");
-    if (*state != nullptr) return owned(*state, fn);  // reuse, as the standard allows
+    if (state == nullptr)
+        throw error(std::string(fn) + ": FMUstate pointer is NULL");
+    if (*state != nullptr)
+        return owned(*state, fn); // reuse, as the standard allows
     states_.push_back(std::make_unique<saved_state>());
     *state = states_.back().get();
     return states_.back().get();
 }
 
 fmi2Status instance::get_fmu_state(fmi2FMUstate* state) {
-    if (!info_.caps.can_get_and_set_fmu_state) throw error("fmi2GetFMUstate: canGetAndSetFMUstate is false");
+    if (!info_.caps.can_get_and_set_fmu_state)
+        throw error("fmi2GetFMUstate: canGetAndSetFMUstate is false");
     std::vector<char> payload = capture();
     adopt(state, "fmi2GetFMUstate")->payload = std::move(payload);
     model_->fmu_state_saved();
@@ -515,13 +582,14 @@ fmi2Status instance::get_fmu_state(fmi2FMUstate* state) {
 }
 
 fmi2Status instance::set_fmu_state(fmi2FMUstate state) {
-    if (!info_.caps.can_get_and_set_fmu_state) throw error("fmi2SetFMUstate: canGetAndSetFMUstate is false");
+    if (!info_.caps.can_get_and_set_fmu_state)
+        throw error("fmi2SetFMUstate: canGetAndSetFMUstate is false");
     const saved_state* s = owned(state, "fmi2SetFMUstate");
     const std::vector<char> before = capture();
     try {
         apply(s->payload);
     } catch (...) {
-        apply(before);  // leave the instance as it was
+        apply(before); // leave the instance as it was
         throw;
     }
     model_->fmu_state_restored();
@@ -529,8 +597,10 @@ fmi2Status instance::set_fmu_state(fmi2FMUstate state) {
 }
 
 fmi2Status instance::free_fmu_state(fmi2FMUstate* state) {
-    if (state == nullptr) throw error("fmi2FreeFMUstate: FMUstate pointer is NULL");
-    if (*state == nullptr) return fmi2OK;
+    if (state == nullptr)
+        throw error("fmi2FreeFMUstate: FMUstate pointer is NULL");
+    if (*state == nullptr)
+        return fmi2OK;
     const saved_state* s = owned(*state, "fmi2FreeFMUstate");
     states_.erase(std::find_if(states_.begin(), states_.end(), [s](const auto& p) { return p.get() == s; }));
     *state = nullptr;
@@ -539,24 +609,31 @@ fmi2Status instance::free_fmu_state(fmi2FMUstate* state) {
 
 namespace {
 // Serialized form: magic, format version, GUID, payload size, payload (host byte order).
-std::size_t header_size(const std::string& guid) { return 8 + 4 + 8 + guid.size() + 8; }
-}  // namespace
+std::size_t header_size(const std::string& guid) {
+    return 8 + 4 + 8 + guid.size() + 8;
+}
+} // namespace
 
 fmi2Status instance::serialized_size(fmi2FMUstate state, size_t* size) {
-    if (!info_.caps.can_serialize_fmu_state) throw error("canSerializeFMUstate is false");
-    if (size == nullptr) throw error("fmi2SerializedFMUstateSize: size is NULL");
+    if (!info_.caps.can_serialize_fmu_state)
+        throw error("canSerializeFMUstate is false");
+    if (size == nullptr)
+        throw error("fmi2SerializedFMUstateSize: size is NULL");
     *size = header_size(guid_) + owned(state, "fmi2SerializedFMUstateSize")->payload.size();
     return fmi2OK;
 }
 
 fmi2Status instance::serialize(fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
-    if (!info_.caps.can_serialize_fmu_state) throw error("canSerializeFMUstate is false");
+    if (!info_.caps.can_serialize_fmu_state)
+        throw error("canSerializeFMUstate is false");
     const saved_state* s = owned(state, "fmi2SerializeFMUstate");
     const std::size_t needed = header_size(guid_) + s->payload.size();
-    if (bytes == nullptr) throw error("fmi2SerializeFMUstate: serializedState is NULL");
+    if (bytes == nullptr)
+        throw error("fmi2SerializeFMUstate: serializedState is NULL");
     if (size < needed) {
-        throw error("fmi2SerializeFMUstate: buffer of " + std::to_string(size) + " bytes is smaller than the " +
-                    std::to_string(needed) + " that fmi2SerializedFMUstateSize gives");
+        throw error("fmi2SerializeFMUstate: buffer of " + std::to_string(size) +
+                    " bytes is smaller than the " + std::to_string(needed) +
+                    " that fmi2SerializedFMUstateSize gives");
     }
     state_writer w;
     w.put_u64(state_magic);
@@ -569,14 +646,17 @@ fmi2Status instance::serialize(fmi2FMUstate state, fmi2Byte bytes[], size_t size
 }
 
 fmi2Status instance::deserialize(const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
-    if (!info_.caps.can_serialize_fmu_state) throw error("canSerializeFMUstate is false");
-    if (bytes == nullptr) throw error("fmi2DeSerializeFMUstate: serializedState is NULL");
+    if (!info_.caps.can_serialize_fmu_state)
+        throw error("canSerializeFMUstate is false");
+    if (bytes == nullptr)
+        throw error("fmi2DeSerializeFMUstate: serializedState is NULL");
     state_reader r(std::span<const char>(bytes, size));
-    if (r.get_u64() != state_magic) throw error("fmi2DeSerializeFMUstate: not an flm-fmu FMU state (bad magic)");
+    if (r.get_u64() != state_magic)
+        throw error("fmi2DeSerializeFMUstate: not an flm-fmu FMU state (bad magic)");
     const std::uint32_t version = r.get_u32();
     if (version != state_format_version) {
-        throw error("fmi2DeSerializeFMUstate: state format version " + std::to_string(version) + ", expected " +
-                    std::to_string(state_format_version));
+        throw error("fmi2DeSerializeFMUstate: state format version " + std::to_string(version) +
+                    ", expected " + std::to_string(state_format_version));
     }
     if (r.get_string() != guid_) {
         throw error("fmi2DeSerializeFMUstate: the state was saved by a different FMU (GUID differs)");
@@ -595,7 +675,8 @@ fmi2Status instance::deserialize(const fmi2Byte bytes[], size_t size, fmi2FMUsta
 // ---- status ------------------------------------------------------------------------------
 
 fmi2Status instance::get_status(fmi2StatusKind kind, fmi2Status* value) {
-    if (value == nullptr) throw error("fmi2GetStatus: value is NULL");
+    if (value == nullptr)
+        throw error("fmi2GetStatus: value is NULL");
     if (kind != fmi2DoStepStatus) {
         throw error("fmi2GetStatus: status kind " + std::to_string(static_cast<int>(kind)) +
                     " is not provided (this FMU never returns fmi2Pending)");
@@ -605,7 +686,8 @@ fmi2Status instance::get_status(fmi2StatusKind kind, fmi2Status* value) {
 }
 
 fmi2Status instance::get_real_status(fmi2StatusKind kind, fmi2Real* value) {
-    if (value == nullptr) throw error("fmi2GetRealStatus: value is NULL");
+    if (value == nullptr)
+        throw error("fmi2GetRealStatus: value is NULL");
     if (kind != fmi2LastSuccessfulTime) {
         throw error("fmi2GetRealStatus: only fmi2LastSuccessfulTime is provided, got kind " +
                     std::to_string(static_cast<int>(kind)));
@@ -615,13 +697,14 @@ fmi2Status instance::get_real_status(fmi2StatusKind kind, fmi2Real* value) {
 }
 
 fmi2Status instance::get_boolean_status(fmi2StatusKind kind, fmi2Boolean* value) {
-    if (value == nullptr) throw error("fmi2GetBooleanStatus: value is NULL");
+    if (value == nullptr)
+        throw error("fmi2GetBooleanStatus: value is NULL");
     if (kind != fmi2Terminated) {
         throw error("fmi2GetBooleanStatus: only fmi2Terminated is provided, got kind " +
                     std::to_string(static_cast<int>(kind)));
     }
-    *value = fmi2False;  // the models never ask to end the simulation
+    *value = fmi2False; // the models never ask to end the simulation
     return fmi2OK;
 }
 
-}  // namespace flm::fmu::detail
+} // namespace flm::fmu::detail

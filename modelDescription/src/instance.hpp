@@ -2,8 +2,6 @@
 // One FMU instance: the model, the call-sequence state, time, logging and saved FMU states.
 // The fmi2 entry points are thin calls into this class through instance::call().
 
-#include <fmi2/fmi2Functions.h>
-
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -11,6 +9,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <fmi2/fmi2Functions.h>
 
 #include "call_state.hpp"
 #include "flm/fmu/model.hpp"
@@ -34,11 +34,13 @@ public:
 
     /// Runs `body` if the current phase allows it, turning every exception into a status.
     template <class Body> fmi2Status call(const char* fn, phase_mask allowed_phases, Body&& body) noexcept {
-        if ((phase_ & allowed_phases) == 0U) return refuse(fn);
+        if ((phase_ & allowed_phases) == 0U)
+            return refuse(fn);
         try {
             log_call(fn);
             const fmi2Status s = body();
-            if (s == fmi2Error) phase_ = error_state;
+            if (s == fmi2Error)
+                phase_ = error_state;
             return s;
         } catch (...) {
             return fail(fn, std::current_exception());
@@ -47,8 +49,8 @@ public:
 
     // fmi2 functions; each throws flm::fmu::error on bad arguments.
     fmi2Status set_debug_logging(fmi2Boolean on, size_t n, const fmi2String categories[]);
-    fmi2Status setup_experiment(fmi2Boolean tol_defined, fmi2Real tol, fmi2Real start, fmi2Boolean stop_defined,
-                                fmi2Real stop);
+    fmi2Status setup_experiment(fmi2Boolean tol_defined, fmi2Real tol, fmi2Real start,
+                                fmi2Boolean stop_defined, fmi2Real stop);
     fmi2Status enter_initialization_mode();
     fmi2Status exit_initialization_mode();
     fmi2Status terminate();
@@ -76,7 +78,8 @@ public:
     void log(fmi2Status status, std::string_view category, std::string_view text) noexcept;
 
 private:
-    instance(std::string name, const fmi2CallbackFunctions& functions, model_info info, std::string resource_dir);
+    instance(std::string name, const fmi2CallbackFunctions& functions, model_info info,
+             std::string resource_dir);
     fmi2Status refuse(const char* fn) noexcept;
     fmi2Status fail(const char* fn, std::exception_ptr e) noexcept;
     void log_call(const char* fn) noexcept;
@@ -122,4 +125,4 @@ private:
     std::vector<std::unique_ptr<saved_state>> states_;
 };
 
-}  // namespace flm::fmu::detail
+} // namespace flm::fmu::detail

@@ -31,7 +31,8 @@ variable_builder model::local(std::string name, double* v) {
 }
 
 void model::log(log_level level, std::string_view category, std::string_view text) const {
-    if (ctx_.log) ctx_.log(level, category, text);
+    if (ctx_.log)
+        ctx_.log(level, category, text);
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

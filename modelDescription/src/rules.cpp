@@ -14,47 +14,65 @@ cell classify(causality c, variability v) {
     using C = causality;
     using V = variability;
     switch (v) {
-    case V::constant: return (c == C::output || c == C::local) ? cell::A : cell::illegal;
+    case V::constant:
+        return (c == C::output || c == C::local) ? cell::A : cell::illegal;
     case V::fixed:
     case V::tunable:
-        if (c == C::parameter) return cell::B;
-        if (c == C::calculated_parameter || c == C::local) return cell::C;
+        if (c == C::parameter)
+            return cell::B;
+        if (c == C::calculated_parameter || c == C::local)
+            return cell::C;
         return cell::illegal;
     case V::discrete:
-        if (c == C::input) return cell::D;
-        if (c == C::output || c == C::local) return cell::E;
+        if (c == C::input)
+            return cell::D;
+        if (c == C::output || c == C::local)
+            return cell::E;
         return cell::illegal;
     case V::continuous:
-        if (c == C::input) return cell::D;
-        if (c == C::output || c == C::local) return cell::E;
-        if (c == C::independent) return cell::F;
+        if (c == C::input)
+            return cell::D;
+        if (c == C::output || c == C::local)
+            return cell::E;
+        if (c == C::independent)
+            return cell::F;
         return cell::illegal;
     }
     return cell::illegal;
 }
 
-}  // namespace
+} // namespace
 
-bool is_legal_combination(causality c, variability v) { return classify(c, v) != cell::illegal; }
+bool is_legal_combination(causality c, variability v) {
+    return classify(c, v) != cell::illegal;
+}
 
 initial_kind default_initial(causality c, variability v) {
     switch (classify(c, v)) {
     case cell::A:
-    case cell::B: return initial_kind::exact;
+    case cell::B:
+        return initial_kind::exact;
     case cell::C:
-    case cell::E: return initial_kind::calculated;
-    default: return initial_kind::unspecified;
+    case cell::E:
+        return initial_kind::calculated;
+    default:
+        return initial_kind::unspecified;
     }
 }
 
 bool is_allowed_initial(causality c, variability v, initial_kind i) {
-    if (i == initial_kind::unspecified) return is_legal_combination(c, v);
+    if (i == initial_kind::unspecified)
+        return is_legal_combination(c, v);
     switch (classify(c, v)) {
     case cell::A:
-    case cell::B: return i == initial_kind::exact;
-    case cell::C: return i == initial_kind::approx || i == initial_kind::calculated;
-    case cell::E: return true;
-    default: return false;  // D, F: initial must not be given
+    case cell::B:
+        return i == initial_kind::exact;
+    case cell::C:
+        return i == initial_kind::approx || i == initial_kind::calculated;
+    case cell::E:
+        return true;
+    default:
+        return false; // D, F: initial must not be given
     }
 }
 
@@ -63,8 +81,10 @@ initial_kind effective_initial(causality c, variability v, initial_kind i) {
 }
 
 bool start_required(causality c, variability v, initial_kind i) {
-    if (c == causality::input) return true;
-    if (c == causality::independent) return false;
+    if (c == causality::input)
+        return true;
+    if (c == causality::independent)
+        return false;
     const initial_kind e = effective_initial(c, v, i);
     return e == initial_kind::exact || e == initial_kind::approx;
 }
@@ -101,4 +121,4 @@ void validate_declaration(const variable_spec& s) {
     }
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -11,9 +11,15 @@ void state_writer::put_raw(const void* p, std::size_t n) {
     const auto* c = static_cast<const char*>(p);
     bytes_.insert(bytes_.end(), c, c + n);
 }
-void state_writer::put_u32(std::uint32_t v) { put_raw(&v, sizeof v); }
-void state_writer::put_u64(std::uint64_t v) { put_raw(&v, sizeof v); }
-void state_writer::put_double(double v) { put_raw(&v, sizeof v); }
+void state_writer::put_u32(std::uint32_t v) {
+    put_raw(&v, sizeof v);
+}
+void state_writer::put_u64(std::uint64_t v) {
+    put_raw(&v, sizeof v);
+}
+void state_writer::put_double(double v) {
+    put_raw(&v, sizeof v);
+}
 void state_writer::put_doubles(std::span<const double> v) {
     put_u64(v.size());
     put_raw(v.data(), v.size_bytes());
@@ -56,10 +62,11 @@ void state_reader::get_doubles(std::span<double> out) {
 }
 std::string state_reader::get_string() {
     const auto n = get_u64();
-    if (n > remaining()) throw error("FMU state is truncated inside a string");
+    if (n > remaining())
+        throw error("FMU state is truncated inside a string");
     std::string s(static_cast<std::size_t>(n), '\0');
     get_raw(s.data(), s.size());
     return s;
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -6,7 +6,8 @@
 namespace flm::fmu {
 namespace {
 
-unit_def make(const char* name, int kg, int m, int s, int A, int rad, std::vector<display_unit_def> disp = {}) {
+unit_def make(const char* name, int kg, int m, int s, int A, int rad,
+              std::vector<display_unit_def> disp = {}) {
     unit_def u;
     u.name = name;
     u.kg = kg;
@@ -18,7 +19,7 @@ unit_def make(const char* name, int kg, int m, int s, int A, int rad, std::vecto
     return u;
 }
 
-}  // namespace
+} // namespace
 
 std::optional<unit_def> find_unit(std::string_view name) {
     constexpr double deg_per_rad = 180.0 / std::numbers::pi;
@@ -43,9 +44,10 @@ std::optional<unit_def> find_unit(std::string_view name) {
         make("V/rad", 1, 2, -3, -1, -1),
     };
     for (const auto& u : units) {
-        if (u.name == name) return u;
+        if (u.name == name)
+            return u;
     }
     return std::nullopt;
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

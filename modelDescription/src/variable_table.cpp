@@ -11,14 +11,20 @@ namespace flm::fmu {
 
 var_type type_of(const binding& b) {
     switch (b.index()) {
-    case 0: return var_type::real;
-    case 1: return var_type::integer;
-    case 2: return var_type::boolean;
-    default: return var_type::string;
+    case 0:
+        return var_type::real;
+    case 1:
+        return var_type::integer;
+    case 2:
+        return var_type::boolean;
+    default:
+        return var_type::string;
     }
 }
 
-variable_spec& variable_builder::spec() { return table_->entries_[index_].spec; }
+variable_spec& variable_builder::spec() {
+    return table_->entries_[index_].spec;
+}
 variable_builder& variable_builder::unit(std::string u) {
     spec().unit = std::move(u);
     return *this;
@@ -48,13 +54,16 @@ variable_builder& variable_builder::variability(enum variability v) {
     return *this;
 }
 variable_builder& variable_builder::depends_on(std::initializer_list<std::string_view> inputs) {
-    for (auto name : inputs) spec().dependencies.emplace_back(name);
+    for (auto name : inputs)
+        spec().dependencies.emplace_back(name);
     return *this;
 }
 
 variable_builder variable_table::add(std::string name, binding ref, enum causality c, enum variability v) {
-    if (name.empty()) throw declaration_error("a variable needs a name");
-    if (find(name) != npos) throw declaration_error("variable '" + name + "' is declared twice");
+    if (name.empty())
+        throw declaration_error("a variable needs a name");
+    if (find(name) != npos)
+        throw declaration_error("variable '" + name + "' is declared twice");
     const auto vr = static_cast<unsigned>(entries_.size());
     variable var;
     var.spec.name = std::move(name);
@@ -75,7 +84,8 @@ std::size_t variable_table::find(unsigned value_reference) const {
 
 std::size_t variable_table::find(std::string_view name) const {
     for (std::size_t i = 0; i < entries_.size(); ++i) {
-        if (entries_[i].spec.name == name) return i;
+        if (entries_[i].spec.name == name)
+            return i;
     }
     return npos;
 }
@@ -84,7 +94,8 @@ void variable_table::validate() const {
     for (const auto& v : entries_) {
         validate_declaration(v.spec);
         for (const auto* u : {&v.spec.unit, &v.spec.display_unit}) {
-            if (u->empty()) continue;
+            if (u->empty())
+                continue;
             if (u == &v.spec.unit && !find_unit(*u)) {
                 throw declaration_error("variable '" + v.spec.name + "': unit '" + *u +
                                         "' has no definition in modelDescription/src/units.cpp");
@@ -93,10 +104,12 @@ void variable_table::validate() const {
         if (!v.spec.display_unit.empty()) {
             const auto def = find_unit(v.spec.unit);
             bool known = false;
-            for (const auto& d : def->display_units) known = known || d.name == v.spec.display_unit;
+            for (const auto& d : def->display_units)
+                known = known || d.name == v.spec.display_unit;
             if (!known) {
-                throw declaration_error("variable '" + v.spec.name + "': displayUnit '" + v.spec.display_unit +
-                                        "' is not defined for unit '" + v.spec.unit + "'");
+                throw declaration_error("variable '" + v.spec.name + "': displayUnit '" +
+                                        v.spec.display_unit + "' is not defined for unit '" + v.spec.unit +
+                                        "'");
             }
         }
         for (const auto& dep : v.spec.dependencies) {
@@ -108,11 +121,12 @@ void variable_table::validate() const {
         }
         if (type_of(v.ref) == var_type::real) {
             const double start = *std::get<double*>(v.ref);
-            if (start_required(v.spec.causality, v.spec.variability, v.spec.initial) && !std::isfinite(start)) {
+            if (start_required(v.spec.causality, v.spec.variability, v.spec.initial) &&
+                !std::isfinite(start)) {
                 throw declaration_error("variable '" + v.spec.name + "': start value is not finite");
             }
         }
     }
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

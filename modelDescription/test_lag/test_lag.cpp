@@ -17,7 +17,8 @@ public:
         tunable_parameter("K", &K_).describe("Static gain (tunable during the simulation)");
         parameter("y_0", &y_0_).describe("Initial output");
         parameter("substeps", &substeps_).min(1).max(1000).describe("Exact sub-steps per communication step");
-        parameter("exact", &exact_).describe("true: exact exponential update; false: explicit Euler sub-steps");
+        parameter("exact", &exact_)
+            .describe("true: exact exponential update; false: explicit Euler sub-steps");
         parameter("label", &label_).describe("Free text, echoed in log messages (may contain <, & and %)");
         calculated_parameter("pole", &pole_).unit("1/s").describe("Pole of the lag, -1/T");
         input("u", &u_).describe("Input");
@@ -27,7 +28,8 @@ public:
 
     void update_parameters() override {
         pole_ = -1.0 / T_;
-        if (initializing()) y_ = y_0_;
+        if (initializing())
+            y_ = y_0_;
     }
     void update_outputs() override { e_ = u_ - y_; }
 
@@ -37,7 +39,8 @@ public:
             const double target = K_ * u_;
             y_ = exact_ ? target + (y_ - target) * std::exp(pole_ * dt) : y_ + dt * (target - y_) / T_;
         }
-        if (!std::isfinite(y_)) throw flm::fmu::error("the lag's output is no longer finite (label " + label_ + ")");
+        if (!std::isfinite(y_))
+            throw flm::fmu::error("the lag's output is no longer finite (label " + label_ + ")");
     }
 
 private:
@@ -53,7 +56,7 @@ private:
     double e_ = 0.0;
 };
 
-}  // namespace
+} // namespace
 
 flm::fmu::model_info flm::fmu::describe_model() {
     model_info info;

@@ -1,10 +1,10 @@
 // Validates an XML file against an XSD with libxml2. Exit 0 valid, 1 invalid, 2 usage or
 // unreadable schema. Used by the build (when ../shared is present) and by the tests.
 
+#include <cstdio>
+
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
-
-#include <cstdio>
 
 int main(int argc, char** argv) {
     if (argc != 3) {
@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
     xmlSchemaPtr schema = pctx ? xmlSchemaParse(pctx) : nullptr;
     if (schema == nullptr) {
         std::fprintf(stderr, "flm_xsd_validate: cannot read schema %s\n", argv[1]);
-        if (pctx) xmlSchemaFreeParserCtxt(pctx);
+        if (pctx)
+            xmlSchemaFreeParserCtxt(pctx);
         return 2;
     }
     xmlSchemaValidCtxtPtr vctx = xmlSchemaNewValidCtxt(schema);

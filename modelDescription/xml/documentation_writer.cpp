@@ -1,8 +1,7 @@
-#include "model_description_writer.hpp"
-
 #include "flm/fmu/guid.hpp"
 #include "flm/fmu/number_format.hpp"
 #include "flm/fmu/rules.hpp"
+#include "model_description_writer.hpp"
 
 namespace flm::fmu {
 namespace {
@@ -11,29 +10,44 @@ std::string esc(const std::string& s) {
     std::string o;
     for (const char c : s) {
         switch (c) {
-        case '<': o += "&lt;"; break;
-        case '>': o += "&gt;"; break;
-        case '&': o += "&amp;"; break;
-        case '"': o += "&quot;"; break;
-        default: o += c;
+        case '<':
+            o += "&lt;";
+            break;
+        case '>':
+            o += "&gt;";
+            break;
+        case '&':
+            o += "&amp;";
+            break;
+        case '"':
+            o += "&quot;";
+            break;
+        default:
+            o += c;
         }
     }
     return o;
 }
 
 std::string start_cell(const variable& v) {
-    if (!start_required(v.spec.causality, v.spec.variability, v.spec.initial)) return "";
+    if (!start_required(v.spec.causality, v.spec.variability, v.spec.initial))
+        return "";
     switch (v.ref.index()) {
-    case 0: return format_double(*std::get<double*>(v.ref));
-    case 1: return std::to_string(*std::get<int*>(v.ref));
-    case 2: return *std::get<bool*>(v.ref) ? "true" : "false";
-    default: return *std::get<std::string*>(v.ref);
+    case 0:
+        return format_double(*std::get<double*>(v.ref));
+    case 1:
+        return std::to_string(*std::get<int*>(v.ref));
+    case 2:
+        return *std::get<bool*>(v.ref) ? "true" : "false";
+    default:
+        return *std::get<std::string*>(v.ref);
     }
 }
 
-}  // namespace
+} // namespace
 
-std::string write_documentation(const model_info& info, const variable_table& table, const generation_info& gen) {
+std::string write_documentation(const model_info& info, const variable_table& table,
+                                const generation_info& gen) {
     std::string h;
     h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>" + esc(info.model_name) +
          "</title></head>\n<body>\n";
@@ -49,12 +63,12 @@ std::string write_documentation(const model_info& info, const variable_table& ta
     for (const auto& v : table.entries()) {
         const auto& s = v.spec;
         h += "<tr><td>" + esc(s.name) + "</td><td>" + std::to_string(s.value_reference) + "</td><td>" +
-             std::string(to_string(s.type)) + "</td><td>" + std::string(to_string(s.causality)) + "</td><td>" +
-             std::string(to_string(s.variability)) + "</td><td>" + esc(start_cell(v)) + "</td><td>" + esc(s.unit) +
-             "</td><td>" + esc(s.description) + "</td></tr>\n";
+             std::string(to_string(s.type)) + "</td><td>" + std::string(to_string(s.causality)) +
+             "</td><td>" + std::string(to_string(s.variability)) + "</td><td>" + esc(start_cell(v)) +
+             "</td><td>" + esc(s.unit) + "</td><td>" + esc(s.description) + "</td></tr>\n";
     }
     h += "</table>\n</body>\n</html>\n";
     return h;
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -1,10 +1,10 @@
 #include "model_description_writer.hpp"
 
-#include <libxml/xmlwriter.h>
-
 #include <memory>
 #include <set>
 #include <stdexcept>
+
+#include <libxml/xmlwriter.h>
 
 #include "flm/fmu/guid.hpp"
 #include "flm/fmu/number_format.hpp"
@@ -21,14 +21,18 @@ struct writer_deleter {
     void operator()(xmlTextWriter* w) const { xmlFreeTextWriter(w); }
 };
 
-const xmlChar* x(const char* s) { return reinterpret_cast<const xmlChar*>(s); }
+const xmlChar* x(const char* s) {
+    return reinterpret_cast<const xmlChar*>(s);
+}
 
 class xml_out {
 public:
     xml_out() : buf_(xmlBufferCreate()) {
-        if (!buf_) throw std::runtime_error("libxml2: cannot create a buffer");
+        if (!buf_)
+            throw std::runtime_error("libxml2: cannot create a buffer");
         w_.reset(xmlNewTextWriterMemory(buf_.get(), 0));
-        if (!w_) throw std::runtime_error("libxml2: cannot create a writer");
+        if (!w_)
+            throw std::runtime_error("libxml2: cannot create a writer");
         check(xmlTextWriterSetIndent(w_.get(), 1));
         check(xmlTextWriterSetIndentString(w_.get(), x("  ")));
         check(xmlTextWriterStartDocument(w_.get(), "1.0", "UTF-8", nullptr));
@@ -42,14 +46,15 @@ public:
     void attr(const char* name, double value) { attr(name, format_double(value)); }
     std::string finish() {
         check(xmlTextWriterEndDocument(w_.get()));
-        w_.reset();  // flushes into the buffer
+        w_.reset(); // flushes into the buffer
         return std::string(reinterpret_cast<const char*>(xmlBufferContent(buf_.get())),
                            static_cast<std::size_t>(xmlBufferLength(buf_.get())));
     }
 
 private:
     static void check(int rc) {
-        if (rc < 0) throw std::runtime_error("libxml2 writer failed");
+        if (rc < 0)
+            throw std::runtime_error("libxml2 writer failed");
     }
     std::unique_ptr<xmlBuffer, buffer_deleter> buf_;
     std::unique_ptr<xmlTextWriter, writer_deleter> w_;
@@ -57,27 +62,34 @@ private:
 
 std::string start_text(const binding& b) {
     switch (b.index()) {
-    case 0: return format_double(*std::get<double*>(b));
-    case 1: return std::to_string(*std::get<int*>(b));
-    case 2: return *std::get<bool*>(b) ? "true" : "false";
-    default: return *std::get<std::string*>(b);
+    case 0:
+        return format_double(*std::get<double*>(b));
+    case 1:
+        return std::to_string(*std::get<int*>(b));
+    case 2:
+        return *std::get<bool*>(b) ? "true" : "false";
+    default:
+        return *std::get<std::string*>(b);
     }
 }
 
 std::string index_list(const variable_table& table, const std::vector<std::string>& names) {
     std::string out;
     for (const auto& n : names) {
-        if (!out.empty()) out += ' ';
+        if (!out.empty())
+            out += ' ';
         out += std::to_string(table.find(n) + 1);
     }
     return out;
 }
 
-}  // namespace
+} // namespace
 
 bool is_initial_unknown(const variable_spec& s) {
-    if (s.causality == causality::calculated_parameter) return true;
-    if (s.causality != causality::output) return false;
+    if (s.causality == causality::calculated_parameter)
+        return true;
+    if (s.causality != causality::output)
+        return false;
     const auto e = effective_initial(s.causality, s.variability, s.initial);
     return e == initial_kind::approx || e == initial_kind::calculated;
 }
@@ -104,7 +116,7 @@ std::string write_model_description(const model_info& info, const variable_table
     o.attr("canHandleVariableCommunicationStepSize", c.can_handle_variable_step);
     o.attr("canInterpolateInputs", c.can_interpolate_inputs);
     o.attr("maxOutputDerivativeOrder", std::to_string(c.max_output_derivative_order));
-    o.attr("canRunAsynchronuously", false);  // the XSD's spelling
+    o.attr("canRunAsynchronuously", false); // the XSD's spelling
     o.attr("canBeInstantiatedOnlyOncePerProcess", false);
     o.attr("canNotUseMemoryManagementFunctions", true);
     o.attr("canGetAndSetFMUstate", c.can_get_and_set_fmu_state);
@@ -114,28 +126,32 @@ std::string write_model_description(const model_info& info, const variable_table
 
     std::set<std::string> unit_names;
     for (const auto& v : table.entries()) {
-        if (!v.spec.unit.empty()) unit_names.insert(v.spec.unit);
+        if (!v.spec.unit.empty())
+            unit_names.insert(v.spec.unit);
     }
     if (!unit_names.empty()) {
         o.open("UnitDefinitions");
         for (const auto& name : unit_names) {
-            const auto u = find_unit(name);  // validate() guarantees it exists
+            const auto u = find_unit(name); // validate() guarantees it exists
             o.open("Unit");
             o.attr("name", name);
             o.open("BaseUnit");
-            const std::pair<const char*, int> exps[] = {{"kg", u->kg}, {"m", u->m},     {"s", u->s},
-                                                        {"A", u->A},   {"K", u->K},     {"mol", u->mol},
+            const std::pair<const char*, int> exps[] = {{"kg", u->kg}, {"m", u->m},    {"s", u->s},
+                                                        {"A", u->A},   {"K", u->K},    {"mol", u->mol},
                                                         {"cd", u->cd}, {"rad", u->rad}};
             for (const auto& [sym, e] : exps) {
-                if (e != 0) o.attr(sym, std::to_string(e));
+                if (e != 0)
+                    o.attr(sym, std::to_string(e));
             }
-            if (u->factor != 1.0) o.attr("factor", u->factor);
+            if (u->factor != 1.0)
+                o.attr("factor", u->factor);
             o.close();
             for (const auto& d : u->display_units) {
                 o.open("DisplayUnit");
                 o.attr("name", d.name);
                 o.attr("factor", d.factor);
-                if (d.offset != 0.0) o.attr("offset", d.offset);
+                if (d.offset != 0.0)
+                    o.attr("offset", d.offset);
                 o.close();
             }
             o.close();
@@ -167,7 +183,8 @@ std::string write_model_description(const model_info& info, const variable_table
     o.open("DefaultExperiment");
     o.attr("startTime", info.experiment.start_time);
     o.attr("stopTime", info.experiment.stop_time);
-    if (info.experiment.tolerance) o.attr("tolerance", *info.experiment.tolerance);
+    if (info.experiment.tolerance)
+        o.attr("tolerance", *info.experiment.tolerance);
     o.attr("stepSize", info.experiment.step_size);
     o.close();
 
@@ -177,16 +194,23 @@ std::string write_model_description(const model_info& info, const variable_table
         o.open("ScalarVariable");
         o.attr("name", s.name);
         o.attr("valueReference", std::to_string(s.value_reference));
-        if (!s.description.empty()) o.attr("description", s.description);
+        if (!s.description.empty())
+            o.attr("description", s.description);
         o.attr("causality", std::string(to_string(s.causality)));
         o.attr("variability", std::string(to_string(s.variability)));
-        if (s.initial != initial_kind::unspecified) o.attr("initial", std::string(to_string(s.initial)));
+        if (s.initial != initial_kind::unspecified)
+            o.attr("initial", std::string(to_string(s.initial)));
         o.open(std::string(to_string(s.type)).c_str());
-        if (!s.unit.empty()) o.attr("unit", s.unit);
-        if (!s.display_unit.empty()) o.attr("displayUnit", s.display_unit);
-        if (s.min) o.attr("min", *s.min);
-        if (s.max) o.attr("max", *s.max);
-        if (start_required(s.causality, s.variability, s.initial)) o.attr("start", start_text(v.ref));
+        if (!s.unit.empty())
+            o.attr("unit", s.unit);
+        if (!s.display_unit.empty())
+            o.attr("displayUnit", s.display_unit);
+        if (s.min)
+            o.attr("min", *s.min);
+        if (s.max)
+            o.attr("max", *s.max);
+        if (start_required(s.causality, s.variability, s.initial))
+            o.attr("start", start_text(v.ref));
         o.close();
         o.close();
     }
@@ -194,12 +218,14 @@ std::string write_model_description(const model_info& info, const variable_table
 
     o.open("ModelStructure");
     bool any_output = false;
-    for (const auto& v : table.entries()) any_output = any_output || v.spec.causality == causality::output;
+    for (const auto& v : table.entries())
+        any_output = any_output || v.spec.causality == causality::output;
     if (any_output) {
         o.open("Outputs");
         for (std::size_t i = 0; i < table.entries().size(); ++i) {
             const auto& s = table.entries()[i].spec;
-            if (s.causality != causality::output) continue;
+            if (s.causality != causality::output)
+                continue;
             o.open("Unknown");
             o.attr("index", std::to_string(i + 1));
             o.attr("dependencies", index_list(table, s.dependencies));
@@ -208,13 +234,15 @@ std::string write_model_description(const model_info& info, const variable_table
         o.close();
     }
     bool any_initial = false;
-    for (const auto& v : table.entries()) any_initial = any_initial || is_initial_unknown(v.spec);
+    for (const auto& v : table.entries())
+        any_initial = any_initial || is_initial_unknown(v.spec);
     if (any_initial) {
         o.open("InitialUnknowns");
         for (std::size_t i = 0; i < table.entries().size(); ++i) {
-            if (!is_initial_unknown(table.entries()[i].spec)) continue;
+            if (!is_initial_unknown(table.entries()[i].spec))
+                continue;
             o.open("Unknown");
-            o.attr("index", std::to_string(i + 1));  // no dependencies attribute: depends on all knowns
+            o.attr("index", std::to_string(i + 1)); // no dependencies attribute: depends on all knowns
             o.close();
         }
         o.close();
@@ -224,4 +252,4 @@ std::string write_model_description(const model_info& info, const variable_table
     return o.finish();
 }
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -8,8 +8,8 @@
 namespace flm::fmu {
 
 struct generation_info {
-    std::string version;          ///< project version, e.g. "0.1.0"
-    std::string generation_tool;  ///< e.g. "flm-fmu 0.1.0"
+    std::string version;         ///< project version, e.g. "0.1.0"
+    std::string generation_tool; ///< e.g. "flm-fmu 0.1.0"
 };
 
 /// The whole document as UTF-8 text. No timestamps: two builds give identical bytes.
@@ -24,4 +24,4 @@ struct generation_info {
 /// FMI 2.0 InitialUnknowns: outputs with initial approx/calculated and calculated parameters.
 [[nodiscard]] bool is_initial_unknown(const variable_spec& spec);
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -29,4 +29,4 @@ public:
     using std::logic_error::logic_error;
 };
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -13,4 +13,4 @@ namespace flm::fmu {
 /// "{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}" from two FNV-1a 64-bit hashes of the canonical text.
 [[nodiscard]] std::string interface_guid(const model_info& info, const variable_table& table);
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

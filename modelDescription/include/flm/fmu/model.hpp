@@ -23,7 +23,7 @@ enum class log_level { info, warning, error };
 /// What an instance hands its model: a noexcept log sink and where the resources are.
 struct model_context {
     std::function<void(log_level, std::string_view category, std::string_view text)> log;
-    std::string resource_dir;  ///< local path from fmuResourceLocation; may be empty
+    std::string resource_dir; ///< local path from fmuResourceLocation; may be empty
 };
 
 struct default_experiment {
@@ -96,14 +96,14 @@ public:
 
 protected:
     // Declarations. Each binds one member; its constructed value is the start value.
-    variable_builder parameter(std::string name, double* v);  ///< fixed, exact
+    variable_builder parameter(std::string name, double* v); ///< fixed, exact
     variable_builder parameter(std::string name, int* v);
     variable_builder parameter(std::string name, bool* v);
     variable_builder parameter(std::string name, std::string* v);
     variable_builder tunable_parameter(std::string name, double* v);
-    variable_builder calculated_parameter(std::string name, double* v);  ///< fixed, calculated
-    variable_builder input(std::string name, double* v);                 ///< continuous
-    variable_builder output(std::string name, double* v);                ///< continuous, calculated
+    variable_builder calculated_parameter(std::string name, double* v); ///< fixed, calculated
+    variable_builder input(std::string name, double* v);                ///< continuous
+    variable_builder output(std::string name, double* v);               ///< continuous, calculated
     variable_builder local(std::string name, double* v);
 
     void log(log_level level, std::string_view category, std::string_view text) const;
@@ -122,4 +122,4 @@ private:
 [[nodiscard]] model_info describe_model();
 [[nodiscard]] std::unique_ptr<model> create_model(model_context ctx);
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -26,4 +26,4 @@ namespace flm::fmu {
 /// @throws flm::fmu::declaration_error naming the variable and the broken rule.
 void validate_declaration(const variable_spec& spec);
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

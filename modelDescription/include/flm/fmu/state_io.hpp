@@ -42,4 +42,4 @@ private:
     std::size_t pos_ = 0;
 };
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -24,4 +24,4 @@ struct unit_def {
 /// The definition of a unit name, or nothing if the framework does not know it.
 [[nodiscard]] std::optional<unit_def> find_unit(std::string_view name);
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

@@ -38,4 +38,4 @@ struct variable_spec {
     std::vector<std::string> dependencies;
 };
 
-}  // namespace flm::fmu
+} // namespace flm::fmu

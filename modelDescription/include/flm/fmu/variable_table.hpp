@@ -70,4 +70,4 @@ private:
 /// The type a binding stores.
 [[nodiscard]] var_type type_of(const binding& b);
 
-}  // namespace flm::fmu
+} // namespace flm::fmu
