@@ -480,7 +480,6 @@ std::vector<char> instance::capture() const {
     w.put_double(tolerance_.value_or(0.0));
     w.put_double(time_);
     w.put_double(next_point_);
-    w.put_u32((parameters_dirty_ ? 1U : 0U) | (outputs_dirty_ ? 2U : 0U));
     w.put_u32(static_cast<std::uint32_t>(last_step_status_));
     const auto& entries = model_->variables().entries();
     w.put_u64(entries.size());
@@ -517,7 +516,6 @@ void instance::apply(const std::vector<char>& payload) {
     const double tol = r.get_double();
     const double t = r.get_double();
     const double next = r.get_double();
-    const std::uint32_t dirty = r.get_u32();
     const std::uint32_t last = r.get_u32();
     if (last > static_cast<std::uint32_t>(fmi2Pending))
         throw error("FMU state holds an invalid step status");
@@ -549,8 +547,11 @@ void instance::apply(const std::vector<char>& payload) {
     tolerance_ = has_tol ? std::optional<double>(tol) : std::nullopt;
     time_ = t;
     next_point_ = next;
-    parameters_dirty_ = (dirty & 1U) != 0;
-    outputs_dirty_ = (dirty & 2U) != 0;
+    model_->initializing_ = phase_ == initialization_mode;
+    // Calculated parameters and outputs are derived again from the restored values, so a
+    // fresh instance that deserialises a state continues exactly like the one that saved it.
+    parameters_dirty_ = true;
+    outputs_dirty_ = true;
     last_step_status_ = static_cast<fmi2Status>(last);
 }
 

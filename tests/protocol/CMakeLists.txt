@@ -9,14 +9,19 @@ endforeach()
 set(list_file ${CMAKE_CURRENT_BINARY_DIR}/protocol_fmus.txt)
 file(GENERATE OUTPUT ${list_file} CONTENT "${list_content}")
 
-add_executable(protocol_test protocol_test.cpp fmu_harness.cpp)
-target_link_libraries(protocol_test PRIVATE flm_fmi2_headers GTest::gtest_main LibXml2::LibXml2 PkgConfig::LIBZIP
-                      Threads::Threads ${CMAKE_DL_LIBS} flm_warnings)
-target_compile_definitions(protocol_test PRIVATE FLM_PROTOCOL_FMU_LIST="${list_file}"
-                           FLM_SHARED_DIR="${FLM_SHARED_DIR}")
+# The test-side loader, shared by the suite and the model-specific behaviour tests.
+add_library(flm_test_harness STATIC fmu_harness.cpp)
+target_include_directories(flm_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flm_test_harness PUBLIC flm_fmi2_headers GTest::gtest LibXml2::LibXml2 PkgConfig::LIBZIP
+                      Threads::Threads ${CMAKE_DL_LIBS} PRIVATE flm_warnings)
+target_compile_definitions(flm_test_harness PRIVATE FLM_PROTOCOL_FMU_LIST="${list_file}")
 if(NOT FLM_SANITIZE STREQUAL "")
-  target_compile_definitions(protocol_test PRIVATE FLM_PROTOCOL_NODELETE)
+  target_compile_definitions(flm_test_harness PRIVATE FLM_PROTOCOL_NODELETE)
 endif()
+
+add_executable(protocol_test protocol_test.cpp)
+target_link_libraries(protocol_test PRIVATE flm_test_harness GTest::gtest_main flm_warnings)
+target_compile_definitions(protocol_test PRIVATE FLM_SHARED_DIR="${FLM_SHARED_DIR}")
 foreach(id ${fmus})
   add_dependencies(protocol_test ${id}_fmu)
   add_test(NAME protocol.${id} COMMAND protocol_test --gtest_filter=*/${id})
@@ -27,3 +32,14 @@ foreach(id ${fmus})
     set_tests_properties(binary.${id} PROPERTIES LABELS protocol)
   endif()
 endforeach()
+
+# Model-specific behaviour through the FMI interface, beside the generic suite.
+function(flm_behaviour_test name fmu)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE flm_test_harness GTest::gtest_main flm_warnings ${ARGN})
+  add_dependencies(${name} ${fmu}_fmu)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS protocol)
+endfunction()
+if(TARGET flm_plant_fmu)
+  flm_behaviour_test(plant_behaviour_test flm_plant flm_plant_model)
+endif()

@@ -1,0 +1,190 @@
+// flm_plant: the rotary flexible link of paper Sec. 3 as an FMI 2.0 co-simulation FMU.
+//   x = [theta, alpha, theta_dot, alpha_dot],  x' = A x + B V_m + E tau_d   (Eq. 1, Table 1)
+//   tip = theta + alpha                                                     (Eq. 2)
+// integrated by CVODE over each communication step with the inputs held, plus the paper's
+// disturbance (Sec. 7.2): the hub angle jumps by disturbance_angle at disturbance_time.
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "flm/fmu/model.hpp"
+#include "flm/plant/cvode_integrator.hpp"
+#include "flm/plant/state_space.hpp"
+
+namespace {
+
+using flm::plant::cvode_integrator;
+
+class flexible_link_plant final : public flm::fmu::model {
+public:
+    explicit flexible_link_plant(flm::fmu::model_context ctx) : model(std::move(ctx)) {
+        parameter("B_eq", &p_.B_eq).unit("N.m.s/rad").min(0).describe("High-gear viscous damping (Table 1)");
+        parameter("J_eq", &p_.J_eq)
+            .unit("kg.m2")
+            .min(0)
+            .describe("Equivalent high-gear inertia without load");
+        parameter("eta_m", &p_.eta_m).min(0).max(1).describe("Motor efficiency");
+        parameter("eta_g", &p_.eta_g).min(0).max(1).describe("Gearbox efficiency");
+        parameter("K_m", &p_.K_m).unit("V.s/rad").min(0).describe("Back-emf constant");
+        parameter("K_g", &p_.K_g).min(0).describe("High-gear ratio (Table 1's \"14:5\" read as 14 x 5 = 70)");
+        parameter("K_t", &p_.K_t)
+            .unit("N.m/A")
+            .min(0)
+            .describe("Motor torque constant (0.00768 reproduces Eq. 3's B; Table 1 prints 0.00767)");
+        parameter("R_m", &p_.R_m).unit("Ohm").min(0).describe("Armature resistance");
+        parameter("M", &p_.M).unit("kg/m").min(0).describe("Link mass per unit length");
+        parameter("K_s", &p_.K_s).unit("N.m/rad").min(0).describe("Link stiffness");
+        parameter("L", &p_.L)
+            .unit("m")
+            .display_unit("cm")
+            .min(0)
+            .describe("Link length (0.50, 0.75 or 1.00 in the paper)");
+        parameter("theta_0", &theta_0_).unit("rad").display_unit("deg").describe("Initial hub angle");
+        parameter("alpha_0", &alpha_0_).unit("rad").display_unit("deg").describe("Initial link deflection");
+        parameter("theta_dot_0", &theta_dot_0_).unit("rad/s").describe("Initial hub velocity");
+        parameter("alpha_dot_0", &alpha_dot_0_).unit("rad/s").describe("Initial deflection velocity");
+        parameter("rtol", &rtol_)
+            .min(0)
+            .describe("CVODE relative tolerance (fmi2SetupExperiment's tolerance overrides it when defined)");
+        parameter("atol", &atol_).unit("rad").min(0).describe("CVODE absolute tolerance");
+        parameter("V_max", &V_max_)
+            .unit("V")
+            .min(0)
+            .describe("Voltage saturation |V_m| <= V_max; 0 = none (paper)");
+        parameter("disturbance_time", &t_d_).unit("s").describe("Time of the hub-angle jump (Sec. 7.2)");
+        parameter("disturbance_angle", &d_angle_)
+            .unit("rad")
+            .describe("Size of the hub-angle jump at disturbance_time; 0 = no disturbance");
+        calculated_parameter("J_link", &J_link_).unit("kg.m2").describe("Link inertia M L^3 / 3");
+        input("V_m", &V_m_).unit("V").describe("Motor voltage");
+        input("tau_d", &tau_d_)
+            .unit("N.m")
+            .describe("External torque on the link: J_link (theta'' + alpha'') = "
+                      "-K_s alpha + tau_d");
+        output("theta", &x_[0]).unit("rad").display_unit("deg").describe("Hub angle");
+        output("alpha", &x_[1]).unit("rad").display_unit("deg").describe("Link deflection");
+        output("theta_dot", &x_[2]).unit("rad/s").display_unit("deg/s").describe("Hub angular velocity");
+        output("alpha_dot", &x_[3])
+            .unit("rad/s")
+            .display_unit("deg/s")
+            .describe("Deflection angular velocity");
+        output("tip", &tip_).unit("rad").display_unit("deg").describe("Tip angle theta + alpha (Eq. 2)");
+    }
+
+    void setup_experiment(double start, std::optional<double> /*stop*/, std::optional<double> tol) override {
+        start_ = start;
+        tolerance_ = tol;
+    }
+
+    void update_parameters() override {
+        ss_ = flm::plant::state_space(p_); // throws on non-physical parameters
+        J_link_ = p_.J_link();
+        if (initializing()) {
+            x_ << theta_0_, alpha_0_, theta_dot_0_, alpha_dot_0_;
+            disturbance_applied_ = false;
+        }
+        integrator_.reset(); // parameters changed: rebuild with the new A, B and tolerances
+    }
+
+    void update_outputs() override { tip_ = x_[0] + x_[1]; }
+
+    void exit_initialization_mode() override {
+        if (d_angle_ != 0.0 && start_ + tol(start_) >= t_d_)
+            apply_disturbance();
+        update_outputs();
+    }
+
+    void do_step(double t, double h) override {
+        const double t_end = t + h;
+        const double u = V_max_ > 0.0 ? std::clamp(V_m_, -V_max_, V_max_) : V_m_;
+        ensure_integrator(t);
+        if (d_angle_ != 0.0 && !disturbance_applied_) {
+            if (t_d_ > t + tol(t_d_) && t_d_ < t_end - tol(t_d_)) {
+                // Strictly inside the step: stop there, jump, re-initialise, continue.
+                integrator_->advance(t_d_, u, tau_d_, x_);
+                apply_disturbance();
+                integrator_->set_state(t_d_, x_);
+            } else if (t_d_ <= t + tol(t_d_)) {
+                apply_disturbance();
+                integrator_->set_state(t, x_);
+            }
+        }
+        integrator_->advance(t_end, u, tau_d_, x_);
+        // Right-continuous jump: a step ending at t_d already shows theta + angle.
+        if (d_angle_ != 0.0 && !disturbance_applied_ && std::fabs(t_end - t_d_) <= tol(t_d_)) {
+            apply_disturbance();
+            integrator_->set_state(t_end, x_);
+        }
+        update_outputs();
+    }
+
+    void save_internal_state(flm::fmu::state_writer& w) const override {
+        w.put_u32(disturbance_applied_ ? 1U : 0U);
+    }
+    void load_internal_state(flm::fmu::state_reader& r) override {
+        disturbance_applied_ = r.get_u32() != 0;
+        integrator_.reset();
+    }
+    // CVODE's history cannot be saved: after a save or a restore the next step starts afresh
+    // from the saved state, so both continuations are bit-identical (FMU-state contract).
+    void fmu_state_saved() override { integrator_.reset(); }
+    void fmu_state_restored() override { integrator_.reset(); }
+
+private:
+    static double tol(double t) { return 1e-9 * std::max(1.0, std::fabs(t)); }
+
+    void apply_disturbance() {
+        x_[0] += d_angle_;
+        disturbance_applied_ = true;
+    }
+
+    void ensure_integrator(double t) {
+        if (integrator_ && std::fabs(integrator_->time() - t) <= tol(t))
+            return;
+        if (!integrator_) {
+            const double rtol = tolerance_.value_or(rtol_);
+            integrator_ = std::make_unique<cvode_integrator>(rtol, atol_);
+            integrator_->set_error_sink(
+                [this](const std::string& msg) { log(flm::fmu::log_level::warning, "logSolver", msg); });
+        }
+        integrator_->reset(ss_, t, x_);
+    }
+
+    flm::plant::plant_parameters p_;
+    double theta_0_ = 0.0, alpha_0_ = 0.0, theta_dot_0_ = 0.0, alpha_dot_0_ = 0.0;
+    double rtol_ = cvode_integrator::default_rtol;
+    double atol_ = cvode_integrator::default_atol;
+    double V_max_ = 0.0;
+    double t_d_ = 2.0;
+    double d_angle_ = 0.0;
+    double J_link_ = 0.0;
+    double V_m_ = 0.0;
+    double tau_d_ = 0.0;
+    Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
+    double tip_ = 0.0;
+
+    std::optional<double> tolerance_;
+    double start_ = 0.0;
+    bool disturbance_applied_ = false;
+    flm::plant::state_space_model ss_{};
+    std::unique_ptr<cvode_integrator> integrator_;
+};
+
+} // namespace
+
+flm::fmu::model_info flm::fmu::describe_model() {
+    model_info info;
+    info.model_identifier = "flm_plant";
+    info.model_name = "flm_plant";
+    info.description = "Single flexible-link manipulator (servo-driven rotary flexible link), paper Eq. 1-3, "
+                       "integrated with SUNDIALS CVODE";
+    info.experiment = {0.0, 5.0, std::nullopt, 1e-4};
+    info.extra_log_categories = {{"logSolver", "CVODE warnings and errors"}};
+    return info;
+}
+
+std::unique_ptr<flm::fmu::model> flm::fmu::create_model(model_context ctx) {
+    return std::make_unique<flexible_link_plant>(std::move(ctx));
+}

@@ -1,0 +1,116 @@
+#pragma once
+// CVODE (SUNDIALS 6.4) integration of the plant's linear ODE, paper Eq. (1):
+// x' = A x + B V_m + E tau_d, x = [theta, alpha, theta_dot, alpha_dot], with the inputs held
+// constant over each communication step (the FMU's zero-order hold). BDF, dense linear solver,
+// analytic Jacobian (= A). Every SUNDIALS object is owned by the instance: no globals.
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "flm/plant/state_space.hpp"
+
+namespace flm::plant {
+
+/// A CVODE call failed (including a failing right-hand side). what() names CVODE's flag and message.
+class integrator_error : public std::runtime_error {
+public:
+    integrator_error(int flag, std::string flag_name, const std::string& message);
+    /// CVODE's return flag (negative), e.g. CV_TOO_MUCH_WORK.
+    [[nodiscard]] int flag() const noexcept { return flag_; }
+    /// CVodeGetReturnFlagName(flag), e.g. "CV_TOO_MUCH_WORK".
+    [[nodiscard]] const std::string& flag_name() const noexcept { return flag_name_; }
+
+private:
+    int flag_;
+    std::string flag_name_;
+};
+
+/// When CVODE's multistep history is discarded.
+enum class reinit_policy {
+    every_step, ///< CVodeReInit at every advance(): each step starts from the held-input ODE afresh
+    on_demand,  ///< continue the history across input changes; re-initialise only when asked. Sound only
+                ///< while the inputs stay constant (or change negligibly) between re-initialisations
+};
+
+/// CVODE counters, cumulative over every (re)initialisation since reset() was first called.
+struct integrator_stats {
+    long num_steps = 0;             ///< CVodeGetNumSteps
+    long num_rhs_evals = 0;         ///< CVodeGetNumRhsEvals
+    long num_jac_evals = 0;         ///< CVodeGetNumJacEvals
+    long num_lin_setups = 0;        ///< CVodeGetNumLinSolvSetups
+    long num_err_test_fails = 0;    ///< CVodeGetNumErrTestFails
+    long num_nonlin_conv_fails = 0; ///< CVodeGetNumNonlinSolvConvFails
+    long num_reinits = 0;           ///< CVodeReInit calls made by this wrapper
+};
+
+/// RAII wrapper over SUNContext, N_Vector, SUNMatrix, SUNLinearSolver and cvode_mem. Movable, not copyable;
+/// a moved-from integrator throws std::logic_error from every member except time() and the destructor.
+class cvode_integrator {
+public:
+    /// Defaults chosen so that the held-input solution matches the exact one (zoh_discretise) within
+    /// 1e-8 rad over 1 s at L = 0.5, 0.75 and 1.0 m, at h = 1e-3 and 1e-4 s (measured worst 2.3e-9 rad;
+    /// rtol = 1e-10 gave 1.7e-8). See tests/unit/plant/cvode_integrator_test.cpp.
+    static constexpr double default_rtol = 1e-11;
+    static constexpr double default_atol = 1e-13;
+    /// every_step: continuing the BDF history across a jump in the held input (on_demand) makes CVODE's
+    /// error test fail repeatedly at these tolerances (CV_ERR_FAILURE, h -> 1e-11); CVODE's guide advises
+    /// re-initialising at discontinuities of the right-hand side.
+    static constexpr reinit_policy default_policy = reinit_policy::every_step;
+
+    /// @throws std::invalid_argument unless rtol and atol are finite and positive;
+    ///         integrator_error if SUNDIALS cannot allocate its objects.
+    explicit cvode_integrator(double rtol = default_rtol, double atol = default_atol,
+                              reinit_policy policy = default_policy);
+    ~cvode_integrator();
+    cvode_integrator(cvode_integrator&&) noexcept;
+    cvode_integrator& operator=(cvode_integrator&&) noexcept;
+    cvode_integrator(const cvode_integrator&) = delete;
+    cvode_integrator& operator=(const cvode_integrator&) = delete;
+
+    /// Receives every CVODE error and warning text (CVodeSetErrHandlerFn); CVODE itself never prints.
+    /// An exception thrown by the sink is swallowed. An empty function drops the messages.
+    void set_error_sink(std::function<void(const std::string&)> sink);
+
+    void set_policy(reinit_policy policy);
+    [[nodiscard]] reinit_policy policy() const;
+
+    /// CVodeSetMaxNumSteps: internal steps allowed per advance() (CVODE's default is 500).
+    /// @throws std::invalid_argument unless mxstep > 0.
+    void set_max_steps(long mxstep);
+
+    /// Full (re)initialisation with a new model, time and state (CVodeInit, then CVodeReInit).
+    /// @throws std::invalid_argument on non-finite model entries, t0 or x0; integrator_error from CVODE.
+    void reset(const state_space_model& m, double t0, const Eigen::Vector4d& x0);
+
+    /// Integrates from time() to exactly t_end with V_m and tau_d held constant (CV_NORMAL, stop time
+    /// re-armed at t_end so CVODE never steps past the communication point), and writes x(t_end) to x.
+    /// On failure time() and state() keep the last good values and the next call re-initialises.
+    /// @throws std::logic_error before reset(); std::invalid_argument unless t_end > time() and the
+    ///         inputs are finite; integrator_error if CVODE fails (its flag name and message in what()).
+    void advance(double t_end, double V_m, double tau_d, Eigen::Vector4d& x);
+
+    /// A state jump (e.g. the hub pushed, an FMU state restored): sets (t, x) and re-initialises now.
+    /// @throws std::logic_error before reset(); std::invalid_argument on non-finite t or x.
+    void set_state(double t, const Eigen::Vector4d& x);
+
+    /// Discard CVODE's history at the next advance() (the caller knows it is invalid).
+    void request_reinit();
+
+    /// Current time; NaN before reset() or when moved from.
+    [[nodiscard]] double time() const noexcept;
+    [[nodiscard]] const Eigen::Vector4d& state() const;
+    [[nodiscard]] integrator_stats stats() const;
+    [[nodiscard]] double rtol() const;
+    [[nodiscard]] double atol() const;
+
+private:
+    struct impl;
+    // Behind a pointer so that CVODE's user_data stays valid when the wrapper moves.
+    std::unique_ptr<impl> impl_;
+};
+
+} // namespace flm::plant

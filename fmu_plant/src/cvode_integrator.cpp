@@ -1,0 +1,433 @@
+#include "flm/plant/cvode_integrator.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace flm::plant {
+namespace {
+
+constexpr sunindextype n_states = 4;
+
+// Owning handles, declared so that members destroy in the reverse order of creation
+// (cvode_mem before the solver, matrix and vector, the SUNContext last).
+struct context_deleter {
+    void operator()(SUNContext c) const noexcept { SUNContext_Free(&c); }
+};
+struct vector_deleter {
+    void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
+};
+struct matrix_deleter {
+    void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
+};
+struct linsol_deleter {
+    void operator()(SUNLinearSolver s) const noexcept { SUNLinSolFree(s); }
+};
+struct cvode_deleter {
+    void operator()(void* mem) const noexcept { CVodeFree(&mem); }
+};
+using context_ptr = std::unique_ptr<std::remove_pointer_t<SUNContext>, context_deleter>;
+using vector_ptr = std::unique_ptr<std::remove_pointer_t<N_Vector>, vector_deleter>;
+using matrix_ptr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, matrix_deleter>;
+using linsol_ptr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, linsol_deleter>;
+using cvode_ptr = std::unique_ptr<void, cvode_deleter>;
+
+// CVodeGetReturnFlagName returns a malloc'ed string the caller frees (SUNDIALS 6.4 CVODE guide).
+std::string name_of(char* raw, long flag) {
+    if (raw == nullptr) {
+        return "flag " + std::to_string(flag);
+    }
+    std::string name(raw);
+    std::free(raw);
+    return name;
+}
+std::string flag_name(long flag) {
+    return name_of(CVodeGetReturnFlagName(flag), flag);
+}
+std::string ls_flag_name(long flag) {
+    return name_of(CVodeGetLinReturnFlagName(flag), flag);
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+void require_finite(double v, const char* what) {
+    if (!std::isfinite(v)) {
+        throw std::invalid_argument(std::string("cvode_integrator: ") + what + " must be finite, got " +
+                                    number(v));
+    }
+}
+
+} // namespace
+
+integrator_error::integrator_error(int flag, std::string flag_name, const std::string& message)
+    : std::runtime_error(message), flag_(flag), flag_name_(std::move(flag_name)) {}
+
+struct cvode_integrator::impl {
+    // Read by the callbacks: the held-input ODE of Eq. (1).
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d B = Eigen::Vector4d::Zero();
+    Eigen::Vector4d E = Eigen::Vector4d::Zero();
+    double V_m = 0.0;
+    double tau_d = 0.0;
+    std::string callback_error; ///< set by a failing RHS/Jacobian (which returns -1)
+    std::string cvode_message;  ///< last error text CVODE passed to the handler
+    std::function<void(const std::string&)> sink;
+
+    double rtol;
+    double atol;
+    reinit_policy policy;
+    long max_steps = 500;
+
+    double t = std::numeric_limits<double>::quiet_NaN();
+    Eigen::Vector4d x = Eigen::Vector4d::Zero();
+    bool has_model = false;
+    bool cvode_initialised = false; ///< CVodeInit done; later (re)starts use CVodeReInit
+    bool fresh = false;             ///< CVODE was (re)initialised at (t, x) and has not stepped since
+    bool needs_reinit = false;
+    integrator_stats base; ///< counters of the runs before the last CVodeReInit
+
+    context_ptr ctx;
+    vector_ptr y;
+    matrix_ptr J;
+    linsol_ptr LS;
+    cvode_ptr mem;
+
+    impl(double rt, double at, reinit_policy p) : rtol(rt), atol(at), policy(p) {}
+
+    void check(int flag, const char* fn) const {
+        if (flag < 0) {
+            throw integrator_error(flag, flag_name(flag),
+                                   std::string("cvode_integrator: ") + fn + " failed (" + flag_name(flag) +
+                                       ")" + detail());
+        }
+    }
+    void check_ls(int flag, const char* fn) const {
+        if (flag < 0) {
+            throw integrator_error(flag, ls_flag_name(flag),
+                                   std::string("cvode_integrator: ") + fn + " failed (" + ls_flag_name(flag) +
+                                       ")" + detail());
+        }
+    }
+    [[nodiscard]] std::string detail() const {
+        std::string s;
+        if (!cvode_message.empty()) {
+            s += ": " + cvode_message;
+        }
+        if (!callback_error.empty()) {
+            s += "; right-hand side: " + callback_error;
+        }
+        return s;
+    }
+
+    [[nodiscard]] integrator_stats current() const {
+        integrator_stats s;
+        if (!cvode_initialised) {
+            return s;
+        }
+        void* m = mem.get();
+        CVodeGetNumSteps(m, &s.num_steps);
+        CVodeGetNumRhsEvals(m, &s.num_rhs_evals);
+        CVodeGetNumJacEvals(m, &s.num_jac_evals);
+        CVodeGetNumLinSolvSetups(m, &s.num_lin_setups);
+        CVodeGetNumErrTestFails(m, &s.num_err_test_fails);
+        CVodeGetNumNonlinSolvConvFails(m, &s.num_nonlin_conv_fails);
+        return s;
+    }
+
+    [[nodiscard]] integrator_stats total() const {
+        integrator_stats c = current();
+        c.num_steps += base.num_steps;
+        c.num_rhs_evals += base.num_rhs_evals;
+        c.num_jac_evals += base.num_jac_evals;
+        c.num_lin_setups += base.num_lin_setups;
+        c.num_err_test_fails += base.num_err_test_fails;
+        c.num_nonlin_conv_fails += base.num_nonlin_conv_fails;
+        c.num_reinits = base.num_reinits;
+        return c;
+    }
+
+    void load_state() noexcept { Eigen::Map<Eigen::Vector4d>(N_VGetArrayPointer(y.get())) = x; }
+
+    // (Re)starts CVODE at (t, x): CVodeInit the first time, CVodeReInit after (which keeps the
+    // tolerances, linear solver and Jacobian, SUNDIALS 6.4 CVODE guide Sec. 4.5.11).
+    void restart();
+
+    // C callbacks (members so that they may see this private type).
+    static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept;
+    static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user_data, N_Vector tmp1,
+                        N_Vector tmp2, N_Vector tmp3) noexcept;
+    static void error_handler(int error_code, const char* module, const char* function, char* msg,
+                              void* eh_data) noexcept;
+};
+
+namespace {
+
+// Stores a callback failure without letting bad_alloc escape a noexcept C callback.
+void record(std::string& slot, const char* message) noexcept {
+    try {
+        slot = message;
+    } catch (...) {
+    }
+}
+
+// C callbacks are boundaries (STYLE 6.3): noexcept, catch everything, store the message, return -1
+// (unrecoverable, so CVode returns CV_RHSFUNC_FAIL / CV_FIRST_RHSFUNC_ERR instead of retrying).
+} // namespace
+
+int cvode_integrator::impl::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept {
+    auto* self = static_cast<impl*>(user_data);
+    try {
+        const Eigen::Map<const Eigen::Vector4d> x(N_VGetArrayPointer(y));
+        Eigen::Map<Eigen::Vector4d> dx(N_VGetArrayPointer(ydot));
+        dx.noalias() = self->A * x + self->B * self->V_m + self->E * self->tau_d; // Eq. (1)
+        if (!dx.allFinite()) {
+            throw std::domain_error("non-finite derivative at t = " + number(t) + " (state overflow?)");
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        record(self->callback_error, e.what());
+    } catch (...) {
+        record(self->callback_error, "unknown exception");
+    }
+    return -1;
+}
+
+// Analytic Jacobian df/dx = A (SUNDIALS dense matrices are contiguous, column-major).
+int cvode_integrator::impl::jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Vector,
+                                     N_Vector, N_Vector) noexcept {
+    auto* self = static_cast<impl*>(user_data);
+    try {
+        Eigen::Map<Eigen::Matrix4d>(SUNDenseMatrix_Data(J)) = self->A;
+        return 0;
+    } catch (...) {
+        record(self->callback_error, "Jacobian evaluation failed");
+    }
+    return -1;
+}
+
+// CVodeSetErrHandlerFn: CVODE's errors and warnings go to the owner's sink, never to stderr.
+void cvode_integrator::impl::error_handler(int error_code, const char* module, const char* function,
+                                           char* msg, void* eh_data) noexcept {
+    auto* self = static_cast<impl*>(eh_data);
+    try {
+        std::string text = std::string(error_code == CV_WARNING ? "CVODE warning" : "CVODE error") + " in " +
+                           (module != nullptr ? module : "?") + "/" + (function != nullptr ? function : "?");
+        if (error_code != CV_WARNING) {
+            text += " (" + flag_name(error_code) + ")";
+        }
+        text += ": ";
+        text += msg != nullptr ? msg : "";
+        if (error_code < 0) {
+            self->cvode_message = text;
+        }
+        if (self->sink) {
+            self->sink(text);
+        }
+    } catch (...) {
+        // A failing sink or allocation must not unwind through CVODE.
+    }
+}
+
+void cvode_integrator::impl::restart() {
+    load_state();
+    if (!cvode_initialised) {
+        void* m = mem.get();
+        check(CVodeInit(m, rhs, t, y.get()), "CVodeInit");
+        check(CVodeSetUserData(m, this), "CVodeSetUserData");
+        check(CVodeSStolerances(m, rtol, atol), "CVodeSStolerances");
+        check_ls(CVodeSetLinearSolver(m, LS.get(), J.get()), "CVodeSetLinearSolver");
+        check_ls(CVodeSetJacFn(m, jacobian), "CVodeSetJacFn");
+        check(CVodeSetMaxNumSteps(m, max_steps), "CVodeSetMaxNumSteps");
+        cvode_initialised = true;
+    } else {
+        const integrator_stats c = total();
+        base = c;
+        check(CVodeReInit(mem.get(), t, y.get()), "CVodeReInit");
+        ++base.num_reinits;
+    }
+    fresh = true;
+    needs_reinit = false;
+}
+
+cvode_integrator::cvode_integrator(double rtol, double atol, reinit_policy policy) {
+    if (!std::isfinite(rtol) || rtol <= 0.0) {
+        throw std::invalid_argument("cvode_integrator: rtol must be finite and positive, got " +
+                                    number(rtol));
+    }
+    if (!std::isfinite(atol) || atol <= 0.0) {
+        throw std::invalid_argument("cvode_integrator: atol must be finite and positive, got " +
+                                    number(atol));
+    }
+    auto p = std::make_unique<impl>(rtol, atol, policy);
+    SUNContext c = nullptr;
+    if (SUNContext_Create(nullptr, &c) != 0 || c == nullptr) {
+        throw integrator_error(-1, "SUNContext_Create", "cvode_integrator: SUNContext_Create failed");
+    }
+    p->ctx.reset(c);
+    p->y.reset(N_VNew_Serial(n_states, c));
+    if (p->y) {
+        p->J.reset(SUNDenseMatrix(n_states, n_states, c));
+    }
+    if (p->J) {
+        p->LS.reset(SUNLinSol_Dense(p->y.get(), p->J.get(), c));
+    }
+    if (p->LS) {
+        p->mem.reset(CVodeCreate(CV_BDF, c));
+    }
+    if (!p->mem) {
+        throw integrator_error(CV_MEM_FAIL, flag_name(CV_MEM_FAIL),
+                               "cvode_integrator: could not allocate the SUNDIALS objects");
+    }
+    // Installed before CVodeInit so that even its messages reach the sink.
+    p->check(CVodeSetErrHandlerFn(p->mem.get(), impl::error_handler, p.get()), "CVodeSetErrHandlerFn");
+    impl_ = std::move(p);
+}
+
+cvode_integrator::~cvode_integrator() = default;
+cvode_integrator::cvode_integrator(cvode_integrator&&) noexcept = default;
+cvode_integrator& cvode_integrator::operator=(cvode_integrator&&) noexcept = default;
+
+namespace {
+template <class P> P& live(const std::unique_ptr<P>& p) {
+    if (!p) {
+        throw std::logic_error("cvode_integrator: used after being moved from");
+    }
+    return *p;
+}
+} // namespace
+
+void cvode_integrator::set_error_sink(std::function<void(const std::string&)> sink) {
+    live(impl_).sink = std::move(sink);
+}
+
+void cvode_integrator::set_policy(reinit_policy policy) {
+    live(impl_).policy = policy;
+}
+reinit_policy cvode_integrator::policy() const {
+    return live(impl_).policy;
+}
+
+void cvode_integrator::set_max_steps(long mxstep) {
+    impl& s = live(impl_);
+    if (mxstep <= 0) {
+        throw std::invalid_argument("cvode_integrator: max steps must be positive, got " +
+                                    std::to_string(mxstep));
+    }
+    s.max_steps = mxstep;
+    if (s.cvode_initialised) {
+        s.check(CVodeSetMaxNumSteps(s.mem.get(), mxstep), "CVodeSetMaxNumSteps");
+    }
+}
+
+void cvode_integrator::reset(const state_space_model& m, double t0, const Eigen::Vector4d& x0) {
+    impl& s = live(impl_);
+    if (!m.A.allFinite() || !m.B.allFinite() || !m.E.allFinite()) {
+        throw std::invalid_argument("cvode_integrator: reset: model matrices A, B, E must be finite");
+    }
+    require_finite(t0, "reset: t0");
+    if (!x0.allFinite()) {
+        throw std::invalid_argument("cvode_integrator: reset: x0 must be finite");
+    }
+    s.A = m.A;
+    s.B = m.B;
+    s.E = m.E;
+    s.V_m = 0.0;
+    s.tau_d = 0.0;
+    s.t = t0;
+    s.x = x0;
+    s.has_model = false; // until CVODE accepts it
+    s.cvode_message.clear();
+    s.callback_error.clear();
+    s.restart();
+    s.has_model = true;
+}
+
+void cvode_integrator::advance(double t_end, double V_m, double tau_d, Eigen::Vector4d& x) {
+    impl& s = live(impl_);
+    if (!s.has_model) {
+        throw std::logic_error("cvode_integrator: advance() before reset()");
+    }
+    require_finite(t_end, "advance: t_end");
+    require_finite(V_m, "advance: V_m");
+    require_finite(tau_d, "advance: tau_d");
+    if (!(t_end > s.t)) {
+        throw std::invalid_argument("cvode_integrator: advance: t_end = " + number(t_end) +
+                                    " must be greater than the current time " + number(s.t));
+    }
+    s.cvode_message.clear();
+    s.callback_error.clear();
+    if (!s.fresh && (s.policy == reinit_policy::every_step || s.needs_reinit)) {
+        s.restart();
+    }
+    s.V_m = V_m;
+    s.tau_d = tau_d;
+    void* m = s.mem.get();
+    // Re-armed every call: the inputs change at t_end, so CVODE must not step past it (CVODE guide,
+    // CVodeSetStopTime; the return is then interpolated exactly at tstop).
+    s.check(CVodeSetStopTime(m, t_end), "CVodeSetStopTime");
+    sunrealtype t_reached = s.t;
+    const int flag = CVode(m, t_end, s.y.get(), &t_reached, CV_NORMAL);
+    s.fresh = false;
+    if (flag < 0) {
+        s.needs_reinit = true; // CVODE's history is unusable; (t, x) still hold the last good point
+        throw integrator_error(flag, flag_name(flag),
+                               "cvode_integrator: CVode failed integrating from t = " + number(s.t) + " to " +
+                                   number(t_end) + " (" + flag_name(flag) + ")" + s.detail());
+    }
+    s.x = Eigen::Map<const Eigen::Vector4d>(N_VGetArrayPointer(s.y.get()));
+    s.t = t_end; // the master's grid, not CVODE's t_reached (equal at a stop-time return)
+    x = s.x;
+}
+
+void cvode_integrator::set_state(double t, const Eigen::Vector4d& x) {
+    impl& s = live(impl_);
+    if (!s.has_model) {
+        throw std::logic_error("cvode_integrator: set_state() before reset()");
+    }
+    require_finite(t, "set_state: t");
+    if (!x.allFinite()) {
+        throw std::invalid_argument("cvode_integrator: set_state: x must be finite");
+    }
+    s.t = t;
+    s.x = x;
+    s.cvode_message.clear();
+    s.callback_error.clear();
+    s.restart();
+}
+
+void cvode_integrator::request_reinit() {
+    live(impl_).needs_reinit = true;
+}
+
+double cvode_integrator::time() const noexcept {
+    return impl_ ? impl_->t : std::numeric_limits<double>::quiet_NaN();
+}
+const Eigen::Vector4d& cvode_integrator::state() const {
+    return live(impl_).x;
+}
+integrator_stats cvode_integrator::stats() const {
+    return live(impl_).total();
+}
+double cvode_integrator::rtol() const {
+    return live(impl_).rtol;
+}
+double cvode_integrator::atol() const {
+    return live(impl_).atol;
+}
+
+} // namespace flm::plant

@@ -1,0 +1,222 @@
+// flm_plant through its FMI interface against the exact solution of the held-input plant
+// (zero-order hold via the matrix exponential), paper Eq. 1-3 and Sec. 7.2.
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "flm/plant/state_space.hpp"
+#include "flm/plant/zoh.hpp"
+#include "fmu_session.hpp"
+
+namespace flm::protocol {
+namespace {
+
+using Eigen::Vector4d;
+
+// Eq. 7's gain: the paper's printed LQR, used here only as a test input.
+const Eigen::RowVector4d K_eq7(17.3205, -7.8755, 0.8283, 0.3299);
+
+struct exact_plant {
+    Eigen::Matrix4d Phi;
+    Vector4d Gamma_V, Gamma_tau;
+    exact_plant(double L, double h) {
+        plant::plant_parameters p;
+        p.L = L;
+        const auto ss = plant::state_space(p);
+        Eigen::Matrix<double, 4, 2> BE;
+        BE << ss.B, ss.E;
+        const auto z = plant::zoh_discretise(ss.A, BE, h);
+        Phi = z.Phi;
+        Gamma_V = z.Gamma.col(0);
+        Gamma_tau = z.Gamma.col(1);
+    }
+    [[nodiscard]] Vector4d step(const Vector4d& x, double V, double tau = 0.0) const {
+        return Phi * x + Gamma_V * V + Gamma_tau * tau;
+    }
+};
+
+Vector4d read_state(fmu_session& s) {
+    return {s.get("theta"), s.get("alpha"), s.get("theta_dot"), s.get("alpha_dot")};
+}
+
+double angle_error(const Vector4d& a, const Vector4d& b) {
+    return std::max(std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]));
+}
+
+class plant_open_loop : public ::testing::TestWithParam<double> {};
+
+// Issue 4: step and piecewise-constant sine inputs, held over each step, within 1e-8 rad.
+TEST_P(plant_open_loop, matches_the_exact_held_input_solution) {
+    const double L = GetParam();
+    const double h = 1e-3;
+    const exact_plant ex(L, h);
+    for (const bool sine : {false, true}) {
+        fmu_session s("flm_plant");
+        s.begin();
+        ASSERT_EQ(s.set("L", L), fmi2OK);
+        s.end_initialization();
+        Vector4d x = Vector4d::Zero();
+        double worst = 0.0;
+        for (long k = 0; k < 1000; ++k) {
+            const double t = static_cast<double>(k) * h;
+            const double V = sine ? 2.0 * std::sin(2.0 * std::numbers::pi * 3.0 * t) : 1.0;
+            ASSERT_EQ(s.set("V_m", V), fmi2OK);
+            ASSERT_EQ(s.step(k, h), fmi2OK);
+            x = ex.step(x, V);
+            worst = std::max(worst, angle_error(read_state(s), x));
+        }
+        EXPECT_LE(worst, 1e-8) << (sine ? "sine" : "step") << " input at L = " << L;
+        EXPECT_NEAR(s.get("tip"), s.get("theta") + s.get("alpha"), 1e-15);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(lengths, plant_open_loop, ::testing::Values(0.5, 0.75, 1.0));
+
+// Runs u = N r - K x at every 0.1 ms point through the FMU and the exact sampled-data loop.
+double closed_loop_error(double L, double t_d, double angle, double t_end, double h) {
+    const exact_plant ex(L, h);
+    fmu_session s("flm_plant");
+    s.begin();
+    EXPECT_EQ(s.set("L", L), fmi2OK);
+    EXPECT_EQ(s.set("disturbance_time", t_d), fmi2OK);
+    EXPECT_EQ(s.set("disturbance_angle", angle), fmi2OK);
+    s.end_initialization();
+    const double r = 1.0, N = K_eq7(0);
+    Vector4d x = Vector4d::Zero();
+    double worst = 0.0;
+    const long n = std::lround(t_end / h);
+    const long k_d = std::lround(t_d / h);
+    for (long k = 0; k < n; ++k) {
+        const double u = N * r - K_eq7 * read_state(s);
+        const double u_exact = N * r - K_eq7 * x;
+        EXPECT_EQ(s.set("V_m", u), fmi2OK);
+        EXPECT_EQ(s.step(k, h), fmi2OK);
+        x = ex.step(x, u_exact);
+        if (angle != 0.0 && k + 1 == k_d)
+            x[0] += angle; // right-continuous jump at t_d
+        worst = std::max(worst, angle_error(read_state(s), x));
+    }
+    return worst;
+}
+
+// Issue 4: within 1e-6 rad over 5 s at 0.1 ms (the hold itself costs ~1e-4 rad).
+TEST(plant_closed_loop, lqr_matches_the_exact_sampled_data_loop) {
+    for (const double L : {0.5, 1.0})
+        EXPECT_LE(closed_loop_error(L, 2.0, 0.0, 5.0, 1e-4), 1e-6) << "L = " << L;
+}
+
+TEST(plant_disturbance, jump_on_a_communication_point_shows_at_that_point) {
+    EXPECT_LE(closed_loop_error(0.75, 2.0, 0.5, 3.0, 1e-4), 1e-6);
+    // The output read at t_d already carries the jump.
+    fmu_session s("flm_plant");
+    s.begin();
+    s.set("disturbance_time", 0.01);
+    s.set("disturbance_angle", 0.5);
+    s.end_initialization();
+    for (long k = 0; k < 10; ++k)
+        ASSERT_EQ(s.step(k, 1e-3), fmi2OK);
+    EXPECT_NEAR(s.get("theta"), 0.5, 1e-12);
+}
+
+TEST(plant_disturbance, jump_strictly_inside_a_step_stops_there) {
+    const double h = 1e-3, t_d = 0.0105, angle = 0.5, V = 1.0;
+    fmu_session s("flm_plant");
+    s.begin();
+    s.set("disturbance_time", t_d);
+    s.set("disturbance_angle", angle);
+    s.end_initialization();
+    const exact_plant full(0.5, h), first(0.5, t_d - 0.010), second(0.5, 0.011 - t_d);
+    Vector4d x = Vector4d::Zero();
+    for (long k = 0; k < 20; ++k) {
+        s.set("V_m", V);
+        ASSERT_EQ(s.step(k, h), fmi2OK);
+        if (k == 10) {
+            x = first.step(x, V);
+            x[0] += angle;
+            x = second.step(x, V);
+        } else {
+            x = full.step(x, V);
+        }
+        EXPECT_LE(angle_error(read_state(s), x), 1e-8) << "step " << k;
+    }
+}
+
+TEST(plant_inputs, torque_enters_the_link_equation_only) {
+    const double h = 1e-3, tau = 0.01;
+    const exact_plant ex(0.5, h);
+    fmu_session s("flm_plant");
+    s.begin();
+    s.end_initialization();
+    Vector4d x = Vector4d::Zero();
+    for (long k = 0; k < 200; ++k) {
+        s.set("tau_d", tau);
+        ASSERT_EQ(s.step(k, h), fmi2OK);
+        x = ex.step(x, 0.0, tau);
+    }
+    EXPECT_LE(angle_error(read_state(s), x), 1e-8);
+    EXPECT_GT(std::fabs(x[1]), 1e-4); // the torque did move the link
+}
+
+TEST(plant_inputs, voltage_saturation) {
+    fmu_session a("flm_plant", "saturated"), b("flm_plant", "reference");
+    a.begin();
+    a.set("V_max", 1.0);
+    a.end_initialization();
+    b.begin();
+    b.end_initialization();
+    for (long k = 0; k < 100; ++k) {
+        a.set("V_m", 5.0);
+        b.set("V_m", 1.0);
+        ASSERT_EQ(a.step(k, 1e-3), fmi2OK);
+        ASSERT_EQ(b.step(k, 1e-3), fmi2OK);
+    }
+    EXPECT_EQ(a.get("theta"), b.get("theta"));
+}
+
+TEST(plant_parameters, calculated_link_inertia_in_initialization_mode) {
+    fmu_session s("flm_plant");
+    s.begin();
+    EXPECT_NEAR(s.get("J_link"), 0.0549 * 0.125 / 3.0, 1e-15);
+    s.set("L", 0.75);
+    EXPECT_NEAR(s.get("J_link"), 0.0549 * std::pow(0.75, 3) / 3.0, 1e-15);
+    s.set("theta_0", 0.3);
+    EXPECT_EQ(s.get("theta"), 0.3); // initial state follows its parameter in Initialization Mode
+}
+
+TEST(plant_parameters, setup_experiment_tolerance_overrides_rtol) {
+    const double h = 1e-3;
+    const exact_plant ex(0.5, h);
+    auto error_with = [&](double tolerance) {
+        fmu_session s("flm_plant");
+        s.begin(0.0, tolerance);
+        s.end_initialization();
+        Vector4d x = Vector4d::Zero();
+        double worst = 0.0;
+        for (long k = 0; k < 300; ++k) {
+            const double V = (k / 50) % 2 == 0 ? 1.0 : -1.0;
+            s.set("V_m", V);
+            EXPECT_EQ(s.step(k, h), fmi2OK);
+            x = ex.step(x, V);
+            worst = std::max(worst, angle_error(read_state(s), x));
+        }
+        return worst;
+    };
+    const double tight = error_with(0.0);
+    const double loose = error_with(1e-3);
+    EXPECT_LE(tight, 1e-8);
+    EXPECT_GT(loose, 10 * tight) << "a loose tolerance from fmi2SetupExperiment must be used";
+    EXPECT_LT(loose, 1e-2);
+}
+
+TEST(plant_parameters, non_physical_parameters_are_an_error) {
+    fmu_session s("flm_plant");
+    s.begin();
+    ASSERT_EQ(s.set("L", 0.0), fmi2OK); // allowed by min = 0, refused by the model
+    EXPECT_EQ(s.f().ExitInitializationMode(s.handle()), fmi2Error);
+    EXPECT_TRUE(s.sink().has_error_mentioning("L"));
+}
+
+} // namespace
+} // namespace flm::protocol

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The README's test command: install the Debian packages, build, and run every test.
+#   bash tests/run-all.sh              release tree (build/), warnings as errors, format check
+#   bash tests/run-all.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer tree (build-asan/)
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+mode=release
+[ "${1:-}" = "--sanitize" ] && mode=sanitize
+
+bash "$root/.ci/install-deps.sh"
+jobs=$(nproc)
+
+if [ "$mode" = release ]; then
+  echo "== format check (clang-format 14)"
+  mapfile -t sources < <(cd "$root" && git ls-files '*.cpp' '*.hpp' '*.c' '*.h' 2>/dev/null || true)
+  if [ ${#sources[@]} -gt 0 ]; then
+    (cd "$root" && clang-format --dry-run -Werror "${sources[@]}")
+  fi
+  build="$root/build"
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFLM_WARNINGS_AS_ERRORS=ON
+else
+  build="$root/build-asan"
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DFLM_SANITIZE=address,undefined -DFLM_BUILD_BENCHMARKS=OFF
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+fi
+echo "== build ($mode)"
+cmake --build "$build" -j"$jobs"
+echo "== tests ($mode)"
+ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900

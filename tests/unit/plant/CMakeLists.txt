@@ -1,0 +1,13 @@
+# Plant unit tests (STYLE 6.7): Eq. (3) numbers, exact ZOH, and the CVODE wrapper against the exact
+# held-input solution.
+foreach(name state_space zoh cvode_integrator)
+  add_executable(plant_${name}_test ${name}_test.cpp)
+  target_link_libraries(plant_${name}_test PRIVATE flm_cvode GTest::gtest_main flm_warnings)
+  gtest_discover_tests(plant_${name}_test PROPERTIES LABELS unit)
+endforeach()
+
+# Benchmarks stay out of ctest and of the sanitizer tree (STYLE 6.8).
+if(FLM_BUILD_BENCHMARKS AND FLM_SANITIZE STREQUAL "")
+  add_executable(bench_cvode bench_cvode.cpp)
+  target_link_libraries(bench_cvode PRIVATE flm_cvode benchmark::benchmark_main flm_warnings)
+endif()
