@@ -24,7 +24,7 @@ unit_def make(const char* name, int kg, int m, int s, int A, int rad,
 std::optional<unit_def> find_unit(std::string_view name) {
     constexpr double deg_per_rad = 180.0 / std::numbers::pi;
     // Exponents of kg, m, s, A, rad. Names follow FMI's examples ("N.m", "kg.m2").
-    const std::array<unit_def, 17> units = {
+    const std::array<unit_def, 18> units = {
         make("rad", 0, 0, 0, 0, 1, {{"deg", deg_per_rad, 0.0}}),
         make("rad/s", 0, 0, -1, 0, 1, {{"deg/s", deg_per_rad, 0.0}}),
         make("rad/s2", 0, 0, -2, 0, 1),
@@ -42,6 +42,7 @@ std::optional<unit_def> find_unit(std::string_view name) {
         make("N.m/A", 1, 2, -2, -1, 0),
         make("V.s/rad", 1, 2, -2, -1, -1),
         make("V/rad", 1, 2, -3, -1, -1),
+        make("1/rad", 0, 0, 0, 0, -1),
     };
     for (const auto& u : units) {
         if (u.name == name)

@@ -1,0 +1,11 @@
+# Unit tests of flm::design (STYLE.md 6.7): Riccati, LQR, H-infinity norm and synthesis, the paper's designs.
+add_executable(flm_design_tests
+  test_support.hpp
+  step_response.hpp
+  hamiltonian_care_test.cpp
+  lqr_test.cpp
+  hinf_norm_test.cpp
+  hinf_synthesis_test.cpp
+  flm_designs_test.cpp)
+target_link_libraries(flm_design_tests PRIVATE flm_design GTest::gtest_main flm_warnings)
+gtest_discover_tests(flm_design_tests PROPERTIES LABELS unit)
