@@ -47,11 +47,20 @@ function(flm_add_fmu)
     DEPENDS ${id}_describe flm_xsd_validate
     COMMENT "Generating modelDescription.xml for ${id}")
 
+  # Packaged with Info-ZIP from a copy whose times are fixed, so that two builds give the same
+  # bytes (libzip's consistency check, ZIP_CHECKCONS, also accepts it, unlike cmake -E tar's zip).
   set(fmu ${FLM_FMU_OUTPUT_DIR}/${id}.fmu)
+  set(pack ${PROJECT_BINARY_DIR}/fmu_pack/${id})
+  set(entries modelDescription.xml binaries/linux64/${id}.so documentation/index.html)
   add_custom_command(OUTPUT ${fmu}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${FLM_FMU_OUTPUT_DIR}
-    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${fmu} --format=zip
-            "--mtime=2000-01-01 00:00:00 UTC" modelDescription.xml binaries/linux64/${id}.so documentation/index.html
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${pack}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${pack}/binaries/linux64 ${pack}/documentation ${FLM_FMU_OUTPUT_DIR}
+    COMMAND ${CMAKE_COMMAND} -E copy ${xml} ${pack}/modelDescription.xml
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${id}> ${pack}/binaries/linux64/${id}.so
+    COMMAND ${CMAKE_COMMAND} -E copy ${html} ${pack}/documentation/index.html
+    COMMAND ${CMAKE_COMMAND} -E chdir ${pack} touch -d @946684800 ${entries}
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${fmu}
+    COMMAND ${CMAKE_COMMAND} -E chdir ${pack} env TZ=UTC zip -X -D -q ${fmu} ${entries}
     DEPENDS ${id} ${xml} ${html}
     COMMENT "Packaging ${id}.fmu")
   add_custom_target(${id}_fmu ALL DEPENDS ${fmu})

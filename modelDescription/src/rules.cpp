@@ -1,5 +1,7 @@
 #include "flm/fmu/rules.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "flm/fmu/errors.hpp"
@@ -42,6 +44,13 @@ cell classify(causality c, variability v) {
 }
 
 } // namespace
+
+bool is_xml_text(std::string_view text) {
+    for (const unsigned char c : text) {
+        if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return false;
+    }
+    return true;
+}
 
 bool is_legal_combination(causality c, variability v) {
     return classify(c, v) != cell::illegal;
@@ -112,6 +121,21 @@ void validate_declaration(const variable_spec& s) {
     }
     if (!s.display_unit.empty() && s.unit.empty()) {
         throw declaration_error(who + "a displayUnit needs a unit");
+    }
+    if ((s.min || s.max) && (s.type == var_type::boolean || s.type == var_type::string)) {
+        throw declaration_error(who + "min and max apply to Real and Integer variables only");
+    }
+    if (s.type == var_type::integer) {
+        for (const auto& bound : {s.min, s.max}) {
+            if (bound && (std::trunc(*bound) != *bound || *bound < std::numeric_limits<int>::min() ||
+                          *bound > std::numeric_limits<int>::max())) {
+                throw declaration_error(who + "an Integer bound must be a whole number within the range of int");
+            }
+        }
+    }
+    if (!is_xml_text(s.name) || !is_xml_text(s.description) || !is_xml_text(s.unit) || !is_xml_text(s.display_unit)) {
+        throw declaration_error(who + "name, description and units must not contain control characters "
+                                      "(XML 1.0 forbids them)");
     }
     if (s.min && s.max && *s.min > *s.max) {
         throw declaration_error(who + "min is greater than max");

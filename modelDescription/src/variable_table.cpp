@@ -119,6 +119,10 @@ void variable_table::validate() const {
                                         "' is not an input of this model");
             }
         }
+        if (type_of(v.ref) == var_type::string && !is_xml_text(*std::get<std::string*>(v.ref))) {
+            throw declaration_error("variable '" + v.spec.name +
+                                    "': start value contains a control character (XML 1.0 forbids it)");
+        }
         if (type_of(v.ref) == var_type::real) {
             const double start = *std::get<double*>(v.ref);
             if (start_required(v.spec.causality, v.spec.variability, v.spec.initial) &&

@@ -97,6 +97,9 @@ bool is_initial_unknown(const variable_spec& s) {
 std::string write_model_description(const model_info& info, const variable_table& table,
                                     const generation_info& gen) {
     table.validate();
+    for (const auto* text : {&info.model_identifier, &info.model_name, &info.description}) {
+        if (!is_xml_text(*text)) throw declaration_error("model information contains a control character");
+    }
     xml_out o;
     o.open("fmiModelDescription");
     o.attr("fmiVersion", std::string("2.0"));
@@ -205,10 +208,16 @@ std::string write_model_description(const model_info& info, const variable_table
             o.attr("unit", s.unit);
         if (!s.display_unit.empty())
             o.attr("displayUnit", s.display_unit);
-        if (s.min)
-            o.attr("min", *s.min);
-        if (s.max)
-            o.attr("max", *s.max);
+        // Integer bounds are xs:int in the schema: whole numbers, never "1e+05".
+        auto bound = [&](double b) {
+            return s.type == var_type::integer ? std::to_string(static_cast<long long>(b)) : format_double(b);
+        };
+        if (s.min) {
+            o.attr("min", bound(*s.min));
+        }
+        if (s.max) {
+            o.attr("max", bound(*s.max));
+        }
         if (start_required(s.causality, s.variability, s.initial))
             o.attr("start", start_text(v.ref));
         o.close();

@@ -2,6 +2,8 @@
 // The FMI 2.0 rules on causality x variability x initial and on start values (standard
 // section 2.2.7, the table of combinations and the table of "initial"), encoded once.
 
+#include <string_view>
+
 #include "flm/fmu/variable.hpp"
 
 namespace flm::fmu {
@@ -21,6 +23,9 @@ namespace flm::fmu {
 /// Must a start value be given (initial exact/approx, or causality input)?
 /// Where this is false a start value must NOT be given.
 [[nodiscard]] bool start_required(causality c, variability v, initial_kind i);
+
+/// Can this text go into an XML 1.0 attribute (no control characters but tab, LF, CR)?
+[[nodiscard]] bool is_xml_text(std::string_view text);
 
 /// Checks one declaration against all of the above.
 /// @throws flm::fmu::declaration_error naming the variable and the broken rule.

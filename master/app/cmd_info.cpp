@@ -1,0 +1,136 @@
+// `flm-cosim info MODEL.fmu`: reads the archive and modelDescription.xml only; no FMU code runs.
+
+#include <iostream>
+
+#include "arguments.hpp"
+#include "flm/master/errors.hpp"
+#include "flm/master/fmu_archive.hpp"
+#include "flm/master/model_description.hpp"
+#include "flm/master/number_format.hpp"
+#include "subcommand.hpp"
+
+namespace flm::cosim_app {
+
+using namespace flm::master;
+
+namespace {
+
+void row(const char* key, const std::string& v) {
+    if (v.empty())
+        return;
+    std::string k = key;
+    k.resize(40, ' ');
+    std::cout << "  " << k << v << "\n";
+}
+const char* yes(bool b) {
+    return b ? "true" : "false";
+}
+
+void print_table(const std::vector<std::vector<std::string>>& rows) {
+    std::vector<std::size_t> width;
+    for (const auto& r : rows)
+        for (std::size_t c = 0; c < r.size(); ++c) {
+            if (width.size() <= c)
+                width.push_back(0);
+            width[c] = std::max(width[c], r[c].size());
+        }
+    for (const auto& r : rows) {
+        std::string line = " ";
+        for (std::size_t c = 0; c < r.size(); ++c) {
+            std::string cell = r[c];
+            if (c + 1 < r.size())
+                cell.resize(width[c], ' ');
+            line += " " + cell;
+        }
+        while (!line.empty() && line.back() == ' ')
+            line.pop_back();
+        std::cout << line << "\n";
+    }
+}
+
+} // namespace
+
+int run_info(const std::vector<std::string>& argv) {
+    const std::vector<option_spec> specs;
+    const auto args = parse_args(argv, specs);
+    const std::string usage = "flm-cosim info MODEL.fmu";
+    if (args.help) {
+        std::cout << help_text(usage,
+                               "Prints the FMU's attributes, co-simulation capabilities, a table of its\n"
+                               "variables and its default experiment. Runs no FMU code.",
+                               specs);
+        return 0;
+    }
+    if (args.positional.size() != 1)
+        throw error(errc::usage, "usage: " + usage);
+    const std::filesystem::path file = args.positional.front();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw error(errc::bad_archive, file.string() + ": no such FMU file");
+    const extracted_archive archive(file, "modelDescription.xml");
+    const model_description md = parse_model_description(archive.root() / "modelDescription.xml",
+                                                         file.string() + "/modelDescription.xml");
+
+    std::cout << "model\n";
+    row("file", file.string());
+    row("fmiVersion", md.fmi_version);
+    row("modelName", md.model_name);
+    row("guid", md.guid);
+    row("description", md.description);
+    row("author", md.author);
+    row("version", md.version);
+    row("generationTool", md.generation_tool);
+    row("generationDateAndTime", md.generation_date_and_time);
+    row("variableNamingConvention", md.variable_naming_convention);
+    const auto& cs = md.co_simulation;
+    std::cout << "co-simulation\n";
+    row("modelIdentifier", cs.model_identifier);
+    row("needsExecutionTool", yes(cs.needs_execution_tool));
+    row("canHandleVariableCommunicationStepSize", yes(cs.can_handle_variable_communication_step_size));
+    row("canInterpolateInputs", yes(cs.can_interpolate_inputs));
+    row("maxOutputDerivativeOrder", std::to_string(cs.max_output_derivative_order));
+    row("canRunAsynchronuously", yes(cs.can_run_asynchronuously));
+    row("canBeInstantiatedOnlyOncePerProcess", yes(cs.can_be_instantiated_only_once_per_process));
+    row("canNotUseMemoryManagementFunctions", yes(cs.can_not_use_memory_management_functions));
+    row("canGetAndSetFMUstate", yes(cs.can_get_and_set_fmu_state));
+    row("canSerializeFMUstate", yes(cs.can_serialize_fmu_state));
+    row("providesDirectionalDerivative", yes(cs.provides_directional_derivative));
+    std::cout << "default experiment\n";
+    auto opt = [](const std::optional<double>& x) {
+        return x ? format_real(*x) : std::string("-");
+    };
+    row("startTime", opt(md.experiment.start_time));
+    row("stopTime", opt(md.experiment.stop_time));
+    row("stepSize", opt(md.experiment.step_size));
+    row("tolerance", opt(md.experiment.tolerance));
+    if (!md.types.empty()) {
+        std::cout << "types (" << md.types.size() << ")\n";
+        for (const auto& t : md.types) {
+            std::string detail = to_string(t.type);
+            if (!t.unit.empty())
+                detail += " [" + t.unit + "]";
+            for (std::size_t k = 0; k < t.items.size(); ++k)
+                detail += (k == 0 ? " " : ", ") + t.items[k].name + "=" + std::to_string(t.items[k].value);
+            row(t.name.c_str(), detail);
+        }
+    }
+    std::cout << "variables (" << md.variables.size() << ")\n";
+    std::vector<std::vector<std::string>> rows = {
+        {"name", "vr", "type", "causality", "variability", "initial", "start", "unit", "description"}};
+    for (std::size_t i = 0; i < md.variables.size(); ++i) {
+        const auto& v = md.variables[i];
+        std::string type = to_string(v.type);
+        if (!v.declared_type.empty())
+            type += "(" + v.declared_type + ")";
+        std::string desc = v.description;
+        if (v.alias_of != i + 1)
+            desc = "alias of " + md.variables[v.alias_of - 1].name + (desc.empty() ? "" : "; " + desc);
+        rows.push_back({v.name, std::to_string(v.vr), type, to_string(v.causality_),
+                        to_string(v.variability_), to_string(v.initial), v.start ? to_string(*v.start) : "",
+                        v.unit, desc});
+    }
+    print_table(rows);
+    return 0;
+}
+
+} // namespace flm::cosim_app

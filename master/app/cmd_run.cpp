@@ -1,0 +1,123 @@
+// `flm-cosim run SYSTEM.ssd|.ssp`: a system of FMUs (SSP 1.0 subset).
+
+#include <cmath>
+#include <iostream>
+
+#include "common.hpp"
+#include "flm/master/errors.hpp"
+#include "flm/master/number_format.hpp"
+#include "flm/master/ssp_reader.hpp"
+#include "subcommand.hpp"
+
+namespace flm::cosim_app {
+
+using namespace flm::master;
+
+namespace {
+
+double choose_step(const parsed_args& args, const system_file& sf, const system_structure& sys) {
+    if (auto h = args.real("step-size"))
+        return *h;
+    if (sf.step_size)
+        return *sf.step_size;
+    std::optional<double> agreed;
+    std::string first;
+    for (const auto& inst : sys.instances()) {
+        const auto& h = inst.description->experiment.step_size;
+        if (!h)
+            continue;
+        if (agreed && *agreed != *h)
+            throw error(errc::usage,
+                        "no step size given: SSP 1.0 has none, " + sf.display +
+                            " has no org.flm-fmu stepSize annotation, and the FMUs' DefaultExperiment "
+                            "step sizes differ ('" +
+                            first + "' " + format_real(*agreed) + ", '" + inst.name + "' " + format_real(*h) +
+                            "); use --step-size");
+        if (!agreed) {
+            agreed = h;
+            first = inst.name;
+        }
+    }
+    if (!agreed)
+        throw error(errc::usage,
+                    "no step size given: SSP 1.0 has none, " + sf.display +
+                        " has no org.flm-fmu stepSize annotation, and no FMU has a DefaultExperiment "
+                        "stepSize; use --step-size");
+    return *agreed;
+}
+
+} // namespace
+
+int run_run(const std::vector<std::string>& argv) {
+    auto specs = common_options();
+    specs.push_back({"jacobi", nullptr,
+                     "Jacobi transfers (one-step delay on direct feedthrough; breaks algebraic loops)"});
+    const auto args = parse_args(argv, specs);
+    const std::string usage = "flm-cosim run SYSTEM.ssd|SYSTEM.ssp [options]";
+    if (args.help) {
+        std::cout << help_text(
+            usage,
+            "Runs a system of co-simulation FMUs described in SSP 1.0 (the subset in master/README.md).\n"
+            "Times: --start-time/--stop-time, else the file's ssd:DefaultExperiment (start default 0).\n"
+            "Step: --step-size, else the org.flm-fmu stepSize annotation, else the FMUs' DefaultExperiment\n"
+            "stepSize if they agree. Columns are `<instance>.<variable>`. Transfers are Gauss-Seidel in\n"
+            "dependency order (no delay along direct feedthrough) unless --jacobi is given.\n"
+            "--set takes instance.variable=value.",
+            specs);
+        return 0;
+    }
+    if (args.positional.size() != 1)
+        throw error(errc::usage, "usage: " + usage);
+    const std::filesystem::path file = args.positional.front();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw error(errc::bad_system, file.string() + ": no such file");
+    const auto options = slave_options_from(args);
+    const system_file sf = read_system_file(file);
+    for (const auto& n : sf.notices)
+        std::cerr << n << "\n";
+
+    fmu_cache cache;
+    system_structure sys = build_system(sf, [&](const std::filesystem::path& p) {
+        auto f = cache.get(p);
+        return std::shared_ptr<const model_description>(f, &f->description());
+    });
+    apply_sets(sys, args, "");
+
+    experiment ex;
+    ex.start_time = args.real("start-time").value_or(sf.start_time.value_or(0.0));
+    auto stop = args.real("stop-time");
+    if (!stop)
+        stop = sf.stop_time;
+    if (!stop)
+        throw error(errc::usage,
+                    "no stop time: give --stop-time or ssd:DefaultExperiment stopTime in " + sf.display);
+    ex.stop_time = *stop;
+    ex.step_size = choose_step(args, sf, sys);
+    ex.output_interval = args.real("output-interval");
+    ex.jacobi = args.flag("jacobi");
+    if (auto t = args.real("timeout"))
+        ex.timeout = std::chrono::duration<double>(*t);
+
+    const auto recorded = choose_recorded(sys, args, false);
+    const auto output = args.text("output-file").value_or(default_output(file).string());
+
+    std::vector<std::unique_ptr<slave>> slaves;
+    std::vector<slave*> raw;
+    for (std::size_t i = 0; i < sys.instances().size(); ++i) {
+        slaves.push_back(make_fmu_slave(cache.get(sf.components[i].path), sys.instances()[i].name, options));
+        raw.push_back(slaves.back().get());
+    }
+    std::unique_ptr<fixed_step_algorithm> algo_ptr;
+    try {
+        algo_ptr = std::make_unique<fixed_step_algorithm>(sys, raw, ex);
+    } catch (const error& e) {
+        throw error(e.code(), sf.display + ": " + e.what()); // the loop or the times are the file's
+    }
+    fixed_step_algorithm& algo = *algo_ptr;
+    algo.set_recorded(recorded);
+    run_to_csv(algo, output);
+    return 0;
+}
+
+} // namespace flm::cosim_app

@@ -1,0 +1,69 @@
+// `flm-cosim simulate MODEL.fmu`: one FMU alone, like fmusim.
+
+#include <iostream>
+#include <optional>
+
+#include "common.hpp"
+#include "flm/master/errors.hpp"
+#include "flm/master/input_csv.hpp"
+#include "subcommand.hpp"
+
+namespace flm::cosim_app {
+
+using namespace flm::master;
+
+int run_simulate(const std::vector<std::string>& argv) {
+    auto specs = common_options();
+    specs.insert(specs.begin(),
+                 {"input-file", "FILE", "input CSV: a 'time' column and one column per input"});
+    const auto args = parse_args(argv, specs);
+    const std::string usage = "flm-cosim simulate MODEL.fmu [options]";
+    if (args.help) {
+        std::cout << help_text(
+            usage,
+            "Simulates one co-simulation FMU alone. Defaults: start and stop time and step size from the\n"
+            "FMU's DefaultExperiment, else 0, 1 and (stop - start)/500. The CSV has `time` and one column\n"
+            "per output (`<variable>`). Inputs from --input-file are held constant from each row's time\n"
+            "until the next row (zero-order hold); before the first row they keep their start values.",
+            specs);
+        return 0;
+    }
+    if (args.positional.size() != 1)
+        throw error(errc::usage, "usage: " + usage);
+    const std::filesystem::path file = args.positional.front();
+    const auto options = slave_options_from(args);
+    fmu_cache cache;
+    const auto f = cache.get(file);
+    const auto& md = f->description();
+    const std::string instance = md.co_simulation.model_identifier;
+
+    system_structure sys;
+    sys.add_instance(instance, std::shared_ptr<const model_description>(f, &md));
+    apply_sets(sys, args, instance);
+
+    experiment ex;
+    ex.start_time = args.real("start-time").value_or(md.experiment.start_time.value_or(0.0));
+    ex.stop_time = args.real("stop-time").value_or(md.experiment.stop_time.value_or(ex.start_time + 1.0));
+    ex.step_size = args.real("step-size")
+                       .value_or(md.experiment.step_size.value_or((ex.stop_time - ex.start_time) / 500.0));
+    ex.output_interval = args.real("output-interval");
+    if (auto t = args.real("timeout"))
+        ex.timeout = std::chrono::duration<double>(*t);
+
+    std::optional<input_schedule> inputs;
+    if (auto in = args.text("input-file"))
+        inputs.emplace(read_input_csv(*in), md);
+
+    const auto recorded = choose_recorded(sys, args, true);
+    const auto output = args.text("output-file").value_or(default_output(file).string());
+
+    auto s = make_fmu_slave(f, instance, options);
+    fixed_step_algorithm algo(sys, {s.get()}, ex);
+    algo.set_recorded(recorded);
+    if (inputs)
+        algo.set_external_inputs([&](double t, bool) { inputs->apply(*s, t); });
+    run_to_csv(algo, output);
+    return 0;
+}
+
+} // namespace flm::cosim_app

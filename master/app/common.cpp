@@ -1,0 +1,130 @@
+#include "common.hpp"
+
+#include <iostream>
+#include <sstream>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/observers.hpp"
+
+namespace flm::cosim_app {
+
+using namespace flm::master;
+
+std::vector<option_spec> common_options() {
+    return {
+        {"start-time", "T", "start time (default: the file's DefaultExperiment, else 0)"},
+        {"stop-time", "T", "stop time"},
+        {"step-size", "H", "communication step size"},
+        {"output-file", "FILE", "result CSV (default: <name>_out.csv in the current folder)"},
+        {"output-interval", "DT", "record every DT (a whole multiple of the step size; default: every step)"},
+        {"output-variables", "A,B,...", "columns to record (default: every output)"},
+        {"set", "NAME=VALUE", "set a parameter or input before initialisation", true},
+        {"log-level", "LEVEL", "FMU messages shown: error, warning (default), info, debug"},
+        {"trace-fmi", nullptr, "print every fmi2 call with its arguments and status on stdout"},
+        {"timeout", "SECONDS", "stop with exit code 6 after this much wall-clock time"},
+    };
+}
+
+slave_options slave_options_from(const parsed_args& args) {
+    slave_options o;
+    if (auto level = args.text("log-level")) {
+        auto parsed = parse_log_level(*level);
+        if (!parsed)
+            throw error(errc::usage,
+                        "--log-level: '" + *level + "' is not one of error, warning, info, debug");
+        o.level = *parsed;
+    }
+    o.trace_fmi = args.flag("trace-fmi");
+    return o;
+}
+
+std::shared_ptr<const fmu> fmu_cache::get(const std::filesystem::path& file) {
+    std::error_code ec;
+    auto key = std::filesystem::weakly_canonical(file, ec);
+    if (ec)
+        key = file;
+    auto it = loaded_.find(key);
+    if (it != loaded_.end())
+        return it->second;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw error(errc::bad_archive, file.string() + ": no such FMU file");
+    auto f = fmu::load(file);
+    loaded_[key] = f;
+    return f;
+}
+
+std::vector<recorded_variable> choose_recorded(const system_structure& sys, const parsed_args& args,
+                                               bool single) {
+    std::vector<recorded_variable> out;
+    auto header = [&](const variable_ref& r) {
+        return single ? sys.variable(r).name : sys.name_of(r);
+    };
+    if (auto list = args.text("output-variables")) {
+        std::stringstream in(*list);
+        std::string name;
+        while (std::getline(in, name, ',')) {
+            if (name.empty())
+                continue;
+            variable_ref r;
+            try {
+                r = single ? sys.resolve({sys.instances().front().name, name})
+                           : sys.resolve(variable_id::parse(name));
+            } catch (const error& e) {
+                throw error(errc::usage, std::string("--output-variables: ") + e.what());
+            }
+            out.push_back({r, header(r)});
+        }
+        if (out.empty())
+            throw error(errc::usage, "--output-variables: no variable named");
+        return out;
+    }
+    for (std::size_t i = 0; i < sys.instances().size(); ++i) {
+        const auto& vars = sys.instances()[i].description->variables;
+        for (std::size_t v = 0; v < vars.size(); ++v)
+            if (vars[v].causality_ == causality::output && vars[v].alias_of == v + 1)
+                out.push_back({{i, v}, header({i, v})});
+    }
+    return out;
+}
+
+void apply_sets(system_structure& sys, const parsed_args& args, const std::string& single_instance) {
+    for (const auto& s : args.all("set")) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw error(errc::usage, "--set '" + s + "': expected NAME=VALUE");
+        const std::string name = s.substr(0, eq);
+        const std::string text = s.substr(eq + 1);
+        const variable_id id =
+            single_instance.empty() ? variable_id::parse(name) : variable_id{single_instance, name};
+        try {
+            const variable_ref r = sys.resolve(id);
+            const auto& md = *sys.instances()[r.instance].description;
+            sys.set_parameter(id, parse_value(sys.variable(r), md, text, "--set " + name));
+        } catch (const error& e) {
+            throw error(errc::usage, std::string(e.what()).rfind("--set", 0) == 0
+                                         ? e.what()
+                                         : "--set " + name + ": " + e.what());
+        }
+    }
+}
+
+void run_to_csv(fixed_step_algorithm& algo, const std::filesystem::path& output) {
+    csv_writer csv(output);
+    progress_bar bar;
+    algo.add_observer(&csv);
+    algo.add_observer(&bar);
+    try {
+        algo.run();
+    } catch (const error&) {
+        if (csv.wrote_partial())
+            std::cerr << "flm-cosim: the run did not complete; what was recorded is in "
+                      << csv.partial_path().string() << "\n";
+        throw;
+    }
+}
+
+std::filesystem::path default_output(const std::filesystem::path& input) {
+    return input.stem().string() + "_out.csv";
+}
+
+} // namespace flm::cosim_app

@@ -1,0 +1,26 @@
+#pragma once
+// The flm-cosim subcommand table. A later issue adds a subcommand by writing its run function
+// and adding one line to the table in subcommands.cpp.
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace flm::cosim_app {
+
+struct subcommand {
+    const char* name;
+    const char* summary;
+    /// Runs with the arguments after the subcommand name; returns the exit code, or throws
+    /// flm::master::error (mapped to an exit code in main).
+    int (*run)(const std::vector<std::string>& args);
+};
+
+/// All subcommands, in the order `flm-cosim --help` lists them.
+std::span<const subcommand> subcommands();
+
+int run_info(const std::vector<std::string>& args);
+int run_simulate(const std::vector<std::string>& args);
+int run_run(const std::vector<std::string>& args);
+
+} // namespace flm::cosim_app

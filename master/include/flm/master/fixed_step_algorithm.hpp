@@ -1,0 +1,105 @@
+#pragma once
+// Algorithm layer: a fixed communication step on an integer step counter.
+//
+// Order within one communication point t_k (Gauss-Seidel, the default):
+//   1. external inputs (simulate --input-file) are set;
+//   2. the transfer sweep runs in system_structure::gauss_seidel_order(): every connected output is read only
+//      after all inputs it depends on directly (ModelStructure <Outputs dependencies>) were set at
+//      t_k, and every input is set right after its source was read. So an input at t_k sees its
+//      source's value at t_k: no delay along direct feedthrough (plant x(t_k) -> controller
+//      u_k = -K x(t_k) -> plant, within the same point), and algebraic loops are refused;
+//   3. the sample at t_k is recorded (every output_every steps, and at the stop time);
+//   4. every instance steps over [t_k, t_k + h] with its inputs held (zero-order hold).
+// Under Jacobi (--jacobi), step 2 reads every connected output first and then sets every input,
+// so an output that depends directly on an input reflects the input set at t_{k-1}: a one-step
+// delay on every direct-feedthrough path, which is what breaks algebraic loops.
+//
+// Initialisation, in Initialization Mode: parameters/start values are set before
+// fmi2EnterInitializationMode; then the sweep of step 2 is repeated until a sweep changes no input
+// (at most 10 sweeps), else error(model_error) naming the input that still changes.
+//
+// Time: t_k = t0 + k/N when 1/h is (to 1e-9) an integer N, else t0 + k*h; never accumulated.
+// A stop time that is not a whole number of steps is reached with one shorter last step when every
+// FMU has canHandleVariableCommunicationStepSize, and is refused otherwise (error(bad_scenario)).
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "flm/master/observers.hpp"
+#include "flm/master/slave.hpp"
+#include "flm/master/system.hpp"
+
+namespace flm::master {
+
+struct experiment {
+    double start_time = 0.0;
+    double stop_time = 1.0;
+    double step_size = 1e-3;
+    std::optional<double> tolerance;
+    /// Record every `output_interval` (a whole multiple of step_size); nullopt: every step.
+    std::optional<double> output_interval;
+    bool jacobi = false;
+    /// Wall-clock limit; error(timeout) when exceeded.
+    std::optional<std::chrono::duration<double>> timeout;
+};
+
+/// A variable to record and its column header.
+struct recorded_variable {
+    variable_ref var;
+    std::string header;
+};
+
+/// The step plan derived from an experiment.
+struct step_plan {
+    long long full_steps = 0;   ///< steps of size h
+    double last_step = 0.0;     ///< a final shorter step, or 0
+    long long output_every = 1; ///< record every n steps
+    double time_at(long long k) const;
+    double start = 0.0;
+    double h = 0.0;
+    long long rate = 0; ///< N when h == 1/N
+};
+
+/// Checks times and steps. Throws error(bad_scenario).
+step_plan plan_steps(const experiment& ex, bool all_variable_step, const std::string& fixed_step_fmu);
+
+class fixed_step_algorithm {
+public:
+    /// `slaves[i]` is the instance sys.instances()[i]. Throws error(algebraic_loop) under
+    /// Gauss-Seidel for a direct-feedthrough cycle, error(bad_scenario) for inconsistent times.
+    fixed_step_algorithm(const system_structure& sys, std::vector<slave*> slaves, experiment ex);
+
+    void add_observer(observer* o) { observers_.push_back(o); }
+    void set_recorded(std::vector<recorded_variable> vars) { recorded_ = std::move(vars); }
+    /// Called at every communication point before the transfer sweep (and once before the
+    /// initialisation sweeps, with initializing = true).
+    void set_external_inputs(std::function<void(double t, bool initializing)> f) { external_ = std::move(f); }
+
+    /// The transfer operations used at each point (for tests and --trace).
+    const std::vector<transfer_op>& order() const noexcept { return order_; }
+    const step_plan& plan() const noexcept { return plan_; }
+
+    /// Runs the experiment. On an error after started() the observers get failed() and the
+    /// exception propagates.
+    void run();
+
+private:
+    void transfer();
+    void record(double t);
+    void check_deadline(double t);
+
+    const system_structure& sys_;
+    std::vector<slave*> slaves_;
+    experiment ex_;
+    step_plan plan_;
+    std::vector<transfer_op> order_;
+    std::vector<value> last_read_; // per connection: value read from the source
+    std::vector<observer*> observers_;
+    std::vector<recorded_variable> recorded_;
+    std::function<void(double, bool)> external_;
+    std::chrono::steady_clock::time_point began_;
+};
+
+} // namespace flm::master

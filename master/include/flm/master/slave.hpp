@@ -1,0 +1,84 @@
+#pragma once
+// Slave layer: one FMU instance. The only layer that sees fmi2Status; above it, exceptions.
+
+#include <cstdarg>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "flm/master/fmi2_library.hpp"
+#include "flm/master/fmu_archive.hpp"
+#include "flm/master/model_description.hpp"
+
+namespace flm::master {
+
+enum class log_level { error = 0, warning = 1, info = 2, debug = 3 };
+/// Parses "error", "warning", "info", "debug"; nullopt otherwise.
+std::optional<log_level> parse_log_level(std::string_view text);
+
+/// One co-simulation instance, as the algorithm sees it. An in-process FMU implements it
+/// (fmu_slave), a mock implements it in tests, and an out-of-process proxy can implement it later.
+/// Variables are addressed by their 0-based index into description().variables.
+/// Every method throws fmu_error(model_error, ...) when the instance fails.
+class slave {
+public:
+    virtual ~slave() = default;
+    virtual const std::string& name() const = 0;
+    virtual const model_description& description() const = 0;
+
+    virtual void setup_experiment(double start, std::optional<double> stop,
+                                  std::optional<double> tolerance) = 0;
+    virtual void enter_initialization_mode() = 0;
+    virtual void exit_initialization_mode() = 0;
+    /// Advances from `t` by `h`.
+    virtual void do_step(double t, double h) = 0;
+    virtual void terminate() = 0;
+
+    /// Reads the variables `indices` into `out` (same length); enumerations come back as int.
+    virtual void get(std::span<const std::size_t> indices, std::span<value> out) = 0;
+    /// Writes `values` to the variables `indices`. A value of the wrong type is a usage error.
+    virtual void set(std::span<const std::size_t> indices, std::span<const value> values) = 0;
+};
+
+/// Where FMU log messages and --trace-fmi lines go.
+struct slave_options {
+    log_level level = log_level::warning;
+    bool trace_fmi = false;
+    /// Log lines (default: stderr).
+    std::function<void(log_level, const std::string&)> log_sink;
+    /// Trace lines (default: stdout).
+    std::function<void(const std::string&)> trace_sink;
+};
+
+/// An FMU file, extracted, described and loaded; shared by all instances made from it.
+class fmu {
+public:
+    /// Extracts `fmu_file`, parses its modelDescription.xml and loads its library.
+    /// Throws error(bad_archive | bad_model_description | dl_load_error).
+    static std::shared_ptr<const fmu> load(const std::filesystem::path& fmu_file);
+
+    const std::filesystem::path& file() const noexcept { return archive_.source(); }
+    const std::filesystem::path& root() const noexcept { return archive_.root(); }
+    const model_description& description() const noexcept { return md_; }
+    const fmi2_library& library() const noexcept { return lib_; }
+
+private:
+    explicit fmu(const std::filesystem::path& fmu_file);
+    extracted_archive archive_; // destroyed last: the library is closed before its folder goes
+    model_description md_;
+    fmi2_library lib_;
+};
+
+/// Instantiates `f` under `instance_name` (fmi2Instantiate with calloc/free, stepFinished NULL, a
+/// logger that formats printf-style messages, and a percent-encoded file:/// resource URI).
+/// Refuses a second live instance of an FMU that declares canBeInstantiatedOnlyOncePerProcess.
+std::unique_ptr<slave> make_fmu_slave(std::shared_ptr<const fmu> f, const std::string& instance_name,
+                                      const slave_options& options = {});
+
+/// Formats an FMU log message (printf-style with C varargs); exposed for tests.
+std::string format_fmu_message(const char* format, std::va_list args);
+
+} // namespace flm::master

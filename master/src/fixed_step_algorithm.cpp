@@ -1,0 +1,200 @@
+#include "flm/master/fixed_step_algorithm.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/number_format.hpp"
+
+namespace flm::master {
+
+namespace {
+bool same(const value& a, const value& b) {
+    if (a.index() != b.index())
+        return false;
+    if (const auto* x = std::get_if<double>(&a)) {
+        const double y = std::get<double>(b);
+        return *x == y || (std::isnan(*x) && std::isnan(y));
+    }
+    return a == b;
+}
+} // namespace
+
+double step_plan::time_at(long long k) const {
+    if (rate > 0)
+        return start + static_cast<double>(k) / static_cast<double>(rate);
+    return start + static_cast<double>(k) * h;
+}
+
+step_plan plan_steps(const experiment& ex, bool all_variable_step, const std::string& fixed_step_fmu) {
+    auto bad = [](const std::string& why) {
+        throw error(errc::bad_scenario, why);
+    };
+    if (!std::isfinite(ex.start_time) || !std::isfinite(ex.stop_time))
+        bad("start and stop time must be finite");
+    if (!(ex.step_size > 0) || !std::isfinite(ex.step_size))
+        bad("the step size must be positive, not " + format_real(ex.step_size));
+    if (!(ex.stop_time > ex.start_time))
+        bad("the stop time " + format_real(ex.stop_time) + " must be after the start time " +
+            format_real(ex.start_time));
+    step_plan p;
+    p.start = ex.start_time;
+    p.h = ex.step_size;
+    const double inv = 1.0 / p.h;
+    if (inv >= 1.0 && inv < 9e15 && std::fabs(inv - std::round(inv)) <= 1e-9 * inv)
+        p.rate = std::llround(inv);
+    const double ratio = (ex.stop_time - ex.start_time) / p.h;
+    if (ratio > 1e12)
+        bad("(stop - start) / step size = " + format_real(ratio) + " steps is too many");
+    const double nearest = std::round(ratio);
+    if (std::fabs(ratio - nearest) <= 1e-9 * std::max(1.0, ratio)) {
+        p.full_steps = std::llround(nearest);
+    } else {
+        p.full_steps = static_cast<long long>(std::floor(ratio));
+        if (!all_variable_step)
+            bad("the stop time " + format_real(ex.stop_time) + " is not a whole number of steps of " +
+                format_real(p.h) + " from " + format_real(ex.start_time) + ", and FMU '" + fixed_step_fmu +
+                "' cannot shorten the last step (canHandleVariableCommunicationStepSize=false)");
+        p.last_step = ex.stop_time - p.time_at(p.full_steps);
+    }
+    if (ex.output_interval) {
+        const double m = *ex.output_interval / p.h;
+        const double mr = std::round(m);
+        if (!(mr >= 1) || std::fabs(m - mr) > 1e-9 * std::max(1.0, m))
+            bad("the output interval " + format_real(*ex.output_interval) +
+                " must be a whole multiple of the step size " + format_real(p.h));
+        p.output_every = std::llround(mr);
+    }
+    return p;
+}
+
+fixed_step_algorithm::fixed_step_algorithm(const system_structure& sys, std::vector<slave*> slaves,
+                                           experiment ex)
+    : sys_(sys), slaves_(std::move(slaves)), ex_(ex) {
+    FLM_INPUT_CHECK(slaves_.size() == sys_.instances().size());
+    bool all_variable = true;
+    std::string fixed;
+    for (const auto& inst : sys_.instances())
+        if (!inst.description->co_simulation.can_handle_variable_communication_step_size && all_variable) {
+            all_variable = false;
+            fixed = inst.name;
+        }
+    plan_ = plan_steps(ex_, all_variable, fixed);
+    order_ = ex_.jacobi ? sys_.jacobi_order() : sys_.gauss_seidel_order();
+    last_read_.resize(sys_.connections().size());
+}
+
+void fixed_step_algorithm::transfer() {
+    const auto& conns = sys_.connections();
+    std::map<std::pair<std::size_t, std::size_t>, value> read;
+    for (const auto& op : order_) {
+        if (op.kind == transfer_op::get) {
+            value v;
+            const std::size_t idx = op.var.variable;
+            slaves_[op.var.instance]->get({&idx, 1}, {&v, 1});
+            read[{op.var.instance, op.var.variable}] = std::move(v);
+        } else {
+            const auto& c = conns[op.connection];
+            const value& v = read.at({c.source.instance, c.source.variable});
+            const std::size_t idx = c.target.variable;
+            slaves_[c.target.instance]->set({&idx, 1}, {&v, 1});
+            last_read_[op.connection] = v;
+        }
+    }
+}
+
+void fixed_step_algorithm::record(double t) {
+    if (observers_.empty())
+        return;
+    std::vector<value> values(recorded_.size());
+    for (std::size_t k = 0; k < recorded_.size(); ++k) {
+        const std::size_t idx = recorded_[k].var.variable;
+        slaves_[recorded_[k].var.instance]->get({&idx, 1}, {&values[k], 1});
+    }
+    for (auto* o : observers_)
+        o->sample(t, values);
+}
+
+void fixed_step_algorithm::check_deadline(double t) {
+    if (ex_.timeout && std::chrono::steady_clock::now() - began_ > *ex_.timeout)
+        throw fmu_error(errc::timeout, "flm-cosim", "timeout", t,
+                        "wall-clock limit of " + format_real(ex_.timeout->count()) + " s exceeded");
+}
+
+void fixed_step_algorithm::run() {
+    began_ = std::chrono::steady_clock::now();
+    const double t0 = ex_.start_time;
+    // --- Initialisation: nothing is reported to observers if this fails.
+    for (const auto& p : sys_.parameters()) {
+        const std::size_t idx = p.target.variable;
+        slaves_[p.target.instance]->set({&idx, 1}, {&p.v, 1});
+    }
+    for (auto* s : slaves_)
+        s->setup_experiment(t0, ex_.stop_time, ex_.tolerance);
+    for (auto* s : slaves_)
+        s->enter_initialization_mode();
+    if (external_)
+        external_(t0, true);
+    constexpr int max_sweeps = 10;
+    bool converged = sys_.connections().empty();
+    std::string still_changing;
+    for (int sweep = 0; sweep < max_sweeps && !converged; ++sweep) {
+        const auto before = last_read_;
+        transfer();
+        if (sweep > 0) {
+            converged = true;
+            for (std::size_t k = 0; k < before.size() && converged; ++k)
+                if (!same(before[k], last_read_[k])) {
+                    converged = false;
+                    still_changing = sys_.name_of(sys_.connections()[k].target) + " (from " +
+                                     to_string(before[k]) + " to " + to_string(last_read_[k]) + ")";
+                }
+        }
+    }
+    if (!converged)
+        throw error(errc::model_error, "initialisation did not converge in " + std::to_string(max_sweeps) +
+                                           " sweeps: " + still_changing + " still changes");
+    for (auto* s : slaves_)
+        s->exit_initialization_mode();
+
+    // --- Stepping: observers see the whole run, or failed().
+    std::vector<std::string> headers;
+    for (const auto& r : recorded_)
+        headers.push_back(r.header);
+    for (auto* o : observers_)
+        o->started(headers, t0, ex_.stop_time);
+    double t = t0;
+    try {
+        record(t0);
+        const long long n = plan_.full_steps + (plan_.last_step > 0 ? 1 : 0);
+        for (long long k = 0; k < n; ++k) {
+            t = plan_.time_at(k);
+            const bool last = k + 1 == n;
+            const double h = (k < plan_.full_steps) ? plan_.h : plan_.last_step;
+            for (auto* s : slaves_)
+                s->do_step(t, h);
+            const double t_next = (k < plan_.full_steps) ? plan_.time_at(k + 1) : ex_.stop_time;
+            t = t_next;
+            if (external_)
+                external_(t_next, false);
+            transfer();
+            if (last || (k + 1) % plan_.output_every == 0)
+                record(t_next);
+            check_deadline(t_next);
+        }
+        for (auto* s : slaves_)
+            s->terminate();
+    } catch (const fmu_error& e) {
+        for (auto* o : observers_)
+            o->failed({e.instance(), e.function(), e.time(), e.detail()});
+        throw;
+    } catch (const std::exception& e) {
+        for (auto* o : observers_)
+            o->failed({"flm-cosim", "master", t, e.what()});
+        throw;
+    }
+    for (auto* o : observers_)
+        o->finished();
+}
+
+} // namespace flm::master

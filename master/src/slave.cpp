@@ -1,0 +1,401 @@
+#include "flm/master/slave.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <vector>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/number_format.hpp"
+
+namespace flm::master {
+
+std::optional<log_level> parse_log_level(std::string_view text) {
+    if (text == "error")
+        return log_level::error;
+    if (text == "warning")
+        return log_level::warning;
+    if (text == "info")
+        return log_level::info;
+    if (text == "debug")
+        return log_level::debug;
+    return std::nullopt;
+}
+
+std::string format_fmu_message(const char* format, std::va_list args) {
+    if (format == nullptr)
+        return "(null)";
+    constexpr std::size_t max_message = 1 << 16;
+    std::va_list copy;
+    va_copy(copy, args);
+    char small[512];
+    const int n = std::vsnprintf(small, sizeof small, format, copy);
+    va_end(copy);
+    if (n < 0)
+        return format; // a broken format: show it as it is
+    if (static_cast<std::size_t>(n) < sizeof small)
+        return std::string(small, static_cast<std::size_t>(n));
+    std::vector<char> big(std::min<std::size_t>(static_cast<std::size_t>(n) + 1, max_message));
+    std::vsnprintf(big.data(), big.size(), format, args);
+    return std::string(big.data());
+}
+
+std::shared_ptr<const fmu> fmu::load(const std::filesystem::path& fmu_file) {
+    return std::shared_ptr<const fmu>(new fmu(fmu_file));
+}
+
+fmu::fmu(const std::filesystem::path& fmu_file)
+    : archive_(fmu_file, "modelDescription.xml"),
+      md_(parse_model_description(archive_.root() / "modelDescription.xml",
+                                  fmu_file.string() + "/modelDescription.xml")),
+      lib_(fmi2_library::open_in(archive_.root(), md_)) {}
+
+namespace {
+
+const char* status_name(fmi2Status s) {
+    switch (s) {
+    case fmi2OK:
+        return "fmi2OK";
+    case fmi2Warning:
+        return "fmi2Warning";
+    case fmi2Discard:
+        return "fmi2Discard";
+    case fmi2Error:
+        return "fmi2Error";
+    case fmi2Fatal:
+        return "fmi2Fatal";
+    case fmi2Pending:
+        return "fmi2Pending";
+    }
+    return "invalid status";
+}
+
+// Process-wide by nature: canBeInstantiatedOnlyOncePerProcess is about this process.
+std::mutex once_mutex;
+std::set<std::string> once_guids;
+
+struct log_context {
+    std::string instance;
+    log_level threshold = log_level::warning;
+    std::function<void(log_level, const std::string&)> sink;
+    std::string last_error; // the FMU's last error message, quoted in exceptions
+};
+
+void fmu_logger(fmi2ComponentEnvironment env, fmi2String instance_name, fmi2Status status,
+                fmi2String category, fmi2String message, ...) {
+    auto* ctx = static_cast<log_context*>(env);
+    if (ctx == nullptr)
+        return;
+    try {
+        std::va_list args;
+        va_start(args, message);
+        std::string text = format_fmu_message(message, args);
+        va_end(args);
+        log_level level = log_level::info;
+        if (status == fmi2Warning)
+            level = log_level::warning;
+        else if (status == fmi2Error || status == fmi2Fatal || status == fmi2Discard)
+            level = log_level::error;
+        if (level == log_level::error)
+            ctx->last_error = text;
+        if (level > ctx->threshold)
+            return;
+        std::string line =
+            std::string(instance_name != nullptr && *instance_name != '\0' ? instance_name
+                                                                           : ctx->instance.c_str()) +
+            " [" + status_name(status) + "]";
+        if (category != nullptr && *category != '\0')
+            line += std::string(" ") + category;
+        line += ": " + text;
+        ctx->sink(level, line);
+    } catch (...) {
+        // A logger must never throw into the FMU's C code.
+    }
+}
+
+std::string join_vrs(std::span<const value_reference> vrs) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < vrs.size(); ++i)
+        s += (i ? ", " : "") + std::to_string(vrs[i]);
+    return s + "]";
+}
+
+class fmu_slave final : public slave {
+public:
+    fmu_slave(std::shared_ptr<const fmu> f, std::string instance_name, const slave_options& options)
+        : fmu_(std::move(f)), fn_(fmu_->library().functions()), md_(fmu_->description()),
+          name_(std::move(instance_name)), trace_(options.trace_fmi), trace_sink_(options.trace_sink) {
+        log_.instance = name_;
+        log_.threshold = options.level;
+        log_.sink = options.log_sink ? options.log_sink : [](log_level, const std::string& line) {
+            std::cerr << line << '\n';
+        };
+        if (!trace_sink_)
+            trace_sink_ = [](const std::string& line) {
+                std::cout << line << '\n' << std::flush;
+            };
+        if (md_.co_simulation.can_be_instantiated_only_once_per_process) {
+            std::lock_guard lock(once_mutex);
+            if (!once_guids.insert(md_.guid).second)
+                throw fmu_error(
+                    errc::model_error, name_, "fmi2Instantiate", 0.0,
+                    "FMU '" + md_.model_name + "' (" + fmu_->file().string() +
+                        ") declares canBeInstantiatedOnlyOncePerProcess and is already instantiated "
+                        "in this process");
+            once_registered_ = true;
+        }
+        const std::string uri = file_uri(std::filesystem::absolute(fmu_->root() / "resources"));
+        const fmi2Boolean logging_on = options.level >= log_level::debug ? fmi2True : fmi2False;
+        component_ = fn_.instantiate(name_.c_str(), fmi2CoSimulation, md_.guid.c_str(), uri.c_str(),
+                                     &callbacks_, fmi2False, logging_on);
+        if (trace_)
+            trace("fmi2Instantiate(instanceName=\"" + name_ + "\", fmuType=fmi2CoSimulation, fmuGUID=\"" +
+                  md_.guid + "\", fmuResourceLocation=\"" + uri +
+                  "\", functions=" + "{calloc, free, stepFinished=NULL}" +
+                  ", visible=fmi2False, loggingOn=" + (logging_on ? "fmi2True" : "fmi2False") + ") -> " +
+                  (component_ != nullptr ? "instance" : "NULL"));
+        if (component_ == nullptr) {
+            release_once();
+            throw fmu_error(errc::model_error, name_, "fmi2Instantiate", 0.0,
+                            "returned NULL" +
+                                (log_.last_error.empty() ? std::string() : ": " + log_.last_error));
+        }
+    }
+
+    ~fmu_slave() override {
+        if (component_ != nullptr && !fatal_) {
+            if (state_ == state::initialising || state_ == state::stepping) {
+                const fmi2Status s = fn_.terminate(component_);
+                if (trace_)
+                    trace(std::string("fmi2Terminate() -> ") + status_name(s));
+            }
+            fn_.freeInstance(component_);
+            if (trace_)
+                trace("fmi2FreeInstance()");
+        }
+        release_once();
+    }
+
+    const std::string& name() const override { return name_; }
+    const model_description& description() const override { return md_; }
+
+    void setup_experiment(double start, std::optional<double> stop,
+                          std::optional<double> tolerance) override {
+        time_ = start;
+        const fmi2Status s =
+            fn_.setupExperiment(component_, tolerance ? fmi2True : fmi2False, tolerance.value_or(0.0), start,
+                                stop ? fmi2True : fmi2False, stop.value_or(0.0));
+        if (trace_)
+            trace(
+                "fmi2SetupExperiment(toleranceDefined=" + std::string(tolerance ? "fmi2True" : "fmi2False") +
+                ", tolerance=" + format_real(tolerance.value_or(0.0)) + ", startTime=" + format_real(start) +
+                ", stopTimeDefined=" + (stop ? "fmi2True" : "fmi2False") +
+                ", stopTime=" + format_real(stop.value_or(0.0)) + ") -> " + status_name(s));
+        check(s, "fmi2SetupExperiment");
+    }
+
+    void enter_initialization_mode() override {
+        const fmi2Status s = fn_.enterInitializationMode(component_);
+        if (trace_)
+            trace(std::string("fmi2EnterInitializationMode() -> ") + status_name(s));
+        check(s, "fmi2EnterInitializationMode");
+        state_ = state::initialising;
+    }
+
+    void exit_initialization_mode() override {
+        const fmi2Status s = fn_.exitInitializationMode(component_);
+        if (trace_)
+            trace(std::string("fmi2ExitInitializationMode() -> ") + status_name(s));
+        check(s, "fmi2ExitInitializationMode");
+        state_ = state::stepping;
+    }
+
+    void do_step(double t, double h) override {
+        const fmi2Status s = fn_.doStep(component_, t, h, fmi2True);
+        if (trace_)
+            trace("fmi2DoStep(currentCommunicationPoint=" + format_real(t) + ", communicationStepSize=" +
+                  format_real(h) + ", noSetFMUStatePriorToCurrentPoint=fmi2True) -> " + status_name(s));
+        time_ = t;
+        if (s == fmi2Pending)
+            fail("fmi2DoStep",
+                 "returned fmi2Pending, but this master runs steps synchronously (stepFinished is "
+                 "NULL and canRunAsynchronuously is not used)");
+        check(s, "fmi2DoStep");
+        time_ = t + h;
+    }
+
+    void terminate() override {
+        if (state_ != state::initialising && state_ != state::stepping)
+            return;
+        const fmi2Status s = fn_.terminate(component_);
+        if (trace_)
+            trace(std::string("fmi2Terminate() -> ") + status_name(s));
+        state_ = state::terminated;
+        check(s, "fmi2Terminate");
+    }
+
+    void get(std::span<const std::size_t> indices, std::span<value> out) override {
+        FLM_INPUT_CHECK(indices.size() == out.size());
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            FLM_INPUT_CHECK(indices[k] < md_.variables.size());
+            const auto& v = md_.variables[indices[k]];
+            const value_reference vr = v.vr;
+            const std::span<const value_reference> vrs(&vr, 1);
+            switch (v.type) {
+            case var_type::real: {
+                fmi2Real x = 0;
+                call_get("fmi2GetReal", fn_.getReal(component_, &vr, 1, &x), vrs, format_real(x));
+                out[k] = x;
+                break;
+            }
+            case var_type::integer:
+            case var_type::enumeration: {
+                fmi2Integer x = 0;
+                call_get("fmi2GetInteger", fn_.getInteger(component_, &vr, 1, &x), vrs, std::to_string(x));
+                out[k] = static_cast<int>(x);
+                break;
+            }
+            case var_type::boolean: {
+                fmi2Boolean x = fmi2False;
+                call_get("fmi2GetBoolean", fn_.getBoolean(component_, &vr, 1, &x), vrs,
+                         x ? "fmi2True" : "fmi2False");
+                out[k] = x != fmi2False;
+                break;
+            }
+            case var_type::string: {
+                fmi2String x = nullptr;
+                const fmi2Status s = fn_.getString(component_, &vr, 1, &x);
+                std::string copy = x != nullptr ? x : "";
+                call_get("fmi2GetString", s, vrs, "\"" + copy + "\"");
+                out[k] = std::move(copy);
+                break;
+            }
+            }
+        }
+    }
+
+    void set(std::span<const std::size_t> indices, std::span<const value> values) override {
+        FLM_INPUT_CHECK(indices.size() == values.size());
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            FLM_INPUT_CHECK(indices[k] < md_.variables.size());
+            const auto& v = md_.variables[indices[k]];
+            const value_reference vr = v.vr;
+            const std::span<const value_reference> vrs(&vr, 1);
+            const value& x = values[k];
+            switch (v.type) {
+            case var_type::real: {
+                const fmi2Real r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
+                call_set("fmi2SetReal", fn_.setReal(component_, &vr, 1, &r), vrs, format_real(r));
+                break;
+            }
+            case var_type::integer:
+            case var_type::enumeration: {
+                const fmi2Integer i = expect<int>(x, v);
+                call_set("fmi2SetInteger", fn_.setInteger(component_, &vr, 1, &i), vrs, std::to_string(i));
+                break;
+            }
+            case var_type::boolean: {
+                const fmi2Boolean b = expect<bool>(x, v) ? fmi2True : fmi2False;
+                call_set("fmi2SetBoolean", fn_.setBoolean(component_, &vr, 1, &b), vrs,
+                         b ? "fmi2True" : "fmi2False");
+                break;
+            }
+            case var_type::string: {
+                const std::string& str = expect<std::string>(x, v);
+                const fmi2String p = str.c_str();
+                call_set("fmi2SetString", fn_.setString(component_, &vr, 1, &p), vrs, "\"" + str + "\"");
+                break;
+            }
+            }
+        }
+    }
+
+private:
+    enum class state { instantiated, initialising, stepping, terminated, failed };
+
+    template <class T> const T& expect(const value& x, const scalar_variable& v) const {
+        if (!std::holds_alternative<T>(x))
+            throw error(errc::usage, name_ + "." + v.name + ": value '" + to_string(x) + "' is not of type " +
+                                         to_string(v.type));
+        return std::get<T>(x);
+    }
+
+    void trace(const std::string& call) const { trace_sink_("[fmi2] " + name_ + ": " + call); }
+
+    void call_get(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
+                  const std::string& values) {
+        if (trace_)
+            trace(std::string(fn) + "(vr=" + join_vrs(vrs) + ", nvr=" + std::to_string(vrs.size()) + ") -> " +
+                  status_name(s) + " value=[" + values + "]");
+        check(s, fn);
+    }
+    void call_set(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
+                  const std::string& values) {
+        if (trace_)
+            trace(std::string(fn) + "(vr=" + join_vrs(vrs) + ", nvr=" + std::to_string(vrs.size()) +
+                  ", value=[" + values + "]) -> " + status_name(s));
+        check(s, fn);
+    }
+
+    [[noreturn]] void fail(const char* fn, const std::string& what) {
+        state_ = state::failed;
+        throw fmu_error(errc::model_error, name_, fn, time_, what);
+    }
+
+    // The one place where fmi2Status becomes an exception.
+    void check(fmi2Status s, const char* fn) {
+        const std::string said = log_.last_error.empty() ? std::string() : ": " + log_.last_error;
+        switch (s) {
+        case fmi2OK:
+        case fmi2Warning:
+            return;
+        case fmi2Discard:
+            log_.last_error.clear();
+            fail(fn, "returned fmi2Discard" + said);
+        case fmi2Error:
+            log_.last_error.clear();
+            fail(fn, "returned fmi2Error" + said);
+        case fmi2Fatal:
+            fatal_ = true;
+            fail(fn, "returned fmi2Fatal" + said);
+        case fmi2Pending:
+            fail(fn, "returned fmi2Pending, which is only allowed from fmi2DoStep of an asynchronous FMU");
+        }
+        fail(fn, "returned the invalid status " + std::to_string(static_cast<int>(s)));
+    }
+
+    void release_once() {
+        if (once_registered_) {
+            std::lock_guard lock(once_mutex);
+            once_guids.erase(md_.guid);
+            once_registered_ = false;
+        }
+    }
+
+    std::shared_ptr<const fmu> fmu_;
+    const fmi2_functions& fn_;
+    const model_description& md_;
+    std::string name_;
+    bool trace_;
+    std::function<void(const std::string&)> trace_sink_;
+    log_context log_;
+    // FMI 2.0: the callback struct must outlive the instance.
+    const fmi2CallbackFunctions callbacks_{fmu_logger, std::calloc, std::free, nullptr, &log_};
+    fmi2Component component_ = nullptr;
+    state state_ = state::instantiated;
+    bool fatal_ = false;
+    bool once_registered_ = false;
+    double time_ = 0.0;
+};
+
+} // namespace
+
+std::unique_ptr<slave> make_fmu_slave(std::shared_ptr<const fmu> f, const std::string& instance_name,
+                                      const slave_options& options) {
+    FLM_INPUT_CHECK(f != nullptr);
+    return std::make_unique<fmu_slave>(std::move(f), instance_name, options);
+}
+
+} // namespace flm::master

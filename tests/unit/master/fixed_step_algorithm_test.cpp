@@ -1,0 +1,219 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/fixed_step_algorithm.hpp"
+#include "mock_slave.hpp"
+
+using namespace flm::master;
+using namespace flm::master::test;
+
+namespace {
+
+constexpr double K = 2.0;
+
+// Plant x' = u by Euler inside the step (no feedthrough); controller u = -K x (direct feedthrough,
+// computed when u is read, as a static-gain FMU does).
+struct loop {
+    std::vector<std::string> log;
+    system_structure sys;
+    std::unique_ptr<mock_slave> plant;
+    std::unique_ptr<mock_slave> ctrl;
+    std::vector<std::pair<double, double>> plant_inputs; ///< (t, u) seen by the plant at each step
+
+    explicit loop(bool plant_variable_step = true) {
+        auto pmd = mock_description(
+            "plant", {{"u", causality::input, {}}, {"x", causality::output, std::vector<std::size_t>{}}},
+            plant_variable_step);
+        auto cmd = mock_description(
+            "ctrl", {{"x", causality::input, {}}, {"u", causality::output, std::vector<std::size_t>{1}}});
+        sys.add_instance("plant", pmd);
+        sys.add_instance("ctrl", cmd);
+        sys.connect({"plant", "x"}, {"ctrl", "x"});
+        sys.connect({"ctrl", "u"}, {"plant", "u"});
+        plant = std::make_unique<mock_slave>("plant", pmd, &log);
+        ctrl = std::make_unique<mock_slave>("ctrl", cmd, &log);
+        plant->values["x"] = 1.0;
+        plant->on_step = [this](mock_slave& s, double t, double h) {
+            plant_inputs.emplace_back(t, s.values["u"]);
+            s.values["x"] += h * s.values["u"];
+        };
+        ctrl->on_get = [](mock_slave& s, const std::string& n) {
+            if (n == "u")
+                s.values["u"] = -K * s.values["x"];
+        };
+    }
+    std::vector<slave*> slaves() { return {plant.get(), ctrl.get()}; }
+};
+
+experiment ex(double stop, double h, bool jacobi = false) {
+    experiment e;
+    e.start_time = 0.0;
+    e.stop_time = stop;
+    e.step_size = h;
+    e.jacobi = jacobi;
+    return e;
+}
+
+TEST(fixed_step_algorithm, gauss_seidel_has_no_delay_along_feedthrough) {
+    loop l;
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(0.5, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{0, 1}, "plant.x"}, {{1, 1}, "ctrl.u"}});
+    algo.run();
+    ASSERT_EQ(l.plant_inputs.size(), 5u);
+    // At every t_k the plant steps with u_k = -K x(t_k): x_{k+1} = (1 - K h) x_k.
+    double x = 1.0;
+    for (const auto& [t, u] : l.plant_inputs) {
+        EXPECT_DOUBLE_EQ(u, -K * x) << "t=" << t;
+        x *= 1.0 - K * 0.1;
+    }
+    EXPECT_TRUE(rec.complete());
+    EXPECT_NEAR(rec.column("plant.x").back(), std::pow(0.8, 5), 1e-15);
+}
+
+TEST(fixed_step_algorithm, jacobi_delays_feedthrough_by_one_step) {
+    loop l;
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(0.5, 0.1, true));
+    algo.run();
+    ASSERT_EQ(l.plant_inputs.size(), 5u);
+    // The initialisation sweeps settle u_0 = -K x_0; after that the plant at t_k gets -K x(t_{k-1}).
+    std::vector<double> xs = {1.0};
+    for (std::size_t k = 0; k < l.plant_inputs.size(); ++k) {
+        const double expected = k == 0 ? -K * xs[0] : -K * xs[k - 1];
+        EXPECT_DOUBLE_EQ(l.plant_inputs[k].second, expected) << "k=" << k;
+        xs.push_back(xs.back() + 0.1 * l.plant_inputs[k].second);
+    }
+}
+
+TEST(fixed_step_algorithm, call_order_at_one_communication_point) {
+    loop l;
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(0.1, 0.1));
+    algo.run();
+    // After the last step (t = 0.1): steps, then the Gauss-Seidel sweep.
+    std::vector<std::string> tail(l.log.end() - 8, l.log.end() - 2);
+    EXPECT_EQ(tail, (std::vector<std::string>{"plant step", "ctrl step", "plant get x=0.8", "ctrl set x=0.8",
+                                              "ctrl get u=-1.6", "plant set u=-1.6"}));
+    EXPECT_EQ(l.log.front(), "plant setup");
+    EXPECT_EQ(l.log.back(), "ctrl terminate");
+}
+
+TEST(fixed_step_algorithm, time_is_an_integer_step_counter) {
+    loop l;
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(1.0, 0.1));
+    algo.run();
+    ASSERT_EQ(l.plant->steps.size(), 10u);
+    for (std::size_t k = 0; k < 10; ++k) {
+        EXPECT_EQ(l.plant->steps[k].first, static_cast<double>(k) / 10.0); // exactly k/10, not accumulated
+        EXPECT_EQ(l.plant->steps[k].second, 0.1);
+    }
+    EXPECT_EQ(l.plant->steps[3].first, 0.3); // 0.1+0.1+0.1 would be 0.30000000000000004
+}
+
+TEST(fixed_step_algorithm, last_step_is_truncated_for_variable_step_fmus) {
+    loop l;
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(0.25, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.run();
+    ASSERT_EQ(l.plant->steps.size(), 3u);
+    EXPECT_NEAR(l.plant->steps[2].second, 0.05, 1e-15);
+    EXPECT_EQ(rec.times().back(), 0.25);
+}
+
+TEST(fixed_step_algorithm, partial_step_refused_for_fixed_step_fmus) {
+    loop l(false);
+    try {
+        fixed_step_algorithm algo(l.sys, l.slaves(), ex(0.25, 0.1));
+        FAIL();
+    } catch (const error& e) {
+        EXPECT_EQ(e.code(), errc::bad_scenario);
+        EXPECT_NE(std::string(e.what()).find("'plant'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("canHandleVariableCommunicationStepSize"), std::string::npos);
+    }
+    EXPECT_NO_THROW(fixed_step_algorithm(l.sys, l.slaves(), ex(0.3, 0.1)));
+}
+
+TEST(fixed_step_algorithm, output_interval_records_every_nth_step_and_the_end) {
+    loop l;
+    experiment e = ex(1.0, 0.1);
+    e.output_interval = 0.3;
+    fixed_step_algorithm algo(l.sys, l.slaves(), e);
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{0, 1}, "plant.x"}});
+    algo.run();
+    EXPECT_EQ(rec.times(), (std::vector<double>{0.0, 0.3, 0.6, 0.9, 1.0}));
+    e.output_interval = 0.25;
+    EXPECT_THROW(fixed_step_algorithm(l.sys, l.slaves(), e), error);
+}
+
+TEST(fixed_step_algorithm, algebraic_loop_refused_under_gauss_seidel) {
+    std::vector<std::string> log;
+    system_structure s;
+    auto a = mock_description("a", {{"u", causality::input, {}}, {"y", causality::output, {}}});
+    auto b = mock_description("b", {{"u", causality::input, {}}, {"y", causality::output, {}}});
+    s.add_instance("a", a);
+    s.add_instance("b", b);
+    s.connect({"a", "y"}, {"b", "u"});
+    s.connect({"b", "y"}, {"a", "u"});
+    mock_slave sa("a", a, &log), sb("b", b, &log);
+    EXPECT_THROW(fixed_step_algorithm(s, {&sa, &sb}, ex(1, 0.1)), error);
+    EXPECT_NO_THROW(fixed_step_algorithm(s, {&sa, &sb}, ex(1, 0.1, true)));
+}
+
+TEST(fixed_step_algorithm, initialisation_that_does_not_settle_is_an_error) {
+    std::vector<std::string> log;
+    system_structure s;
+    auto a = mock_description("a", {{"y", causality::output, std::vector<std::size_t>{}}});
+    auto b = mock_description("b", {{"u", causality::input, {}}});
+    s.add_instance("a", a);
+    s.add_instance("b", b);
+    s.connect({"a", "y"}, {"b", "u"});
+    mock_slave sa("a", a, &log), sb("b", b, &log);
+    sa.on_get = [](mock_slave& m, const std::string&) {
+        m.values["y"] += 1.0;
+    }; // changes on every read
+    fixed_step_algorithm algo(s, {&sa, &sb}, ex(1, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    try {
+        algo.run();
+        FAIL();
+    } catch (const error& e) {
+        EXPECT_NE(std::string(e.what()).find("did not converge in 10 sweeps"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("b.u"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(rec.times().empty()); // nothing reported before the first step
+}
+
+TEST(fixed_step_algorithm, failure_during_stepping_reaches_observers) {
+    loop l;
+    l.plant->on_step = [](mock_slave&, double t, double) {
+        if (t > 0.25)
+            throw fmu_error(errc::model_error, "plant", "fmi2DoStep", t, "boom");
+    };
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(1.0, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{0, 1}, "plant.x"}});
+    EXPECT_THROW(algo.run(), fmu_error);
+    EXPECT_FALSE(rec.complete());
+    EXPECT_EQ(rec.failure().instance, "plant");
+    EXPECT_EQ(rec.failure().function, "fmi2DoStep");
+    EXPECT_EQ(rec.failure().time, 0.3);
+    EXPECT_EQ(rec.times().size(), 4u); // 0, 0.1, 0.2, 0.3
+}
+
+TEST(fixed_step_algorithm, parameters_are_set_before_initialisation) {
+    loop l;
+    l.sys.set_parameter({"plant", "u"}, 0.5);
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(0.1, 0.1));
+    algo.run();
+    EXPECT_EQ(l.log.at(0), "plant set u=0.5");
+    EXPECT_EQ(l.log.at(1), "plant setup");
+}
+
+} // namespace
