@@ -33,6 +33,9 @@ add_executable(flm-cosim
 target_link_libraries(flm-cosim PRIVATE flm_master flm_warnings)
 set_target_properties(flm-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/check/CMakeLists.txt)
+  add_subdirectory(check)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/paper/CMakeLists.txt)
   add_subdirectory(paper)
 endif()

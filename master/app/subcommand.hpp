@@ -22,5 +22,9 @@ std::span<const subcommand> subcommands();
 int run_info(const std::vector<std::string>& args);
 int run_simulate(const std::vector<std::string>& args);
 int run_run(const std::vector<std::string>& args);
+// Subcommands that live in their own libraries (master/check, master/paper); each library's CMake
+// links itself into flm-cosim and defines FLM_HAVE_<NAME> on it.
+int run_check(const std::vector<std::string>& args);
+int run_paper(const std::vector<std::string>& args);
 
 } // namespace flm::cosim_app
