@@ -18,19 +18,6 @@ std::uint64_t fnv1a(std::string_view text, std::uint64_t basis) {
     return h;
 }
 
-std::string start_text(const binding& b) {
-    switch (b.index()) {
-    case 0:
-        return format_double(*std::get<double*>(b));
-    case 1:
-        return std::to_string(*std::get<int*>(b));
-    case 2:
-        return *std::get<bool*>(b) ? "true" : "false";
-    default:
-        return *std::get<std::string*>(b);
-    }
-}
-
 // Fields are length-prefixed so that no two different tables give the same text.
 void field(std::string& out, std::string_view v) {
     out += std::to_string(v.size());
@@ -58,7 +45,7 @@ std::string canonical_interface(const model_info& info, const variable_table& ta
         field(t, to_string(s.causality));
         field(t, to_string(s.variability));
         field(t, to_string(s.initial));
-        field(t, start_text(v.ref));
+        field(t, value_text(v.ref));
         field(t, s.unit);
         field(t, s.display_unit);
         field(t, s.description);

@@ -23,16 +23,6 @@ bool close_to(double a, double b) {
     return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b));
 }
 
-const std::vector<log_category>& framework_categories() {
-    static const std::vector<log_category> cats = {
-        {"logStatusWarning", "Warnings"},
-        {"logStatusError", "Errors (always logged)"},
-        {"logStatusFatal", "Fatal errors (always logged)"},
-        {"logCalls", "Every fmi2 function call"},
-    };
-    return cats;
-}
-
 std::string decode_file_uri(const char* uri) {
     if (uri == nullptr || *uri == '\0')
         return {};
@@ -70,7 +60,7 @@ instance::instance(std::string name, const fmi2CallbackFunctions& functions, mod
                    std::string resource_dir)
     : tag_(instance_tag), name_(std::move(name)), logger_(functions.logger),
       env_(functions.componentEnvironment), info_(std::move(info)), resource_dir_(std::move(resource_dir)) {
-    for (const auto& c : framework_categories())
+    for (const auto& c : framework_log_categories())
         categories_.push_back(c.name);
     for (const auto& c : info_.extra_log_categories)
         categories_.push_back(c.name);

@@ -2,6 +2,16 @@
 
 namespace flm::fmu {
 
+const std::vector<log_category>& framework_log_categories() {
+    static const std::vector<log_category> categories = {
+        {"logStatusWarning", "Warnings"},
+        {"logStatusError", "Errors (always logged)"},
+        {"logStatusFatal", "Fatal errors (always logged)"},
+        {"logCalls", "Every fmi2 function call"},
+    };
+    return categories;
+}
+
 variable_builder model::parameter(std::string name, double* v) {
     return table_.add(std::move(name), v, causality::parameter, variability::fixed);
 }

@@ -47,7 +47,8 @@ cell classify(causality c, variability v) {
 
 bool is_xml_text(std::string_view text) {
     for (const unsigned char c : text) {
-        if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') return false;
+        if (c < 0x20 && c != '\t' && c != '\n' && c != '\r')
+            return false;
     }
     return true;
 }
@@ -129,11 +130,13 @@ void validate_declaration(const variable_spec& s) {
         for (const auto& bound : {s.min, s.max}) {
             if (bound && (std::trunc(*bound) != *bound || *bound < std::numeric_limits<int>::min() ||
                           *bound > std::numeric_limits<int>::max())) {
-                throw declaration_error(who + "an Integer bound must be a whole number within the range of int");
+                throw declaration_error(who +
+                                        "an Integer bound must be a whole number within the range of int");
             }
         }
     }
-    if (!is_xml_text(s.name) || !is_xml_text(s.description) || !is_xml_text(s.unit) || !is_xml_text(s.display_unit)) {
+    if (!is_xml_text(s.name) || !is_xml_text(s.description) || !is_xml_text(s.unit) ||
+        !is_xml_text(s.display_unit)) {
         throw declaration_error(who + "name, description and units must not contain control characters "
                                       "(XML 1.0 forbids them)");
     }

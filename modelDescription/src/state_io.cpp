@@ -8,7 +8,8 @@
 namespace flm::fmu {
 
 void state_writer::put_raw(const void* p, std::size_t n) {
-    if (n == 0) return;
+    if (n == 0)
+        return;
     const auto* c = static_cast<const char*>(p);
     bytes_.insert(bytes_.end(), c, c + n);
 }
@@ -31,7 +32,8 @@ void state_writer::put_string(const std::string& s) {
 }
 
 void state_reader::get_raw(void* p, std::size_t n) {
-    if (n == 0) return;  // memcpy with a null pointer is undefined even for 0 bytes
+    if (n == 0)
+        return; // memcpy with a null pointer is undefined even for 0 bytes
     if (n > remaining()) {
         throw error("FMU state is truncated: needed " + std::to_string(n) + " more bytes at offset " +
                     std::to_string(pos_) + ", " + std::to_string(remaining()) + " left");

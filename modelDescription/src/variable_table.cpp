@@ -4,6 +4,7 @@
 #include <string>
 
 #include "flm/fmu/errors.hpp"
+#include "flm/fmu/number_format.hpp"
 #include "flm/fmu/rules.hpp"
 #include "flm/fmu/units.hpp"
 
@@ -19,6 +20,19 @@ var_type type_of(const binding& b) {
         return var_type::boolean;
     default:
         return var_type::string;
+    }
+}
+
+std::string value_text(const binding& b) {
+    switch (b.index()) {
+    case 0:
+        return format_double(*std::get<double*>(b));
+    case 1:
+        return std::to_string(*std::get<int*>(b));
+    case 2:
+        return *std::get<bool*>(b) ? "true" : "false";
+    default:
+        return *std::get<std::string*>(b);
     }
 }
 

@@ -30,18 +30,7 @@ std::string esc(const std::string& s) {
 }
 
 std::string start_cell(const variable& v) {
-    if (!start_required(v.spec.causality, v.spec.variability, v.spec.initial))
-        return "";
-    switch (v.ref.index()) {
-    case 0:
-        return format_double(*std::get<double*>(v.ref));
-    case 1:
-        return std::to_string(*std::get<int*>(v.ref));
-    case 2:
-        return *std::get<bool*>(v.ref) ? "true" : "false";
-    default:
-        return *std::get<std::string*>(v.ref);
-    }
+    return start_required(v.spec.causality, v.spec.variability, v.spec.initial) ? value_text(v.ref) : "";
 }
 
 } // namespace

@@ -60,19 +60,6 @@ private:
     std::unique_ptr<xmlTextWriter, writer_deleter> w_;
 };
 
-std::string start_text(const binding& b) {
-    switch (b.index()) {
-    case 0:
-        return format_double(*std::get<double*>(b));
-    case 1:
-        return std::to_string(*std::get<int*>(b));
-    case 2:
-        return *std::get<bool*>(b) ? "true" : "false";
-    default:
-        return *std::get<std::string*>(b);
-    }
-}
-
 std::string index_list(const variable_table& table, const std::vector<std::string>& names) {
     std::string out;
     for (const auto& n : names) {
@@ -98,7 +85,8 @@ std::string write_model_description(const model_info& info, const variable_table
                                     const generation_info& gen) {
     table.validate();
     for (const auto* text : {&info.model_identifier, &info.model_name, &info.description}) {
-        if (!is_xml_text(*text)) throw declaration_error("model information contains a control character");
+        if (!is_xml_text(*text))
+            throw declaration_error("model information contains a control character");
     }
     xml_out o;
     o.open("fmiModelDescription");
@@ -163,19 +151,9 @@ std::string write_model_description(const model_info& info, const variable_table
     }
 
     o.open("LogCategories");
-    const std::pair<const char*, const char*> framework_cats[] = {
-        {"logStatusWarning", "Warnings"},
-        {"logStatusError", "Errors (always logged)"},
-        {"logStatusFatal", "Fatal errors (always logged)"},
-        {"logCalls", "Every fmi2 function call"},
-    };
-    for (const auto& [name, text] : framework_cats) {
-        o.open("Category");
-        o.attr("name", std::string(name));
-        o.attr("description", std::string(text));
-        o.close();
-    }
-    for (const auto& cat : info.extra_log_categories) {
+    std::vector<log_category> categories = framework_log_categories();
+    categories.insert(categories.end(), info.extra_log_categories.begin(), info.extra_log_categories.end());
+    for (const auto& cat : categories) {
         o.open("Category");
         o.attr("name", cat.name);
         o.attr("description", cat.description);
@@ -219,7 +197,7 @@ std::string write_model_description(const model_info& info, const variable_table
             o.attr("max", bound(*s.max));
         }
         if (start_required(s.causality, s.variability, s.initial))
-            o.attr("start", start_text(v.ref));
+            o.attr("start", value_text(v.ref));
         o.close();
         o.close();
     }

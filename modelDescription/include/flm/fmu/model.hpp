@@ -46,6 +46,9 @@ struct log_category {
     std::string description;
 };
 
+/// The categories every FMU of this framework declares, before the model's own.
+[[nodiscard]] const std::vector<log_category>& framework_log_categories();
+
 /// Static facts about a model: everything in modelDescription.xml that is not a variable.
 struct model_info {
     std::string model_identifier;

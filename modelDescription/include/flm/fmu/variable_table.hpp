@@ -70,4 +70,7 @@ private:
 /// The type a binding stores.
 [[nodiscard]] var_type type_of(const binding& b);
 
+/// The bound value as modelDescription.xml writes a start value (round-trip doubles, true/false).
+[[nodiscard]] std::string value_text(const binding& b);
+
 } // namespace flm::fmu
