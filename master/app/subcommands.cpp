@@ -8,7 +8,8 @@ std::span<const subcommand> subcommands() {
         {"simulate", "simulate one co-simulation FMU alone (like fmusim)", run_simulate},
         {"info", "print an FMU's attributes, capabilities, variables and default experiment", run_info},
 #ifdef FLM_HAVE_CHECK
-        {"check", "validate an FMU against the FMI 2.0 co-simulation rules (exit 5 on violations)", run_check},
+        {"check", "validate an FMU against the FMI 2.0 co-simulation rules (exit 5 on violations)",
+         run_check},
 #endif
 #ifdef FLM_HAVE_PAPER
         {"paper", "run the paper's study: 24 scenarios, metrics, report and figures", run_paper},

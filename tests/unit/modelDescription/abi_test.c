@@ -8,12 +8,12 @@
 
 #define _POSIX_C_SOURCE 200809L
 
-#include <fmi2/fmi2Functions.h>
-
 #include <dlfcn.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
+
+#include <fmi2/fmi2Functions.h>
 
 #define FLM_STATIC_CHECK(cond, name) typedef char flm_static_check_##name[(cond) ? 1 : -1]
 
@@ -61,7 +61,8 @@ FLM_STATIC_CHECK(fmi2Terminated == 3, terminated_3);
 FLM_STATIC_CHECK(offsetof(fmi2CallbackFunctions, logger) == 0, logger_first);
 FLM_STATIC_CHECK(offsetof(fmi2CallbackFunctions, logger) < offsetof(fmi2CallbackFunctions, allocateMemory),
                  allocate_after_logger);
-FLM_STATIC_CHECK(offsetof(fmi2CallbackFunctions, allocateMemory) < offsetof(fmi2CallbackFunctions, freeMemory),
+FLM_STATIC_CHECK(offsetof(fmi2CallbackFunctions, allocateMemory) <
+                     offsetof(fmi2CallbackFunctions, freeMemory),
                  free_after_allocate);
 FLM_STATIC_CHECK(offsetof(fmi2CallbackFunctions, freeMemory) < offsetof(fmi2CallbackFunctions, stepFinished),
                  step_finished_after_free);
@@ -79,9 +80,10 @@ extern fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, 
                                      fmi2Boolean visible, fmi2Boolean loggingOn);
 extern void fmi2FreeInstance(fmi2Component c);
 extern fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]);
-extern fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]);
-extern fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
-                             fmi2Boolean noSetFMUStatePriorToCurrentPoint);
+extern fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                              const fmi2Real value[]);
+extern fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
+                             fmi2Real communicationStepSize, fmi2Boolean noSetFMUStatePriorToCurrentPoint);
 extern fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value);
 
 static int failures = 0;
@@ -98,7 +100,8 @@ typedef const char* version_fn(void);
 static version_fn* symbol(void* lib, const char* name) {
     version_fn* fn = NULL;
     void* p = dlsym(lib, name);
-    if (p == NULL) return NULL;
+    if (p == NULL)
+        return NULL;
     /* ISO C has no object-to-function pointer conversion; POSIX guarantees the representation. */
     memcpy(&fn, &p, sizeof fn);
     return fn;
@@ -120,8 +123,10 @@ int main(void) {
     version = symbol(lib, "fmi2GetVersion");
     check(platform != NULL, "flm_test_lag.so exports fmi2GetTypesPlatform");
     check(version != NULL, "flm_test_lag.so exports fmi2GetVersion");
-    if (platform != NULL) check(strcmp(platform(), "default") == 0, "fmi2GetTypesPlatform() == \"default\"");
-    if (version != NULL) check(strcmp(version(), "2.0") == 0, "fmi2GetVersion() == \"2.0\"");
+    if (platform != NULL)
+        check(strcmp(platform(), "default") == 0, "fmi2GetTypesPlatform() == \"default\"");
+    if (version != NULL)
+        check(strcmp(version(), "2.0") == 0, "fmi2GetVersion() == \"2.0\"");
     dlclose(lib);
 
     if (failures != 0) {
