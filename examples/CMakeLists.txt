@@ -1,1 +1,2 @@
 # Examples are added by their issues.
+add_subdirectory(paper)

@@ -5,7 +5,9 @@ add_library(flm_paper_metrics STATIC
   src/metrics.cpp
   src/metrics_csv.cpp
   src/paper_values.cpp
-  src/run_metrics.cpp)
+  src/run_metrics.cpp
+  src/scenarios.cpp
+  src/report.cpp)
 target_include_directories(flm_paper_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_paper_metrics PRIVATE flm_warnings)
 
@@ -13,3 +15,20 @@ target_link_libraries(flm_paper_metrics PRIVATE flm_warnings)
 add_library(flm_paper_figures STATIC src/figures.cpp)
 target_include_directories(flm_paper_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_paper_figures PRIVATE flm_paper_metrics flm_warnings)
+
+# Reference loops for the coupling errors (continuous-time and exact sampled-data closed loops): the only
+# part of master/paper that needs the design library and the plant model.
+add_library(flm_paper_reference STATIC src/reference_loops.cpp)
+target_include_directories(flm_paper_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(flm_paper_reference PUBLIC flm_design flm_plant_model PRIVATE flm_warnings)
+
+# `flm-cosim paper` (issue 8). The core flm_master links neither design nor model code; this library
+# does, and links itself into flm-cosim. It uses the CLI's own helpers (master/app: arguments, common),
+# whose objects flm-cosim already contains.
+add_library(flm_paper_app STATIC app/cmd_paper.cpp)
+target_include_directories(flm_paper_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../app)
+target_link_libraries(flm_paper_app
+  PUBLIC flm_master flm_paper_reference flm_paper_metrics flm_paper_figures
+  PRIVATE flm_warnings)
+target_link_libraries(flm-cosim PRIVATE flm_paper_app)
+target_compile_definitions(flm-cosim PRIVATE FLM_HAVE_PAPER)

@@ -90,7 +90,6 @@ run_metrics compute_run_metrics(const run_identity& id, const run_columns& c,
                               : c.time.size();
     const auto t = head(c.time, n);
     const auto theta = head(c.theta, n);
-    const auto alpha = head(c.alpha, n);
     const double r_step = c.r[n - 1];
     detail::require_step_level(r_step, "compute_run_metrics");
 
@@ -98,10 +97,11 @@ run_metrics compute_run_metrics(const run_identity& id, const run_columns& c,
     m.Ts_s = settling_time(t, theta, r_step);
     m.OS_pct = overshoot_pct(theta, r_step);
     m.ess_rad = steady_state_error(t, theta, r_step);
-    m.vib_p2p_rad = peak_to_peak(alpha);
-    m.vib_stable_s = stable_time(t, alpha, alpha_threshold);
 
-    // Whole run: Eq. 18 and the actuator peak.
+    // Whole run (issue 8: vib_* over the whole window, also for disturbance runs): Eq. 18, the
+    // vibration pair and the actuator peak.
+    m.vib_p2p_rad = peak_to_peak(c.alpha);
+    m.vib_stable_s = stable_time(c.time, c.alpha, alpha_threshold);
     m.RMSE_rad = rmse(c.r, c.theta);
     m.V_peak_V = peak_abs(c.V_m);
     if (m.disturbance) {

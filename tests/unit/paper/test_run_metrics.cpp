@@ -60,6 +60,10 @@ TEST(RunMetrics, DisturbanceWindows) {
     EXPECT_EQ(m.OS_pct, 0.0); // the post-jump sample at t_d (1.5 rad) is not in the window: else 50 %
     EXPECT_NEAR(*m.ess_rad, std::exp(-(d.t_d - h) / d.tau), 1e-15);
     EXPECT_TRUE(m.vib_stable_s.has_value());
+    // vib_* over the whole window (issue 8), also in a disturbance run: the post-t_d ringing counts.
+    EXPECT_EQ(m.vib_p2p_rad, peak_to_peak(c.alpha));
+    EXPECT_EQ(m.vib_stable_s, stable_time(c.t, c.alpha));
+    EXPECT_GT(*m.vib_stable_s, d.t_d);
 
     // Whole run: Eq. 18 over all 2501 samples and the peak |V_m|.
     double sum = 0.0;

@@ -9,8 +9,8 @@
 //
 // Disturbance runs (NOTES.md "Disturbance"): the sample at t_d is the post-jump value. A sample belongs
 // to the post-disturbance window [t_d, T] when t >= t_d - 1e-9 * max(1, |t_d|) (absorbs rounding of
-// t_d on the grid); Tr, Ts, OS, ess and the vibration pair (vib_p2p, vib_stable) are measured on the
-// pre-disturbance window [0, t_d), RMSE and the peak |V_m| on the whole run.
+// t_d on the grid); Tr, Ts, OS and ess are measured on the pre-disturbance window [0, t_d); RMSE, the
+// vibration pair (vib_p2p, vib_stable) and the peak |V_m| on the whole run (issue 8).
 
 #include <cstddef>
 #include <optional>

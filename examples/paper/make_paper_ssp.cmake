@@ -1,0 +1,63 @@
+# Writes one run's SystemStructure.ssd from paper_run.ssd.in and, with OUTPUT set, zips it with the
+# FMUs under resources/ into an .ssp (reproducibly: fixed mtime, fixed entry order).
+#   cmake -DRUN_ID=LQR_L050_nodist -DCONTROLLER=LQR -DCONTROLLER_FMU=flm_lqr -DL_M=0.50 -DDIST=0
+#         -DTEMPLATE=.../paper_run.ssd.in -DFMU_DIR=build/fmus -DSTAGE=dir -DOUTPUT=x.ssp -P make_paper_ssp.cmake
+# Without OUTPUT (and with SSD=file, FMU_PREFIX=path/) it only writes the .ssd (the readable example).
+foreach(v RUN_ID CONTROLLER CONTROLLER_FMU L_M DIST TEMPLATE)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "make_paper_ssp.cmake: -D${v}=... is required")
+  endif()
+endforeach()
+
+# Measurements each controller FMU takes (README interface table); all of them come from the plant.
+if(CONTROLLER_FMU STREQUAL "flm_pd")
+  set(inputs theta theta_dot)
+elseif(CONTROLLER_FMU STREQUAL "flm_pd_hinf")
+  set(inputs theta theta_dot alpha)
+elseif(CONTROLLER_FMU STREQUAL "flm_lqr" OR CONTROLLER_FMU STREQUAL "flm_hinf_designed")
+  set(inputs theta alpha theta_dot alpha_dot)
+else()
+  message(FATAL_ERROR "make_paper_ssp.cmake: unknown controller FMU '${CONTROLLER_FMU}'")
+endif()
+set(CONTROLLER_CONNECTORS "")
+set(FEEDBACK_CONNECTIONS "")
+foreach(y ${inputs})
+  string(APPEND CONTROLLER_CONNECTORS
+         "          <ssd:Connector name=\"${y}\" kind=\"input\"><ssc:Real/></ssd:Connector>\n")
+  string(APPEND FEEDBACK_CONNECTIONS
+         "      <ssd:Connection startElement=\"plant\" startConnector=\"${y}\" endElement=\"controller\" endConnector=\"${y}\"/>\n")
+endforeach()
+if(DIST)
+  set(DISTURBANCE_ANGLE 0.5)
+  set(DISTURBANCE_TEXT "theta jumps +0.5 rad at t = 2 s (plant parameters disturbance_time, disturbance_angle)")
+else()
+  set(DISTURBANCE_ANGLE 0)
+  set(DISTURBANCE_TEXT "none")
+endif()
+if(NOT DEFINED FMU_PREFIX)
+  set(FMU_PREFIX "resources/")
+endif()
+
+if(NOT DEFINED OUTPUT)
+  configure_file(${TEMPLATE} ${SSD} @ONLY)
+  return()
+endif()
+foreach(v FMU_DIR STAGE)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "make_paper_ssp.cmake: -D${v}=... is required with OUTPUT")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${STAGE})
+file(MAKE_DIRECTORY ${STAGE}/resources)
+configure_file(${TEMPLATE} ${STAGE}/SystemStructure.ssd @ONLY)
+set(entries SystemStructure.ssd)
+foreach(id flm_step ${CONTROLLER_FMU} flm_plant)
+  file(COPY_FILE ${FMU_DIR}/${id}.fmu ${STAGE}/resources/${id}.fmu)
+  list(APPEND entries resources/${id}.fmu)
+endforeach()
+file(REMOVE ${OUTPUT})
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf ${OUTPUT} --format=zip "--mtime=2000-01-01 00:00:00 UTC" ${entries}
+                WORKING_DIRECTORY ${STAGE} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "make_paper_ssp.cmake: zipping ${OUTPUT} failed (${rc})")
+endif()

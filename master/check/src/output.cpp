@@ -1,0 +1,74 @@
+// Text and JSON reports, and the catalogue as Markdown.
+
+#include "flm/check/check.hpp"
+#include "internal.hpp"
+
+namespace flm::check {
+
+namespace {
+
+std::string json_string(const std::string& s) {
+    static const char* hex = "0123456789abcdef";
+    std::string out = "\"";
+    for (char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c < 0x20) {
+            out += "\\u00";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        } else {
+            out += ch;
+        }
+    }
+    return out + "\"";
+}
+
+std::string line_of(const finding& f) {
+    std::string line = std::string(to_string(f.level)) + " " + f.rule_id + " ";
+    if (!f.location.empty())
+        line += f.location + ": ";
+    return line + f.message;
+}
+
+} // namespace
+
+void write_text(std::ostream& out, const report& r) {
+    for (const auto& f : r.findings)
+        out << line_of(f) << "\n";
+    for (const auto& s : r.skipped)
+        out << "NOTE skipped " << s << "\n";
+    out << detail::sanitize(r.file.filename().string()) << ": " << r.errors() << " error"
+        << (r.errors() == 1 ? "" : "s") << ", " << r.warnings() << " warning"
+        << (r.warnings() == 1 ? "" : "s") << " (" << catalogue().size() << " rules)"
+        << (r.clean() ? ": clean" : "") << "\n";
+}
+
+void write_json(std::ostream& out, const report& r) {
+    out << "{\"file\":" << json_string(detail::sanitize(r.file.string())) << ",\"findings\":[";
+    for (std::size_t i = 0; i < r.findings.size(); ++i) {
+        const auto& f = r.findings[i];
+        const rule* rl = find_rule(f.rule_id);
+        out << (i != 0 ? "," : "") << "{\"id\":" << json_string(f.rule_id)
+            << ",\"severity\":" << json_string(f.level == severity::error ? "error" : "warning")
+            << ",\"location\":" << json_string(f.location) << ",\"message\":" << json_string(f.message)
+            << ",\"rule\":" << json_string(rl != nullptr ? rl->title : "")
+            << ",\"standard\":" << json_string(rl != nullptr ? rl->standard : "") << "}";
+    }
+    out << "],\"skipped\":[";
+    for (std::size_t i = 0; i < r.skipped.size(); ++i)
+        out << (i != 0 ? "," : "") << json_string(r.skipped[i]);
+    out << "],\"errors\":" << r.errors() << ",\"warnings\":" << r.warnings()
+        << ",\"clean\":" << (r.clean() ? "true" : "false") << "}\n";
+}
+
+void write_catalogue_markdown(std::ostream& out) {
+    out << "| id | severity | rule | FMI 2.0 |\n|---|---|---|---|\n";
+    for (const auto& r : catalogue())
+        out << "| `" << r.id << "` | " << (r.level == severity::error ? "error" : "warning") << " | "
+            << r.title << " | " << r.standard << " |\n";
+}
+
+} // namespace flm::check

@@ -1,0 +1,3 @@
+# End-to-end tests of flm-cosim subcommands that live in their own libraries (label e2e).
+# (tests/e2e/master is added by tests/unit/master/CMakeLists.txt, with the fixtures it needs.)
+add_subdirectory(paper)

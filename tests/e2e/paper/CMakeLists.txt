@@ -1,0 +1,36 @@
+# `flm-cosim paper` end to end (issue 8, label e2e). One CTest test runs the study into a results folder
+# (fixture setup); the GoogleTest cases check what it wrote. Release tree: all 24 runs. Sanitizer tree:
+# one length (0.75 m: Tables 5, 6 (75 cm row), 7, 14-16), to stay inside the CI budget.
+if(NOT TARGET flm_paper_app OR NOT TARGET flm_paper_ssp)
+  message(STATUS "tests/e2e/paper: skipped (needs master/paper and examples/paper)")
+  return()
+endif()
+
+set(results ${CMAKE_CURRENT_BINARY_DIR}/results)
+set(paper_args paper --out ${results} --jobs 2)
+if(NOT FLM_SANITIZE STREQUAL "")
+  set(subset 1)
+  list(APPEND paper_args --lengths 0.75)
+else()
+  set(subset 0)
+endif()
+add_test(NAME flm_paper_e2e_run COMMAND flm-cosim ${paper_args})
+set_tests_properties(flm_paper_e2e_run PROPERTIES LABELS e2e FIXTURES_SETUP flm_paper_results TIMEOUT 900)
+
+add_executable(flm_paper_e2e_tests paper_e2e_test.cpp)
+cmake_path(SET values_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../examples/paper/paper_values.csv")
+cmake_path(SET golden_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../examples/paper/golden/metrics.csv")
+target_compile_definitions(flm_paper_e2e_tests PRIVATE
+  FLM_COSIM="$<TARGET_FILE:flm-cosim>"
+  FLM_PAPER_RESULTS="${results}"
+  FLM_PAPER_SUBSET=${subset}
+  FLM_PAPER_SSP_DIR="${FLM_PAPER_SSP_DIR}"
+  FLM_PAPER_VALUES_CSV="${values_csv}"
+  FLM_PAPER_GOLDEN_CSV="${golden_csv}"
+  FLM_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  FLM_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
+target_link_libraries(flm_paper_e2e_tests PRIVATE flm_paper_metrics GTest::gtest_main flm_warnings)
+add_dependencies(flm_paper_e2e_tests flm-cosim flm_paper_ssp)
+gtest_discover_tests(flm_paper_e2e_tests
+  PROPERTIES LABELS e2e FIXTURES_REQUIRED flm_paper_results TIMEOUT 600
+  DISCOVERY_TIMEOUT 60)
