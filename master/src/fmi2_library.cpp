@@ -7,6 +7,24 @@
 
 namespace flm::master {
 
+const char* fmi2_status_name(fmi2Status s) noexcept {
+    switch (s) {
+    case fmi2OK:
+        return "fmi2OK";
+    case fmi2Warning:
+        return "fmi2Warning";
+    case fmi2Discard:
+        return "fmi2Discard";
+    case fmi2Error:
+        return "fmi2Error";
+    case fmi2Fatal:
+        return "fmi2Fatal";
+    case fmi2Pending:
+        return "fmi2Pending";
+    }
+    return "an invalid status";
+}
+
 namespace {
 
 template <class F>

@@ -116,6 +116,60 @@ bool model_description::output_depends_on(std::size_t output_index, std::size_t 
     return true; // not listed (non-conformant FMU): assume the worst
 }
 
+std::optional<var_type> var_type_from_element(const std::string& name) {
+    if (name == "Real")
+        return var_type::real;
+    if (name == "Integer")
+        return var_type::integer;
+    if (name == "Boolean")
+        return var_type::boolean;
+    if (name == "String")
+        return var_type::string;
+    if (name == "Enumeration")
+        return var_type::enumeration;
+    return std::nullopt;
+}
+
+std::optional<causality> causality_from_string(const std::string& s) {
+    if (s == "parameter")
+        return causality::parameter;
+    if (s == "calculatedParameter")
+        return causality::calculated_parameter;
+    if (s == "input")
+        return causality::input;
+    if (s == "output")
+        return causality::output;
+    if (s == "local")
+        return causality::local;
+    if (s == "independent")
+        return causality::independent;
+    return std::nullopt;
+}
+
+std::optional<variability> variability_from_string(const std::string& s) {
+    if (s == "constant")
+        return variability::constant;
+    if (s == "fixed")
+        return variability::fixed;
+    if (s == "tunable")
+        return variability::tunable;
+    if (s == "discrete")
+        return variability::discrete;
+    if (s == "continuous")
+        return variability::continuous;
+    return std::nullopt;
+}
+
+std::optional<initial_kind> initial_from_string(const std::string& s) {
+    if (s == "exact")
+        return initial_kind::exact;
+    if (s == "approx")
+        return initial_kind::approx;
+    if (s == "calculated")
+        return initial_kind::calculated;
+    return std::nullopt;
+}
+
 namespace {
 
 class parser {
@@ -175,20 +229,6 @@ private:
 
     xml_document doc_;
 };
-
-std::optional<var_type> type_from_element(const std::string& name) {
-    if (name == "Real")
-        return var_type::real;
-    if (name == "Integer")
-        return var_type::integer;
-    if (name == "Boolean")
-        return var_type::boolean;
-    if (name == "String")
-        return var_type::string;
-    if (name == "Enumeration")
-        return var_type::enumeration;
-    return std::nullopt;
-}
 
 model_description parser::run() {
     const xmlNode* root = doc_.root();
@@ -316,11 +356,11 @@ void parser::read_types(const xmlNode* n, model_description& md) {
         if (!names.insert(t.name).second)
             fail(s, "duplicate SimpleType name '" + t.name + "'");
         auto kids = children(s);
-        if (kids.size() != 1 || !type_from_element(name_of(kids.front())))
+        if (kids.size() != 1 || !var_type_from_element(name_of(kids.front())))
             fail(s, "SimpleType '" + t.name +
                         "' must contain exactly one of Real, Integer, Boolean, String, Enumeration");
         const xmlNode* e = kids.front();
-        t.type = *type_from_element(name_of(e));
+        t.type = *var_type_from_element(name_of(e));
         t.quantity = optional_text(e, "quantity");
         t.unit = optional_text(e, "unit");
         t.display_unit = optional_text(e, "displayUnit");
@@ -360,36 +400,6 @@ void parser::read_types(const xmlNode* n, model_description& md) {
     }
 }
 
-std::optional<causality> causality_from(const std::string& s) {
-    if (s == "parameter")
-        return causality::parameter;
-    if (s == "calculatedParameter")
-        return causality::calculated_parameter;
-    if (s == "input")
-        return causality::input;
-    if (s == "output")
-        return causality::output;
-    if (s == "local")
-        return causality::local;
-    if (s == "independent")
-        return causality::independent;
-    return std::nullopt;
-}
-
-std::optional<variability> variability_from(const std::string& s) {
-    if (s == "constant")
-        return variability::constant;
-    if (s == "fixed")
-        return variability::fixed;
-    if (s == "tunable")
-        return variability::tunable;
-    if (s == "discrete")
-        return variability::discrete;
-    if (s == "continuous")
-        return variability::continuous;
-    return std::nullopt;
-}
-
 scalar_variable parser::read_variable(const xmlNode* n, const model_description& md) {
     scalar_variable v;
     v.line = xmlGetLineNo(n);
@@ -408,7 +418,7 @@ scalar_variable parser::read_variable(const xmlNode* n, const model_description&
     }
     v.description = optional_text(n, "description");
     if (auto c = attribute(n, "causality")) {
-        auto parsed = causality_from(*c);
+        auto parsed = causality_from_string(*c);
         if (!parsed)
             fail(n, "variable '" + v.name + "': unknown causality '" + *c + "'");
         v.causality_ = *parsed;
@@ -417,17 +427,17 @@ scalar_variable parser::read_variable(const xmlNode* n, const model_description&
     for (const xmlNode* c : children(n)) {
         if (name_of(c) == "Annotations")
             continue;
-        if (type_node != nullptr || !type_from_element(name_of(c)))
+        if (type_node != nullptr || !var_type_from_element(name_of(c)))
             fail(c, "variable '" + v.name +
                         "': expected exactly one of Real, Integer, Boolean, String, Enumeration");
         type_node = c;
     }
     if (type_node == nullptr)
         fail(n, "variable '" + v.name + "': no type element (Real, Integer, Boolean, String, Enumeration)");
-    v.type = *type_from_element(name_of(type_node));
+    v.type = *var_type_from_element(name_of(type_node));
 
     if (auto s = attribute(n, "variability")) {
-        auto parsed = variability_from(*s);
+        auto parsed = variability_from_string(*s);
         if (!parsed)
             fail(n, "variable '" + v.name + "': unknown variability '" + *s + "'");
         v.variability_ = *parsed;
@@ -517,14 +527,10 @@ scalar_variable parser::read_variable(const xmlNode* n, const model_description&
         def = initial_kind::none;
     v.initial = def;
     if (auto i = attribute(n, "initial")) {
-        if (*i == "exact")
-            v.initial = initial_kind::exact;
-        else if (*i == "approx")
-            v.initial = initial_kind::approx;
-        else if (*i == "calculated")
-            v.initial = initial_kind::calculated;
-        else
+        const auto parsed = initial_from_string(*i);
+        if (!parsed)
             fail(n, "variable '" + v.name + "': unknown initial '" + *i + "'");
+        v.initial = *parsed;
         if (c == causality::input || c == causality::independent)
             fail(n, "variable '" + v.name + "': inputs and the independent variable have no 'initial'");
         if (c == causality::parameter && v.initial != initial_kind::exact)

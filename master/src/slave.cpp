@@ -54,24 +54,6 @@ fmu::fmu(const std::filesystem::path& fmu_file)
 
 namespace {
 
-const char* status_name(fmi2Status s) {
-    switch (s) {
-    case fmi2OK:
-        return "fmi2OK";
-    case fmi2Warning:
-        return "fmi2Warning";
-    case fmi2Discard:
-        return "fmi2Discard";
-    case fmi2Error:
-        return "fmi2Error";
-    case fmi2Fatal:
-        return "fmi2Fatal";
-    case fmi2Pending:
-        return "fmi2Pending";
-    }
-    return "invalid status";
-}
-
 // Process-wide by nature: canBeInstantiatedOnlyOncePerProcess is about this process.
 std::mutex once_mutex;
 std::set<std::string> once_guids;
@@ -105,7 +87,7 @@ void fmu_logger(fmi2ComponentEnvironment env, fmi2String instance_name, fmi2Stat
         std::string line =
             std::string(instance_name != nullptr && *instance_name != '\0' ? instance_name
                                                                            : ctx->instance.c_str()) +
-            " [" + status_name(status) + "]";
+            " [" + fmi2_status_name(status) + "]";
         if (category != nullptr && *category != '\0')
             line += std::string(" ") + category;
         line += ": " + text;
@@ -169,7 +151,7 @@ public:
             if (state_ == state::initialising || state_ == state::stepping) {
                 const fmi2Status s = fn_.terminate(component_);
                 if (trace_)
-                    trace(std::string("fmi2Terminate() -> ") + status_name(s));
+                    trace(std::string("fmi2Terminate() -> ") + fmi2_status_name(s));
             }
             fn_.freeInstance(component_);
             if (trace_)
@@ -192,14 +174,14 @@ public:
                 "fmi2SetupExperiment(toleranceDefined=" + std::string(tolerance ? "fmi2True" : "fmi2False") +
                 ", tolerance=" + format_real(tolerance.value_or(0.0)) + ", startTime=" + format_real(start) +
                 ", stopTimeDefined=" + (stop ? "fmi2True" : "fmi2False") +
-                ", stopTime=" + format_real(stop.value_or(0.0)) + ") -> " + status_name(s));
+                ", stopTime=" + format_real(stop.value_or(0.0)) + ") -> " + fmi2_status_name(s));
         check(s, "fmi2SetupExperiment");
     }
 
     void enter_initialization_mode() override {
         const fmi2Status s = fn_.enterInitializationMode(component_);
         if (trace_)
-            trace(std::string("fmi2EnterInitializationMode() -> ") + status_name(s));
+            trace(std::string("fmi2EnterInitializationMode() -> ") + fmi2_status_name(s));
         check(s, "fmi2EnterInitializationMode");
         state_ = state::initialising;
     }
@@ -207,7 +189,7 @@ public:
     void exit_initialization_mode() override {
         const fmi2Status s = fn_.exitInitializationMode(component_);
         if (trace_)
-            trace(std::string("fmi2ExitInitializationMode() -> ") + status_name(s));
+            trace(std::string("fmi2ExitInitializationMode() -> ") + fmi2_status_name(s));
         check(s, "fmi2ExitInitializationMode");
         state_ = state::stepping;
     }
@@ -216,7 +198,7 @@ public:
         const fmi2Status s = fn_.doStep(component_, t, h, fmi2True);
         if (trace_)
             trace("fmi2DoStep(currentCommunicationPoint=" + format_real(t) + ", communicationStepSize=" +
-                  format_real(h) + ", noSetFMUStatePriorToCurrentPoint=fmi2True) -> " + status_name(s));
+                  format_real(h) + ", noSetFMUStatePriorToCurrentPoint=fmi2True) -> " + fmi2_status_name(s));
         time_ = t;
         if (s == fmi2Pending)
             fail("fmi2DoStep",
@@ -231,7 +213,7 @@ public:
             return;
         const fmi2Status s = fn_.terminate(component_);
         if (trace_)
-            trace(std::string("fmi2Terminate() -> ") + status_name(s));
+            trace(std::string("fmi2Terminate() -> ") + fmi2_status_name(s));
         state_ = state::terminated;
         check(s, "fmi2Terminate");
     }
@@ -328,14 +310,14 @@ private:
                   const std::string& values) {
         if (trace_)
             trace(std::string(fn) + "(vr=" + join_vrs(vrs) + ", nvr=" + std::to_string(vrs.size()) + ") -> " +
-                  status_name(s) + " value=[" + values + "]");
+                  fmi2_status_name(s) + " value=[" + values + "]");
         check(s, fn);
     }
     void call_set(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
                   const std::string& values) {
         if (trace_)
             trace(std::string(fn) + "(vr=" + join_vrs(vrs) + ", nvr=" + std::to_string(vrs.size()) +
-                  ", value=[" + values + "]) -> " + status_name(s));
+                  ", value=[" + values + "]) -> " + fmi2_status_name(s));
         check(s, fn);
     }
 

@@ -46,24 +46,6 @@ struct dl_closer {
     void operator()(void* h) const noexcept { dlclose(h); }
 };
 
-const char* status_name(fmi2Status s) {
-    switch (s) {
-    case fmi2OK:
-        return "fmi2OK";
-    case fmi2Warning:
-        return "fmi2Warning";
-    case fmi2Discard:
-        return "fmi2Discard";
-    case fmi2Error:
-        return "fmi2Error";
-    case fmi2Fatal:
-        return "fmi2Fatal";
-    case fmi2Pending:
-        return "fmi2Pending";
-    }
-    return "an invalid status";
-}
-
 struct log_context {
     std::string last_error;
 };
@@ -96,7 +78,8 @@ private:
     bool status(const char* rule_id, const char* function, fmi2Status s, double t) {
         if (s == fmi2OK || s == fmi2Warning)
             return true;
-        std::string msg = std::string(function) + " returned " + status_name(s) + " at t=" + format_real(t);
+        std::string msg =
+            std::string(function) + " returned " + master::fmi2_status_name(s) + " at t=" + format_real(t);
         if (s != fmi2OK && s != fmi2Warning && s != fmi2Discard && s != fmi2Error && s != fmi2Fatal &&
             s != fmi2Pending)
             msg =

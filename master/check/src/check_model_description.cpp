@@ -46,49 +46,6 @@ bool c_identifier(const std::string& s) {
                        [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
-std::optional<var_type> type_from_element(const std::string& name) {
-    if (name == "Real")
-        return var_type::real;
-    if (name == "Integer")
-        return var_type::integer;
-    if (name == "Boolean")
-        return var_type::boolean;
-    if (name == "String")
-        return var_type::string;
-    if (name == "Enumeration")
-        return var_type::enumeration;
-    return std::nullopt;
-}
-
-std::optional<causality> causality_from(const std::string& s) {
-    static const std::map<std::string, causality> m = {
-        {"parameter", causality::parameter}, {"calculatedParameter", causality::calculated_parameter},
-        {"input", causality::input},         {"output", causality::output},
-        {"local", causality::local},         {"independent", causality::independent}};
-    auto it = m.find(s);
-    return it == m.end() ? std::nullopt : std::optional(it->second);
-}
-
-std::optional<variability> variability_from(const std::string& s) {
-    static const std::map<std::string, variability> m = {{"constant", variability::constant},
-                                                         {"fixed", variability::fixed},
-                                                         {"tunable", variability::tunable},
-                                                         {"discrete", variability::discrete},
-                                                         {"continuous", variability::continuous}};
-    auto it = m.find(s);
-    return it == m.end() ? std::nullopt : std::optional(it->second);
-}
-
-std::optional<initial_kind> initial_from(const std::string& s) {
-    if (s == "exact")
-        return initial_kind::exact;
-    if (s == "approx")
-        return initial_kind::approx;
-    if (s == "calculated")
-        return initial_kind::calculated;
-    return std::nullopt;
-}
-
 struct simple_type {
     var_type type = var_type::real;
     std::string unit;
@@ -354,14 +311,14 @@ void walker::types(const xmlNode* n) {
             continue;
         }
         auto kids = children(s);
-        if (kids.size() != 1 || !type_from_element(name_of(kids.front()))) {
+        if (kids.size() != 1 || !master::var_type_from_element(name_of(kids.front()))) {
             add("MD-007", s,
                 who + " must contain exactly one of Real, Integer, Boolean, String, Enumeration");
             continue;
         }
         const xmlNode* e = kids.front();
         simple_type t;
-        t.type = *type_from_element(name_of(e));
+        t.type = *master::var_type_from_element(name_of(e));
         t.unit = attribute(e, "unit").value_or("");
         check_unit(e, who);
         t.min = bound_attr(e, t.type, "min", who);
@@ -494,7 +451,7 @@ void walker::read_variable(const xmlNode* n) {
 
     bool enums_ok = true;
     if (auto c = attribute(n, "causality")) {
-        v.causality_ = causality_from(*c);
+        v.causality_ = master::causality_from_string(*c);
         if (!v.causality_) {
             add("MD-005", n, who + ": unknown causality '" + *c + "'");
             enums_ok = false;
@@ -505,7 +462,7 @@ void walker::read_variable(const xmlNode* n) {
     for (const xmlNode* c : children(n)) {
         if (name_of(c) == "Annotations")
             continue;
-        if (!type_from_element(name_of(c))) {
+        if (!master::var_type_from_element(name_of(c))) {
             add("MD-007", c, who + ": unexpected element <" + name_of(c) + ">");
             continue;
         }
@@ -514,7 +471,7 @@ void walker::read_variable(const xmlNode* n) {
             continue;
         }
         v.type_node = c;
-        v.type = type_from_element(name_of(c));
+        v.type = master::var_type_from_element(name_of(c));
     }
     if (v.type_node == nullptr) {
         add("MD-007", n, who + ": no type element (Real, Integer, Boolean, String, Enumeration)");
@@ -524,7 +481,7 @@ void walker::read_variable(const xmlNode* n) {
     const xmlNode* t = v.type_node;
 
     if (auto s = attribute(n, "variability")) {
-        v.variability_ = variability_from(*s);
+        v.variability_ = master::variability_from_string(*s);
         if (!v.variability_) {
             add("MD-005", n, who + ": unknown variability '" + *s + "'");
             enums_ok = false;
@@ -536,7 +493,7 @@ void walker::read_variable(const xmlNode* n) {
     }
     std::optional<initial_kind> explicit_initial;
     if (auto i = attribute(n, "initial")) {
-        explicit_initial = initial_from(*i);
+        explicit_initial = master::initial_from_string(*i);
         if (!explicit_initial) {
             add("MD-005", n, who + ": unknown initial '" + *i + "'");
             enums_ok = false;

@@ -10,6 +10,9 @@
 
 namespace flm::master {
 
+/// "fmi2OK", "fmi2Error", ...; "an invalid status" for a value outside the enum.
+const char* fmi2_status_name(fmi2Status s) noexcept;
+
 /// fmi2 function pointers. Optional ones are nullptr when the FMU does not export them.
 struct fmi2_functions {
     // Required of every co-simulation FMU.

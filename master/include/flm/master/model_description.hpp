@@ -22,6 +22,13 @@ const char* to_string(causality c) noexcept;
 const char* to_string(variability v) noexcept;
 const char* to_string(initial_kind i) noexcept;
 
+/// The standard's spellings back to the enums ("Real", "calculatedParameter", "tunable",
+/// "exact", ...); nullopt for anything else.
+std::optional<var_type> var_type_from_element(const std::string& element);
+std::optional<causality> causality_from_string(const std::string& text);
+std::optional<variability> variability_from_string(const std::string& text);
+std::optional<initial_kind> initial_from_string(const std::string& text);
+
 /// The fmi2 value class a type travels through: enumeration and integer share one.
 inline bool same_api_type(var_type a, var_type b) noexcept {
     auto api = [](var_type t) {
