@@ -64,7 +64,7 @@ instance::instance(std::string name, const fmi2CallbackFunctions& functions, mod
         categories_.push_back(c.name);
     for (const auto& c : info_.extra_log_categories)
         categories_.push_back(c.name);
-    enabled_.assign(categories_.size(), true);
+    enabled_.assign(categories_.size(), false);
 }
 
 instance::~instance() {
@@ -113,7 +113,8 @@ instance* instance::create(fmi2String name, fmi2Type type, fmi2String guid, fmi2
         }
         auto self = std::unique_ptr<instance>(
             new instance(name, *functions, std::move(info), decode_file_uri(resource_location)));
-        self->logging_on_ = logging_on != fmi2False;
+        // loggingOn sets every category; fmi2SetDebugLogging then changes them one by one.
+        self->enabled_.assign(self->categories_.size(), logging_on != fmi2False);
         self->make_model();
         self->guid_ = interface_guid(self->info_, self->model_->variables());
         if (guid == nullptr || self->guid_ != guid) {
@@ -135,12 +136,12 @@ bool instance::category_enabled(std::string_view category) const noexcept {
         if (categories_[i] == category)
             return enabled_[i];
     }
-    return true;
+    return false; // not declared in <LogCategories>: only errors get through
 }
 
 void instance::log(fmi2Status status, std::string_view category, std::string_view text) noexcept {
     const bool always = status == fmi2Error || status == fmi2Fatal;
-    if (!always && !(logging_on_ && category_enabled(category)))
+    if (!always && !category_enabled(category))
         return;
     try {
         const std::string cat(category);
@@ -153,7 +154,7 @@ void instance::log(fmi2Status status, std::string_view category, std::string_vie
 }
 
 void instance::log_call(const char* fn) noexcept {
-    if (logging_on_ && category_enabled("logCalls"))
+    if (category_enabled("logCalls"))
         log(fmi2OK, "logCalls", fn);
 }
 
@@ -225,9 +226,6 @@ fmi2Status instance::set_debug_logging(fmi2Boolean on, size_t n, const fmi2Strin
         }
     }
     enabled_ = std::move(enabled);
-    logging_on_ = on != fmi2False || std::find(enabled_.begin(), enabled_.end(), true) != enabled_.end();
-    if (on == fmi2False && n == 0)
-        logging_on_ = false;
     return fmi2OK;
 }
 

@@ -108,9 +108,8 @@ private:
     std::string resource_dir_;
     std::unique_ptr<model> model_;
 
-    bool logging_on_ = false;
     std::vector<std::string> categories_;
-    std::vector<bool> enabled_;
+    std::vector<bool> enabled_; ///< per category of categories_: debug logging on or off
 
     phase phase_ = instantiated;
     double start_time_ = 0.0;

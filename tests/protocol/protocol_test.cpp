@@ -800,14 +800,25 @@ TEST_P(protocol, percent_in_a_message_arrives_intact) {
 
 TEST_P(protocol, debug_logging_categories) {
     log_sink sink;
-    fmi2Component c = instantiate(sink);
+    fmi2Component c = instantiate(sink); // loggingOn = fmi2False: every category off
     const fmi2String calls_cat[] = {"logCalls"};
     ASSERT_EQ(f().SetDebugLogging(c, fmi2True, 1, calls_cat), fmi2OK);
     drive(c, fmu_state::step_complete);
-    EXPECT_TRUE(sink.contains("fmi2DoStep") || sink.contains("fmi2ExitInitializationMode"));
-    ASSERT_EQ(f().SetDebugLogging(c, fmi2False, 0, nullptr), fmi2OK);
+    EXPECT_TRUE(sink.contains("fmi2ExitInitializationMode"));
+    for (const auto& r : sink.records) {
+        EXPECT_EQ(r.category, "logCalls")
+            << "enabling one category must not enable the others: " << r.message;
+    }
+    ASSERT_EQ(f().SetDebugLogging(c, fmi2False, 1, calls_cat), fmi2OK);
     sink.clear();
     run(c, 2);
+    EXPECT_TRUE(sink.records.empty());
+    ASSERT_EQ(f().SetDebugLogging(c, fmi2True, 0, nullptr), fmi2OK); // all categories
+    run(c, 1, 2 * md().default_step);
+    EXPECT_TRUE(sink.contains("fmi2DoStep"));
+    ASSERT_EQ(f().SetDebugLogging(c, fmi2False, 0, nullptr), fmi2OK);
+    sink.clear();
+    run(c, 1, 3 * md().default_step);
     EXPECT_TRUE(sink.records.empty());
     f().FreeInstance(c);
 }
