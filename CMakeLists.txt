@@ -16,6 +16,7 @@ option(FLM_WARNINGS_AS_ERRORS "Treat warnings in flm-fmu's own code as errors" O
 set(FLM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
 option(FLM_BUILD_TESTS "Build the test suites" ON)
 option(FLM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang; see tests/fuzz)" OFF)
 set(FLM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only shared material (paper, FMI 2.0 XSD); optional")
 
@@ -46,4 +47,7 @@ add_subdirectory(master)
 add_subdirectory(examples)
 if(FLM_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(FLM_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(tests/fuzz)
 endif()

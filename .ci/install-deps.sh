@@ -8,6 +8,7 @@ packages=(
   libzip-dev zipcmp zipmerge ziptool zip unzip
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox clang-format binutils
+  clang-14 libclang-rt-14-dev   # libFuzzer and ThreadSanitizer trees (tests/fuzz, tests/hardening)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -33,9 +33,9 @@ add_executable(flm-cosim
 target_link_libraries(flm-cosim PRIVATE flm_master flm_warnings)
 set_target_properties(flm-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/check/CMakeLists.txt)
-  add_subdirectory(check)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/paper/CMakeLists.txt)
-  add_subdirectory(paper)
-endif()
+# Subcommands in their own libraries; each links itself into flm-cosim and defines FLM_HAVE_<NAME>.
+foreach(sub check paper sweep bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

@@ -1,8 +1,14 @@
 # Tests mirror the layout: unit/<module>, protocol/ (every FMU), e2e/ (the master CLI).
 include(GoogleTest)
-set(FLM_TEST_DIRS "unit/modelDescription;unit/plant;unit/design;unit/master;unit/check;unit/paper;protocol;e2e"
-    CACHE STRING "Test folders to build (all by default)")
-foreach(dir ${FLM_TEST_DIRS})
+set(FLM_TEST_DIRS "" CACHE STRING "Test folders to build (empty: all of them)")
+set(flm_all_test_dirs
+  unit/modelDescription unit/plant unit/design unit/master unit/check unit/paper unit/sweep unit/isolation
+  protocol hardening crosscheck e2e bench)
+set(flm_test_dirs ${FLM_TEST_DIRS})
+if(NOT flm_test_dirs)
+  set(flm_test_dirs ${flm_all_test_dirs})
+endif()
+foreach(dir ${flm_test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

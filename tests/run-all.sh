@@ -2,13 +2,30 @@
 # The README's test command: install the Debian packages, build, and run every test.
 #   bash tests/run-all.sh              release tree (build/), warnings as errors, format check
 #   bash tests/run-all.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer tree (build-asan/)
+#   bash tests/run-all.sh --fuzz       clang libFuzzer tree (build-fuzz/): each fuzzer for 30 s
+#   bash tests/run-all.sh --tsan       ThreadSanitizer tree (build-tsan/): the FMUs and the concurrency test
+#   bash tests/run-all.sh --all        all four, in that order (what .ci/run does)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=release
-[ "${1:-}" = "--sanitize" ] && mode=sanitize
+case "${1:-}" in
+  "") ;;
+  --sanitize) mode=sanitize ;;
+  --fuzz) mode=fuzz ;;
+  --tsan) mode=tsan ;;
+  --all)
+    for m in "" --sanitize --fuzz --tsan; do bash "$0" $m; done
+    exit 0 ;;
+  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--all]" >&2; exit 2 ;;
+esac
 
 bash "$root/.ci/install-deps.sh"
 jobs=$(nproc)
+
+case "$mode" in
+  fuzz) exec bash "$root/tests/fuzz/run.sh" "$root/build-fuzz" ;;
+  tsan) exec bash "$root/tests/hardening/run-tsan.sh" "$root/build-tsan" ;;
+esac
 
 if [ "$mode" = release ]; then
   echo "== format check (clang-format 14)"

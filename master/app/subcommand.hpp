@@ -26,5 +26,9 @@ int run_run(const std::vector<std::string>& args);
 // links itself into flm-cosim and defines FLM_HAVE_<NAME> on it.
 int run_check(const std::vector<std::string>& args);
 int run_paper(const std::vector<std::string>& args);
+int run_sweep(const std::vector<std::string>& args); // master/sweep (FLM_HAVE_SWEEP)
+int run_merge(const std::vector<std::string>& args); // master/sweep (FLM_HAVE_SWEEP)
+int run_bench(const std::vector<std::string>& args); // master/bench (FLM_HAVE_BENCH)
+int run_slave(const std::vector<std::string>& args); // isolation child (FLM_HAVE_SLAVE)
 
 } // namespace flm::cosim_app

@@ -14,6 +14,17 @@ std::span<const subcommand> subcommands() {
 #ifdef FLM_HAVE_PAPER
         {"paper", "run the paper's study: 24 scenarios, metrics, report and figures", run_paper},
 #endif
+#ifdef FLM_HAVE_SWEEP
+        {"sweep", "run one system many times over varied parameters (grid or random samples, shards)",
+         run_sweep},
+        {"merge", "join the sweep.csv files of shards, checking for missing and duplicate runs", run_merge},
+#endif
+#ifdef FLM_HAVE_BENCH
+        {"bench", "measure the master's overhead, the FMUs' steps and the paper suite", run_bench},
+#endif
+#ifdef FLM_HAVE_SLAVE
+        {"slave", "serve one FMU instance over a pipe (used by --isolate; not for direct use)", run_slave},
+#endif
     };
     return table;
 }
