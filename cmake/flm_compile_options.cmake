@@ -6,6 +6,9 @@ add_library(flm_warnings INTERFACE)
 target_compile_options(flm_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wnon-virtual-dtor>
   $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion>)
+# Clang's -Wconversion also turns on -Wsign-conversion, which GCC's does not in C++: keep the
+# clang trees (fuzz, tsan) to the same set of warnings as the GCC trees.
+target_compile_options(flm_warnings INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,Clang>:-Wno-sign-conversion>)
 # GCC advises against -Werror together with sanitizers, so the sanitizer tree only warns.
 if(FLM_WARNINGS_AS_ERRORS AND FLM_SANITIZE STREQUAL "")
   target_compile_options(flm_warnings INTERFACE -Werror)

@@ -1,2 +1,3 @@
 # Examples are added by their issues.
 add_subdirectory(paper)
+add_subdirectory(crosscheck)

@@ -1,21 +1,27 @@
 // flm_plant: the rotary flexible link of paper Sec. 3 as an FMI 2.0 co-simulation FMU.
 //   x = [theta, alpha, theta_dot, alpha_dot],  x' = A x + B V_m + E tau_d   (Eq. 1, Table 1)
 //   tip = theta + alpha                                                     (Eq. 2)
-// integrated by CVODE over each communication step with the inputs held, plus the paper's
-// disturbance (Sec. 7.2): the hub angle jumps by disturbance_angle at disturbance_time.
+// advanced over each communication step with the inputs held, plus the paper's disturbance
+// (Sec. 7.2): the hub angle jumps by disturbance_angle at disturbance_time. Two solvers:
+//   solver = "cvode"       SUNDIALS CVODE (BDF), restarted at every step because the held input jumps;
+//   solver = "exact_hold"  x(t + h) = Phi(h) x + Gamma(h) u, exact for this linear plant and ~100x faster.
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "flm/fmu/model.hpp"
 #include "flm/plant/cvode_integrator.hpp"
+#include "flm/plant/exact_hold.hpp"
 #include "flm/plant/state_space.hpp"
 
 namespace {
 
 using flm::plant::cvode_integrator;
+using flm::plant::exact_hold_stepper;
 
 class flexible_link_plant final : public flm::fmu::model {
 public:
@@ -45,6 +51,10 @@ public:
         parameter("alpha_0", &alpha_0_).unit("rad").display_unit("deg").describe("Initial link deflection");
         parameter("theta_dot_0", &theta_dot_0_).unit("rad/s").describe("Initial hub velocity");
         parameter("alpha_dot_0", &alpha_dot_0_).unit("rad/s").describe("Initial deflection velocity");
+        parameter("solver", &solver_)
+            .describe(
+                "\"cvode\": SUNDIALS CVODE, tolerances rtol/atol; \"exact_hold\": exact solution with the "
+                "inputs held over each step (matrix exponential; rtol/atol unused)");
         parameter("rtol", &rtol_)
             .min(0)
             .describe("CVODE relative tolerance (fmi2SetupExperiment's tolerance overrides it when defined)");
@@ -79,6 +89,9 @@ public:
     }
 
     void update_parameters() override {
+        if (solver_ != "cvode" && solver_ != "exact_hold")
+            throw std::invalid_argument("solver = \"" + solver_ + "\": expected \"cvode\" or \"exact_hold\"");
+        use_exact_ = solver_ == "exact_hold";
         ss_ = flm::plant::state_space(p_); // throws on non-physical parameters
         J_link_ = p_.J_link();
         if (initializing()) {
@@ -86,6 +99,7 @@ public:
             disturbance_applied_ = false;
         }
         integrator_.reset(); // parameters changed: rebuild with the new A, B and tolerances
+        exact_.reset();
     }
 
     void update_outputs() override { tip_ = x_[0] + x_[1]; }
@@ -99,23 +113,25 @@ public:
     void do_step(double t, double h) override {
         const double t_end = t + h;
         const double u = V_max_ > 0.0 ? std::clamp(V_m_, -V_max_, V_max_) : V_m_;
-        ensure_integrator(t);
+        start_solver(t);
+        double t_now = t;
         if (d_angle_ != 0.0 && !disturbance_applied_) {
             if (t_d_ > t + tol(t_d_) && t_d_ < t_end - tol(t_d_)) {
-                // Strictly inside the step: stop there, jump, re-initialise, continue.
-                integrator_->advance(t_d_, u, tau_d_, x_);
+                // Strictly inside the step: stop there, jump, restart, continue.
+                advance(t_d_, t_d_ - t, u);
+                t_now = t_d_;
                 apply_disturbance();
-                integrator_->set_state(t_d_, x_);
+                restart_solver(t_now);
             } else if (t_d_ <= t + tol(t_d_)) {
                 apply_disturbance();
-                integrator_->set_state(t, x_);
+                restart_solver(t_now);
             }
         }
-        integrator_->advance(t_end, u, tau_d_, x_);
+        advance(t_end, t_now == t ? h : t_end - t_now, u);
         // Right-continuous jump: a step ending at t_d already shows theta + angle.
         if (d_angle_ != 0.0 && !disturbance_applied_ && std::fabs(t_end - t_d_) <= tol(t_d_)) {
             apply_disturbance();
-            integrator_->set_state(t_end, x_);
+            restart_solver(t_end);
         }
         update_outputs();
     }
@@ -140,7 +156,15 @@ private:
         disturbance_applied_ = true;
     }
 
-    void ensure_integrator(double t) {
+    bool exact() const { return use_exact_; }
+
+    // Makes the solver ready to start at t: CVODE continues only when it already stands at t.
+    void start_solver(double t) {
+        if (exact()) {
+            if (!exact_)
+                exact_ = std::make_unique<exact_hold_stepper>(ss_);
+            return;
+        }
         if (integrator_ && std::fabs(integrator_->time() - t) <= tol(t))
             return;
         if (!integrator_) {
@@ -152,8 +176,24 @@ private:
         integrator_->reset(ss_, t, x_);
     }
 
+    // After a jump of x at t.
+    void restart_solver(double t) {
+        if (!exact())
+            integrator_->set_state(t, x_);
+    }
+
+    // To t_to, a duration dt later (dt passed as given, so that the fixed step hits exact_'s cache).
+    void advance(double t_to, double dt, double u) {
+        if (exact())
+            exact_->advance(dt, u, tau_d_, x_);
+        else
+            integrator_->advance(t_to, u, tau_d_, x_);
+    }
+
     flm::plant::plant_parameters p_;
     double theta_0_ = 0.0, alpha_0_ = 0.0, theta_dot_0_ = 0.0, alpha_dot_0_ = 0.0;
+    std::string solver_ = "cvode";
+    bool use_exact_ = false;
     double rtol_ = cvode_integrator::default_rtol;
     double atol_ = cvode_integrator::default_atol;
     double V_max_ = 0.0;
@@ -170,6 +210,7 @@ private:
     bool disturbance_applied_ = false;
     flm::plant::state_space_model ss_{};
     std::unique_ptr<cvode_integrator> integrator_;
+    std::unique_ptr<exact_hold_stepper> exact_;
 };
 
 } // namespace
@@ -179,7 +220,7 @@ flm::fmu::model_info flm::fmu::describe_model() {
     info.model_identifier = "flm_plant";
     info.model_name = "flm_plant";
     info.description = "Single flexible-link manipulator (servo-driven rotary flexible link), paper Eq. 1-3, "
-                       "integrated with SUNDIALS CVODE";
+                       "integrated with SUNDIALS CVODE or solved exactly over each held-input step";
     info.experiment = {0.0, 5.0, std::nullopt, 1e-4};
     info.extra_log_categories = {{"logSolver", "CVODE warnings and errors"}};
     return info;

@@ -8,6 +8,9 @@ add_library(flm_master STATIC
   src/model_description.cpp
   src/fmi2_library.cpp
   src/slave.cpp
+  src/slave_protocol.cpp
+  src/slave_server.cpp
+  src/isolated_slave.cpp
   src/system.cpp
   src/ssp_reader.cpp
   src/fixed_step_algorithm.cpp
@@ -29,9 +32,11 @@ add_executable(flm-cosim
   app/common.cpp
   app/cmd_info.cpp
   app/cmd_simulate.cpp
-  app/cmd_run.cpp)
+  app/cmd_run.cpp
+  app/cmd_slave.cpp)
 target_link_libraries(flm-cosim PRIVATE flm_master flm_warnings)
 set_target_properties(flm-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_compile_definitions(flm-cosim PRIVATE FLM_HAVE_SLAVE) # --isolate's child (app/cmd_slave.cpp)
 
 # Subcommands in their own libraries; each links itself into flm-cosim and defines FLM_HAVE_<NAME>.
 foreach(sub check paper sweep bench)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <type_traits>
 #include <utility>
 
@@ -37,11 +38,15 @@ struct linsol_deleter {
 struct cvode_deleter {
     void operator()(void* mem) const noexcept { CVodeFree(&mem); }
 };
+struct nonlinsol_deleter {
+    void operator()(SUNNonlinearSolver s) const noexcept { SUNNonlinSolFree(s); }
+};
 using context_ptr = std::unique_ptr<std::remove_pointer_t<SUNContext>, context_deleter>;
 using vector_ptr = std::unique_ptr<std::remove_pointer_t<N_Vector>, vector_deleter>;
 using matrix_ptr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, matrix_deleter>;
 using linsol_ptr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, linsol_deleter>;
 using cvode_ptr = std::unique_ptr<void, cvode_deleter>;
+using nonlinsol_ptr = std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, nonlinsol_deleter>;
 
 // CVodeGetReturnFlagName returns a malloc'ed string the caller frees (SUNDIALS 6.4 CVODE guide).
 std::string name_of(char* raw, long flag) {
@@ -91,6 +96,7 @@ struct cvode_integrator::impl {
     double rtol;
     double atol;
     reinit_policy policy;
+    cvode_method method;
     long max_steps = 500;
 
     double t = std::numeric_limits<double>::quiet_NaN();
@@ -104,10 +110,12 @@ struct cvode_integrator::impl {
     context_ptr ctx;
     vector_ptr y;
     matrix_ptr J;
-    linsol_ptr LS;
+    linsol_ptr LS;     ///< bdf only
+    nonlinsol_ptr NLS; ///< adams only (fixed point); bdf uses CVODE's default Newton solver
     cvode_ptr mem;
 
-    impl(double rt, double at, reinit_policy p) : rtol(rt), atol(at), policy(p) {}
+    impl(double rt, double at, reinit_policy p, cvode_method me)
+        : rtol(rt), atol(at), policy(p), method(me) {}
 
     void check(int flag, const char* fn) const {
         if (flag < 0) {
@@ -250,8 +258,12 @@ void cvode_integrator::impl::restart() {
         check(CVodeInit(m, rhs, t, y.get()), "CVodeInit");
         check(CVodeSetUserData(m, this), "CVodeSetUserData");
         check(CVodeSStolerances(m, rtol, atol), "CVodeSStolerances");
-        check_ls(CVodeSetLinearSolver(m, LS.get(), J.get()), "CVodeSetLinearSolver");
-        check_ls(CVodeSetJacFn(m, jacobian), "CVodeSetJacFn");
+        if (method == cvode_method::bdf) {
+            check_ls(CVodeSetLinearSolver(m, LS.get(), J.get()), "CVodeSetLinearSolver");
+            check_ls(CVodeSetJacFn(m, jacobian), "CVodeSetJacFn");
+        } else {
+            check(CVodeSetNonlinearSolver(m, NLS.get()), "CVodeSetNonlinearSolver");
+        }
         check(CVodeSetMaxNumSteps(m, max_steps), "CVodeSetMaxNumSteps");
         cvode_initialised = true;
     } else {
@@ -264,7 +276,7 @@ void cvode_integrator::impl::restart() {
     needs_reinit = false;
 }
 
-cvode_integrator::cvode_integrator(double rtol, double atol, reinit_policy policy) {
+cvode_integrator::cvode_integrator(double rtol, double atol, reinit_policy policy, cvode_method method) {
     if (!std::isfinite(rtol) || rtol <= 0.0) {
         throw std::invalid_argument("cvode_integrator: rtol must be finite and positive, got " +
                                     number(rtol));
@@ -273,21 +285,25 @@ cvode_integrator::cvode_integrator(double rtol, double atol, reinit_policy polic
         throw std::invalid_argument("cvode_integrator: atol must be finite and positive, got " +
                                     number(atol));
     }
-    auto p = std::make_unique<impl>(rtol, atol, policy);
+    auto p = std::make_unique<impl>(rtol, atol, policy, method);
     SUNContext c = nullptr;
     if (SUNContext_Create(nullptr, &c) != 0 || c == nullptr) {
         throw integrator_error(-1, "SUNContext_Create", "cvode_integrator: SUNContext_Create failed");
     }
     p->ctx.reset(c);
     p->y.reset(N_VNew_Serial(n_states, c));
-    if (p->y) {
+    bool solver_ok = false;
+    if (p->y && method == cvode_method::bdf) {
         p->J.reset(SUNDenseMatrix(n_states, n_states, c));
+        if (p->J)
+            p->LS.reset(SUNLinSol_Dense(p->y.get(), p->J.get(), c));
+        solver_ok = p->LS != nullptr;
+    } else if (p->y) {
+        p->NLS.reset(SUNNonlinSol_FixedPoint(p->y.get(), 0, c));
+        solver_ok = p->NLS != nullptr;
     }
-    if (p->J) {
-        p->LS.reset(SUNLinSol_Dense(p->y.get(), p->J.get(), c));
-    }
-    if (p->LS) {
-        p->mem.reset(CVodeCreate(CV_BDF, c));
+    if (solver_ok) {
+        p->mem.reset(CVodeCreate(method == cvode_method::bdf ? CV_BDF : CV_ADAMS, c));
     }
     if (!p->mem) {
         throw integrator_error(CV_MEM_FAIL, flag_name(CV_MEM_FAIL),
@@ -428,6 +444,9 @@ double cvode_integrator::rtol() const {
 }
 double cvode_integrator::atol() const {
     return live(impl_).atol;
+}
+cvode_method cvode_integrator::method() const {
+    return live(impl_).method;
 }
 
 } // namespace flm::plant

@@ -62,7 +62,9 @@ int run_run(const std::vector<std::string>& argv) {
             "Step: --step-size, else the org.flm-fmu stepSize annotation, else the FMUs' DefaultExperiment\n"
             "stepSize if they agree. Columns are `<instance>.<variable>`. Transfers are Gauss-Seidel in\n"
             "dependency order (no delay along direct feedthrough) unless --jacobi is given.\n"
-            "--set takes instance.variable=value.",
+            "--set takes instance.variable=value.\n"
+            "FMU code runs inside this process and is trusted; --isolate gives each instance a child "
+            "process.",
             specs);
         return 0;
     }
@@ -72,16 +74,13 @@ int run_run(const std::vector<std::string>& argv) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
         throw error(errc::bad_system, file.string() + ": no such file");
-    const auto options = slave_options_from(args);
+    instance_factory instances(args);
     const system_file sf = read_system_file(file);
     for (const auto& n : sf.notices)
         std::cerr << n << "\n";
 
-    fmu_cache cache;
-    system_structure sys = build_system(sf, [&](const std::filesystem::path& p) {
-        auto f = cache.get(p);
-        return std::shared_ptr<const model_description>(f, &f->description());
-    });
+    system_structure sys =
+        build_system(sf, [&](const std::filesystem::path& p) { return instances.description(p); });
     apply_sets(sys, args, "");
 
     experiment ex;
@@ -105,7 +104,7 @@ int run_run(const std::vector<std::string>& argv) {
     std::vector<std::unique_ptr<slave>> slaves;
     std::vector<slave*> raw;
     for (std::size_t i = 0; i < sys.instances().size(); ++i) {
-        slaves.push_back(make_fmu_slave(cache.get(sf.components[i].path), sys.instances()[i].name, options));
+        slaves.push_back(instances.make(sf.components[i].path, sys.instances()[i].name));
         raw.push_back(slaves.back().get());
     }
     std::unique_ptr<fixed_step_algorithm> algo_ptr;

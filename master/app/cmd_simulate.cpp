@@ -24,21 +24,22 @@ int run_simulate(const std::vector<std::string>& argv) {
             "Simulates one co-simulation FMU alone. Defaults: start and stop time and step size from the\n"
             "FMU's DefaultExperiment, else 0, 1 and (stop - start)/500. The CSV has `time` and one column\n"
             "per output (`<variable>`). Inputs from --input-file are held constant from each row's time\n"
-            "until the next row (zero-order hold); before the first row they keep their start values.",
+            "until the next row (zero-order hold); before the first row they keep their start values.\n"
+            "FMU code runs inside this process and is trusted; --isolate gives each instance a child "
+            "process.",
             specs);
         return 0;
     }
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
     const std::filesystem::path file = args.positional.front();
-    const auto options = slave_options_from(args);
-    fmu_cache cache;
-    const auto f = cache.get(file);
-    const auto& md = f->description();
+    instance_factory instances(args);
+    const auto description = instances.description(file);
+    const auto& md = *description;
     const std::string instance = md.co_simulation.model_identifier;
 
     system_structure sys;
-    sys.add_instance(instance, std::shared_ptr<const model_description>(f, &md));
+    sys.add_instance(instance, description);
     apply_sets(sys, args, instance);
 
     experiment ex;
@@ -57,7 +58,7 @@ int run_simulate(const std::vector<std::string>& argv) {
     const auto recorded = choose_recorded(sys, args, true);
     const auto output = args.text("output-file").value_or(default_output(file).string());
 
-    auto s = make_fmu_slave(f, instance, options);
+    auto s = instances.make(file, instance);
     fixed_step_algorithm algo(sys, {s.get()}, ex);
     algo.set_recorded(recorded);
     if (inputs)

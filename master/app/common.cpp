@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "flm/master/errors.hpp"
+#include "flm/master/isolated_slave.hpp"
 #include "flm/master/observers.hpp"
 
 namespace flm::cosim_app {
@@ -21,7 +22,12 @@ std::vector<option_spec> common_options() {
         {"set", "NAME=VALUE", "set a parameter or input before initialisation", true},
         {"log-level", "LEVEL", "FMU messages shown: error, warning (default), info, debug"},
         {"trace-fmi", nullptr, "print every fmi2 call with its arguments and status on stdout"},
-        {"timeout", "SECONDS", "stop with exit code 6 after this much wall-clock time"},
+        {"timeout", "SECONDS",
+         "stop with exit code 6 after this much wall-clock time (checked between steps; with --isolate also "
+         "inside every fmi2 call)"},
+        {"isolate", nullptr,
+         "run each FMU instance in its own child process: a crash or hang of its code is reported, not "
+         "shared"},
     };
 }
 
@@ -51,6 +57,45 @@ std::shared_ptr<const fmu> fmu_cache::get(const std::filesystem::path& file) {
     auto f = fmu::load(file);
     loaded_[key] = f;
     return f;
+}
+
+instance_factory::instance_factory(const parsed_args& args)
+    : options_(slave_options_from(args)), isolated_(args.flag("isolate")), timeout_(args.real("timeout")) {
+    if (timeout_ && !(*timeout_ > 0))
+        throw error(errc::usage, "--timeout: must be a positive number of seconds");
+}
+
+std::shared_ptr<const model_description> instance_factory::description(const std::filesystem::path& file) {
+    if (!isolated_) {
+        auto f = cache_.get(file);
+        return std::shared_ptr<const model_description>(f, &f->description());
+    }
+    std::error_code ec;
+    auto key = std::filesystem::weakly_canonical(file, ec);
+    if (ec)
+        key = file;
+    auto it = descriptions_.find(key);
+    if (it != descriptions_.end())
+        return it->second;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw error(errc::bad_archive, file.string() + ": no such FMU file");
+    auto md = read_fmu_description(file);
+    descriptions_[key] = md;
+    return md;
+}
+
+std::unique_ptr<slave> instance_factory::make(const std::filesystem::path& file,
+                                              const std::string& instance) {
+    if (!isolated_)
+        return make_fmu_slave(cache_.get(file), instance, options_);
+    if (timeout_ && !deadline_)
+        deadline_ = std::chrono::steady_clock::now() +
+                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                        std::chrono::duration<double>(*timeout_));
+    isolation_options iso;
+    iso.deadline = deadline_;
+    iso.timeout_seconds = timeout_.value_or(0.0);
+    return make_isolated_slave(file, description(file), instance, options_, iso);
 }
 
 std::vector<recorded_variable> choose_recorded(const system_structure& sys, const parsed_args& args,

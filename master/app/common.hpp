@@ -1,9 +1,11 @@
 #pragma once
 // Pieces shared by `simulate` and `run`.
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,28 @@ public:
 
 private:
     std::map<std::filesystem::path, std::shared_ptr<const master::fmu>> loaded_;
+};
+
+/// Makes the instances of `run` and `simulate`: in this process (the default, which trusts the FMUs'
+/// native code), or with --isolate one child process each (isolated_slave.hpp), where --timeout S
+/// also bounds every fmi2 call (the S seconds count from the first instance made).
+class instance_factory {
+public:
+    /// Reads --isolate, --timeout, --log-level and --trace-fmi.
+    explicit instance_factory(const parsed_args& args);
+    bool isolated() const noexcept { return isolated_; }
+    /// The model description of `file`, read once. Isolated: without loading the FMU's code here.
+    std::shared_ptr<const master::model_description> description(const std::filesystem::path& file);
+    /// One instance of `file` named `instance`.
+    std::unique_ptr<master::slave> make(const std::filesystem::path& file, const std::string& instance);
+
+private:
+    fmu_cache cache_;
+    std::map<std::filesystem::path, std::shared_ptr<const master::model_description>> descriptions_;
+    master::slave_options options_;
+    bool isolated_ = false;
+    std::optional<double> timeout_;
+    std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 /// Columns: every output of every instance, or `--output-variables a,b` (names as in the

@@ -1,5 +1,6 @@
 #include "flm/master/fixed_step_algorithm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -82,37 +83,97 @@ fixed_step_algorithm::fixed_step_algorithm(const system_structure& sys, std::vec
     plan_ = plan_steps(ex_, all_variable, fixed);
     order_ = ex_.jacobi ? sys_.jacobi_order() : sys_.gauss_seidel_order();
     last_read_.resize(sys_.connections().size());
+    // Resolved once here, so that a transfer sweep does no lookups and allocates nothing. order_ is cut
+    // into runs of consecutive gets and of consecutive sets; within a run the ops of one instance become
+    // one batch, i.e. one get/set call (one fmi2GetReal/fmi2SetReal for Reals). Regrouping inside a run
+    // keeps the order's meaning: a run of gets contains no set that one of its reads could depend on,
+    // and a run of sets only writes values read before it. Each output read has a slot in read_; the
+    // slots of one get batch are contiguous, so the batch reads straight into them.
+    const auto& conns = sys_.connections();
+    auto instance_of = [&](const transfer_op& op) {
+        return op.kind == transfer_op::get ? op.var.instance : conns[op.connection].target.instance;
+    };
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> slot_of;
+    for (std::size_t run = 0; run < order_.size();) {
+        std::size_t end = run;
+        while (end < order_.size() && order_[end].kind == order_[run].kind)
+            ++end;
+        std::vector<std::size_t> instances; // in order of first appearance in the run
+        for (std::size_t k = run; k < end; ++k)
+            if (std::find(instances.begin(), instances.end(), instance_of(order_[k])) == instances.end())
+                instances.push_back(instance_of(order_[k]));
+        for (std::size_t inst : instances) {
+            transfer_batch b;
+            b.target = slaves_[inst];
+            b.is_get = order_[run].kind == transfer_op::get;
+            b.first_slot = slot_of.size();
+            for (std::size_t k = run; k < end; ++k) {
+                const auto& op = order_[k];
+                if (instance_of(op) != inst)
+                    continue;
+                if (b.is_get) {
+                    const bool fresh =
+                        slot_of.emplace(std::make_pair(op.var.instance, op.var.variable), slot_of.size())
+                            .second;
+                    FLM_INPUT_CHECK(fresh); // both orders read each connected output once
+                    b.variables.push_back(op.var.variable);
+                } else {
+                    const auto& c = conns[op.connection];
+                    const auto it = slot_of.find({c.source.instance, c.source.variable});
+                    FLM_INPUT_CHECK(it != slot_of.end()); // both orders read a source before setting from it
+                    b.variables.push_back(c.target.variable);
+                    b.slots.push_back(it->second);
+                    b.connections.push_back(op.connection);
+                }
+            }
+            b.values.resize(b.slots.size());
+            batches_.push_back(std::move(b));
+        }
+        run = end;
+    }
+    read_.resize(slot_of.size());
 }
 
-void fixed_step_algorithm::transfer() {
-    const auto& conns = sys_.connections();
-    std::map<std::pair<std::size_t, std::size_t>, value> read;
-    for (const auto& op : order_) {
-        if (op.kind == transfer_op::get) {
-            value v;
-            const std::size_t idx = op.var.variable;
-            slaves_[op.var.instance]->get({&idx, 1}, {&v, 1});
-            read[{op.var.instance, op.var.variable}] = std::move(v);
-        } else {
-            const auto& c = conns[op.connection];
-            const value& v = read.at({c.source.instance, c.source.variable});
-            const std::size_t idx = c.target.variable;
-            slaves_[c.target.instance]->set({&idx, 1}, {&v, 1});
-            last_read_[op.connection] = v;
+void fixed_step_algorithm::transfer(bool track_inputs) {
+    for (auto& b : batches_) {
+        if (b.is_get) {
+            b.target->get(b.variables, std::span<value>(read_).subspan(b.first_slot, b.variables.size()));
+            continue;
         }
+        for (std::size_t m = 0; m < b.slots.size(); ++m) {
+            const value& v = read_[b.slots[m]];
+            if (const auto* d = std::get_if<double>(&v)) // the common case, without the variant's visitation
+                b.values[m] = *d;
+            else
+                b.values[m] = v;
+        }
+        b.target->set(b.variables, b.values);
+        if (track_inputs)
+            for (std::size_t m = 0; m < b.connections.size(); ++m)
+                last_read_[b.connections[m]] = b.values[m];
     }
 }
 
 void fixed_step_algorithm::record(double t) {
     if (observers_.empty())
         return;
-    std::vector<value> values(recorded_.size());
-    for (std::size_t k = 0; k < recorded_.size(); ++k) {
-        const std::size_t idx = recorded_[k].var.variable;
-        slaves_[recorded_[k].var.instance]->get({&idx, 1}, {&values[k], 1});
+    // sample_ and record_indices_ are kept between samples: no allocation per sample. Consecutive
+    // columns of one instance are read in one call.
+    sample_.resize(recorded_.size());
+    record_indices_.resize(recorded_.size());
+    for (std::size_t k = 0; k < recorded_.size(); ++k)
+        record_indices_[k] = recorded_[k].var.variable;
+    for (std::size_t k = 0; k < recorded_.size();) {
+        std::size_t end = k + 1;
+        while (end < recorded_.size() && recorded_[end].var.instance == recorded_[k].var.instance)
+            ++end;
+        slaves_[recorded_[k].var.instance]->get(
+            std::span<const std::size_t>(record_indices_).subspan(k, end - k),
+            std::span<value>(sample_).subspan(k, end - k));
+        k = end;
     }
     for (auto* o : observers_)
-        o->sample(t, values);
+        o->sample(t, sample_);
 }
 
 void fixed_step_algorithm::check_deadline(double t) {
@@ -140,7 +201,7 @@ void fixed_step_algorithm::run() {
     std::string still_changing;
     for (int sweep = 0; sweep < max_sweeps && !converged; ++sweep) {
         const auto before = last_read_;
-        transfer();
+        transfer(true);
         if (sweep > 0) {
             converged = true;
             for (std::size_t k = 0; k < before.size() && converged; ++k)
@@ -177,7 +238,7 @@ void fixed_step_algorithm::run() {
             t = t_next;
             if (external_)
                 external_(t_next, false);
-            transfer();
+            transfer(false);
             if (last || (k + 1) % plan_.output_every == 0)
                 record(t_next);
             check_deadline(t_next);

@@ -2,6 +2,8 @@
 
 #include <cstring>
 #include <dlfcn.h>
+#include <fstream>
+#include <string>
 
 #include "flm/master/errors.hpp"
 
@@ -27,6 +29,27 @@ const char* fmi2_status_name(fmi2Status s) noexcept {
 
 namespace {
 
+// Why a file that exists cannot be a linux64 library, when its ELF header tells: glibc reports a
+// library for another machine as "No such file or directory", which misleads.
+std::string elf_problem(const std::filesystem::path& so_path) {
+    static constexpr unsigned char magic[4] = {0x7f, 'E', 'L', 'F'};
+    unsigned char h[20] = {};
+    std::ifstream in(so_path, std::ios::binary);
+    in.read(reinterpret_cast<char*>(h), sizeof h);
+    if (in.gcount() < static_cast<std::streamsize>(sizeof h) || std::memcmp(h, magic, sizeof magic) != 0)
+        return "not an ELF shared library";
+    if (h[4] != 2) // EI_CLASS: ELFCLASS64
+        return "a 32-bit ELF file; linux64 needs a 64-bit library";
+#if defined(__x86_64__)
+    const unsigned lo = h[5] == 1 ? h[18] : h[19], hi = h[5] == 1 ? h[19] : h[18]; // EI_DATA: byte order
+    const unsigned machine = lo | (hi << 8u);
+    if (machine != 62) // EM_X86_64
+        return "built for another machine (ELF e_machine " + std::to_string(machine) +
+               "); linux64 needs x86-64";
+#endif
+    return {};
+}
+
 template <class F>
 void load(void* handle, const std::filesystem::path& file, const char* name, F*& slot, bool required) {
     dlerror();
@@ -48,8 +71,10 @@ fmi2_library::fmi2_library(const std::filesystem::path& so_path, const model_des
     handle_ = dlopen(so_path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle_ == nullptr) {
         const char* why = dlerror();
-        throw error(errc::dl_load_error,
-                    so_path.string() + ": cannot load: " + (why != nullptr ? why : "unknown"));
+        const std::string detail = why != nullptr ? why : "unknown";
+        const std::string elf = elf_problem(so_path);
+        throw error(errc::dl_load_error, so_path.string() + ": cannot load: " +
+                                             (elf.empty() ? detail : elf + " (" + detail + ")"));
     }
     try {
         const auto& cs = md.co_simulation;

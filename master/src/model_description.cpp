@@ -176,6 +176,8 @@ class parser {
 public:
     parser(const std::filesystem::path& file, const std::string& display)
         : doc_(file, errc::bad_model_description, display) {}
+    parser(std::string_view text, const std::string& display)
+        : doc_(text, display, errc::bad_model_description, display) {}
 
     model_description run();
 
@@ -608,6 +610,10 @@ std::vector<unknown> parser::read_unknowns(const xmlNode* n, const model_descrip
 
 model_description parse_model_description(const std::filesystem::path& file, const std::string& display) {
     return parser(file, display).run();
+}
+
+model_description parse_model_description_text(std::string_view xml, const std::string& display) {
+    return parser(xml, display).run();
 }
 
 } // namespace flm::master

@@ -46,11 +46,31 @@ std::shared_ptr<const fmu> fmu::load(const std::filesystem::path& fmu_file) {
     return std::shared_ptr<const fmu>(new fmu(fmu_file));
 }
 
+namespace {
+
+// Library errors name the extracted copy, a temporary path the user never saw (and that is gone
+// by the time the message is read): name the binary inside the .fmu file instead, as the XML
+// errors do ("model.fmu/binaries/linux64/x.so: ...").
+fmi2_library open_library(const std::filesystem::path& fmu_file, const std::filesystem::path& root,
+                          const model_description& md) {
+    try {
+        return fmi2_library::open_in(root, md);
+    } catch (const error& e) {
+        std::string what = e.what();
+        const std::string from = root.string() + "/", to = fmu_file.string() + "/";
+        for (auto pos = what.find(from); pos != std::string::npos; pos = what.find(from, pos + to.size()))
+            what.replace(pos, from.size(), to);
+        throw error(e.code(), what);
+    }
+}
+
+} // namespace
+
 fmu::fmu(const std::filesystem::path& fmu_file)
     : archive_(fmu_file, "modelDescription.xml"),
       md_(parse_model_description(archive_.root() / "modelDescription.xml",
                                   fmu_file.string() + "/modelDescription.xml")),
-      lib_(fmi2_library::open_in(archive_.root(), md_)) {}
+      lib_(open_library(fmu_file, archive_.root(), md_)) {}
 
 namespace {
 
@@ -141,7 +161,7 @@ public:
         if (component_ == nullptr) {
             release_once();
             throw fmu_error(errc::model_error, name_, "fmi2Instantiate", 0.0,
-                            "returned NULL" +
+                            "returned NULL for " + fmu_->file().string() +
                                 (log_.last_error.empty() ? std::string() : ": " + log_.last_error));
         }
     }
@@ -218,84 +238,136 @@ public:
         check(s, "fmi2Terminate");
     }
 
+    // The hot path of a transfer sweep: Reals without tracing go to the FMU in one fmi2GetReal /
+    // fmi2SetReal call for all of them, with the status checked inline. Anything else (other types, an
+    // int for a Real, --trace-fmi) goes one variable at a time through get_one/set_one.
     void get(std::span<const std::size_t> indices, std::span<value> out) override {
         FLM_INPUT_CHECK(indices.size() == out.size());
+        if (gather_reals(indices)) {
+            real_scratch_.resize(indices.size());
+            const fmi2Status s =
+                fn_.getReal(component_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data());
+            if (s != fmi2OK)
+                check(s, "fmi2GetReal");
+            for (std::size_t k = 0; k < indices.size(); ++k)
+                out[k] = real_scratch_[k];
+            return;
+        }
         for (std::size_t k = 0; k < indices.size(); ++k) {
             FLM_INPUT_CHECK(indices[k] < md_.variables.size());
-            const auto& v = md_.variables[indices[k]];
-            const value_reference vr = v.vr;
-            const std::span<const value_reference> vrs(&vr, 1);
-            switch (v.type) {
-            case var_type::real: {
-                fmi2Real x = 0;
-                call_get("fmi2GetReal", fn_.getReal(component_, &vr, 1, &x), vrs, format_real(x));
-                out[k] = x;
-                break;
-            }
-            case var_type::integer:
-            case var_type::enumeration: {
-                fmi2Integer x = 0;
-                call_get("fmi2GetInteger", fn_.getInteger(component_, &vr, 1, &x), vrs, std::to_string(x));
-                out[k] = static_cast<int>(x);
-                break;
-            }
-            case var_type::boolean: {
-                fmi2Boolean x = fmi2False;
-                call_get("fmi2GetBoolean", fn_.getBoolean(component_, &vr, 1, &x), vrs,
-                         x ? "fmi2True" : "fmi2False");
-                out[k] = x != fmi2False;
-                break;
-            }
-            case var_type::string: {
-                fmi2String x = nullptr;
-                const fmi2Status s = fn_.getString(component_, &vr, 1, &x);
-                std::string copy = x != nullptr ? x : "";
-                call_get("fmi2GetString", s, vrs, "\"" + copy + "\"");
-                out[k] = std::move(copy);
-                break;
-            }
-            }
+            get_one(md_.variables[indices[k]], out[k]);
         }
     }
 
     void set(std::span<const std::size_t> indices, std::span<const value> values) override {
         FLM_INPUT_CHECK(indices.size() == values.size());
+        if (gather_reals(indices)) {
+            real_scratch_.resize(indices.size());
+            bool all_double = true;
+            for (std::size_t k = 0; k < values.size() && all_double; ++k) {
+                const auto* r = std::get_if<double>(&values[k]);
+                all_double = r != nullptr;
+                if (all_double)
+                    real_scratch_[k] = *r;
+            }
+            if (all_double) {
+                const fmi2Status s =
+                    fn_.setReal(component_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data());
+                if (s != fmi2OK)
+                    check(s, "fmi2SetReal");
+                return;
+            }
+        }
         for (std::size_t k = 0; k < indices.size(); ++k) {
             FLM_INPUT_CHECK(indices[k] < md_.variables.size());
-            const auto& v = md_.variables[indices[k]];
-            const value_reference vr = v.vr;
-            const std::span<const value_reference> vrs(&vr, 1);
-            const value& x = values[k];
-            switch (v.type) {
-            case var_type::real: {
-                const fmi2Real r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
-                call_set("fmi2SetReal", fn_.setReal(component_, &vr, 1, &r), vrs, format_real(r));
-                break;
-            }
-            case var_type::integer:
-            case var_type::enumeration: {
-                const fmi2Integer i = expect<int>(x, v);
-                call_set("fmi2SetInteger", fn_.setInteger(component_, &vr, 1, &i), vrs, std::to_string(i));
-                break;
-            }
-            case var_type::boolean: {
-                const fmi2Boolean b = expect<bool>(x, v) ? fmi2True : fmi2False;
-                call_set("fmi2SetBoolean", fn_.setBoolean(component_, &vr, 1, &b), vrs,
-                         b ? "fmi2True" : "fmi2False");
-                break;
-            }
-            case var_type::string: {
-                const std::string& str = expect<std::string>(x, v);
-                const fmi2String p = str.c_str();
-                call_set("fmi2SetString", fn_.setString(component_, &vr, 1, &p), vrs, "\"" + str + "\"");
-                break;
-            }
-            }
+            set_one(md_.variables[indices[k]], values[k]);
         }
     }
 
 private:
     enum class state { instantiated, initialising, stepping, terminated, failed };
+
+    /// True when not tracing and every variable is a Real; then vr_scratch_ holds their value
+    /// references. (Out-of-range indices are refused by the one-at-a-time path.)
+    bool gather_reals(std::span<const std::size_t> indices) {
+        if (trace_)
+            return false;
+        vr_scratch_.resize(indices.size());
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real)
+                return false;
+            vr_scratch_[k] = md_.variables[indices[k]].vr;
+        }
+        return true;
+    }
+
+    [[gnu::noinline]] void get_one(const scalar_variable& v, value& out) { // kept out of the hot loop
+        const value_reference vr = v.vr;
+        const std::span<const value_reference> vrs(&vr, 1);
+        switch (v.type) {
+        case var_type::real: {
+            fmi2Real x = 0;
+            call_get("fmi2GetReal", fn_.getReal(component_, &vr, 1, &x), vrs, [&] { return format_real(x); });
+            out = x;
+            break;
+        }
+        case var_type::integer:
+        case var_type::enumeration: {
+            fmi2Integer x = 0;
+            call_get("fmi2GetInteger", fn_.getInteger(component_, &vr, 1, &x), vrs,
+                     [&] { return std::to_string(x); });
+            out = static_cast<int>(x);
+            break;
+        }
+        case var_type::boolean: {
+            fmi2Boolean x = fmi2False;
+            call_get("fmi2GetBoolean", fn_.getBoolean(component_, &vr, 1, &x), vrs,
+                     [&] { return std::string(x ? "fmi2True" : "fmi2False"); });
+            out = x != fmi2False;
+            break;
+        }
+        case var_type::string: {
+            fmi2String x = nullptr;
+            const fmi2Status s = fn_.getString(component_, &vr, 1, &x);
+            std::string copy = x != nullptr ? x : "";
+            call_get("fmi2GetString", s, vrs, [&] { return "\"" + copy + "\""; });
+            out = std::move(copy);
+            break;
+        }
+        }
+    }
+
+    [[gnu::noinline]] void set_one(const scalar_variable& v, const value& x) {
+        const value_reference vr = v.vr;
+        const std::span<const value_reference> vrs(&vr, 1);
+        switch (v.type) {
+        case var_type::real: {
+            const fmi2Real r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
+            call_set("fmi2SetReal", fn_.setReal(component_, &vr, 1, &r), vrs, [&] { return format_real(r); });
+            break;
+        }
+        case var_type::integer:
+        case var_type::enumeration: {
+            const fmi2Integer i = expect<int>(x, v);
+            call_set("fmi2SetInteger", fn_.setInteger(component_, &vr, 1, &i), vrs,
+                     [&] { return std::to_string(i); });
+            break;
+        }
+        case var_type::boolean: {
+            const fmi2Boolean b = expect<bool>(x, v) ? fmi2True : fmi2False;
+            call_set("fmi2SetBoolean", fn_.setBoolean(component_, &vr, 1, &b), vrs,
+                     [&] { return std::string(b ? "fmi2True" : "fmi2False"); });
+            break;
+        }
+        case var_type::string: {
+            const std::string& str = expect<std::string>(x, v);
+            const fmi2String p = str.c_str();
+            call_set("fmi2SetString", fn_.setString(component_, &vr, 1, &p), vrs,
+                     [&] { return "\"" + str + "\""; });
+            break;
+        }
+        }
+    }
 
     template <class T> const T& expect(const value& x, const scalar_variable& v) const {
         if (!std::holds_alternative<T>(x))
@@ -306,15 +378,30 @@ private:
 
     void trace(const std::string& call) const { trace_sink_("[fmi2] " + name_ + ": " + call); }
 
-    void call_get(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
-                  const std::string& values) {
+    // The fast path of every get and set: fmi2OK without tracing returns at once. `values` formats
+    // the values for the trace, and is called only when tracing (a transfer sweep must not format
+    // numbers nobody reads).
+    template <class Values>
+    void call_get(const char* fn, fmi2Status s, std::span<const value_reference> vrs, Values&& values) {
+        if (!trace_ && s == fmi2OK)
+            return;
+        traced_get(fn, s, vrs, trace_ ? values() : std::string());
+    }
+    template <class Values>
+    void call_set(const char* fn, fmi2Status s, std::span<const value_reference> vrs, Values&& values) {
+        if (!trace_ && s == fmi2OK)
+            return;
+        traced_set(fn, s, vrs, trace_ ? values() : std::string());
+    }
+    void traced_get(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
+                    const std::string& values) {
         if (trace_)
             trace(std::string(fn) + "(vr=" + join_vrs(vrs) + ", nvr=" + std::to_string(vrs.size()) + ") -> " +
                   fmi2_status_name(s) + " value=[" + values + "]");
         check(s, fn);
     }
-    void call_set(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
-                  const std::string& values) {
+    void traced_set(const char* fn, fmi2Status s, std::span<const value_reference> vrs,
+                    const std::string& values) {
         if (trace_)
             trace(std::string(fn) + "(vr=" + join_vrs(vrs) + ", nvr=" + std::to_string(vrs.size()) +
                   ", value=[" + values + "]) -> " + fmi2_status_name(s));
@@ -326,8 +413,10 @@ private:
         throw fmu_error(errc::model_error, name_, fn, time_, what);
     }
 
-    // The one place where fmi2Status becomes an exception.
+    // The one place where fmi2Status becomes an exception. fmi2OK returns before any string is made.
     void check(fmi2Status s, const char* fn) {
+        if (s == fmi2OK || s == fmi2Warning)
+            return;
         const std::string said = log_.last_error.empty() ? std::string() : ": " + log_.last_error;
         switch (s) {
         case fmi2OK:
@@ -370,6 +459,9 @@ private:
     bool fatal_ = false;
     bool once_registered_ = false;
     double time_ = 0.0;
+    // Reused by get/set so that a transfer sweep allocates nothing.
+    std::vector<value_reference> vr_scratch_;
+    std::vector<fmi2Real> real_scratch_;
 };
 
 } // namespace

@@ -13,7 +13,7 @@ namespace flm::master::detail {
 namespace {
 constexpr std::size_t max_xml_bytes = std::size_t{256} << 20; // 256 MiB is far beyond any real file
 
-long line_at(const std::string& text, std::size_t offset) {
+long line_at(std::string_view text, std::size_t offset) {
     return 1 + static_cast<long>(
                    std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
@@ -31,6 +31,20 @@ xml_document::xml_document(const std::filesystem::path& file, errc code, const s
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!in.good() && !in.eof())
         throw error(code, display_ + ": cannot read");
+    parse(text);
+}
+
+xml_document::xml_document(std::string_view text, const std::filesystem::path& file, errc code,
+                           const std::string& display)
+    : file_(file), display_(display.empty() ? file.string() : display), code_(code) {
+    if (text.size() > max_xml_bytes)
+        throw error(code,
+                    display_ + ": " + std::to_string(text.size()) + " bytes is too large for an XML file");
+    parse(text);
+}
+
+void xml_document::parse(std::string_view text) {
+    const errc code = code_;
     // Any DTD is refused: no entity expansion, no external fetches, whatever libxml2's defaults.
     if (auto pos = text.find("<!DOCTYPE"); pos != std::string::npos)
         throw error(code, display_ + ":" + std::to_string(line_at(text, pos)) +
@@ -42,7 +56,7 @@ xml_document::xml_document(const std::filesystem::path& file, errc code, const s
     if (!ctxt)
         throw error(code, display_ + ": out of memory creating the XML parser");
     const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
-    doc_ = xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), file.c_str(), nullptr,
+    doc_ = xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()), file_.c_str(), nullptr,
                              options);
     if (doc_ == nullptr || ctxt->wellFormed == 0) {
         const xmlError* e = xmlCtxtGetLastError(ctxt.get());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <libxml/tree.h>
@@ -20,6 +21,10 @@ class xml_document {
 public:
     /// `display` is the name used in messages (defaults to `file`).
     xml_document(const std::filesystem::path& file, errc code, const std::string& display = {});
+    /// Parses `text` held in memory with the same rules; `file` is only a name (messages, base URL).
+    /// The file constructor reads the file and comes here, so both paths run the same code.
+    xml_document(std::string_view text, const std::filesystem::path& file, errc code,
+                 const std::string& display = {});
     ~xml_document();
     xml_document(const xml_document&) = delete;
     xml_document& operator=(const xml_document&) = delete;
@@ -33,6 +38,8 @@ public:
     std::string where(const xmlNode* node) const;
 
 private:
+    void parse(std::string_view text);
+
     std::filesystem::path file_;
     std::string display_;
     errc code_;

@@ -443,6 +443,12 @@ fmi2Status instance::do_step(fmi2Real t, fmi2Real h) {
                     format_double(next_point_) + " (the previous point plus its step)");
     }
     const double t_end = t + h;
+    // Time must advance and stay finite: h below the resolution of t would repeat the point.
+    if (!std::isfinite(t_end) || t_end == t) {
+        throw error(
+            "the step from t = " + format_double(t) + " with h = " + format_double(h) +
+            (t_end == t ? " does not advance time (t + h == t)" : " overflows (t + h is not finite)"));
+    }
     if (stop_time_ && t_end > *stop_time_ && !close_to(t_end, *stop_time_)) {
         throw error("the step [" + format_double(t) + ", " + format_double(t_end) +
                     "] ends beyond stopTime " + format_double(*stop_time_));

@@ -33,6 +33,19 @@ foreach(id ${fmus})
   endif()
 endforeach()
 
+# Misuse at scale and state replay (issue 9): more generic suites, also run once per FMU.
+foreach(suite misuse_at_scale state_replay)
+  add_executable(${suite}_test ${suite}_test.cpp)
+  target_link_libraries(${suite}_test PRIVATE flm_test_harness GTest::gtest_main flm_warnings)
+endforeach()
+foreach(id ${fmus})
+  add_dependencies(misuse_at_scale_test ${id}_fmu)
+  add_dependencies(state_replay_test ${id}_fmu)
+  add_test(NAME protocol_scale.${id} COMMAND misuse_at_scale_test --gtest_filter=*/${id})
+  add_test(NAME state_replay.${id} COMMAND state_replay_test --gtest_filter=*/${id})
+  set_tests_properties(protocol_scale.${id} state_replay.${id} PROPERTIES LABELS protocol)
+endforeach()
+
 # Model-specific behaviour through the FMI interface, beside the generic suite.
 function(flm_behaviour_test name fmu)
   add_executable(${name} ${name}.cpp)

@@ -47,6 +47,11 @@ public:
         const fmi2ValueReference r = vr(name);
         return f().SetReal(c_, &r, 1, &value);
     }
+    fmi2Status set_string(const std::string& name, const std::string& value) {
+        const fmi2ValueReference r = vr(name);
+        const fmi2String text = value.c_str();
+        return f().SetString(c_, &r, 1, &text);
+    }
     double get(const std::string& name) {
         const fmi2ValueReference r = vr(name);
         double x = 0.0;

@@ -1,8 +1,11 @@
 // flm_plant through its FMI interface against the exact solution of the held-input plant
-// (zero-order hold via the matrix exponential), paper Eq. 1-3 and Sec. 7.2.
+// (zero-order hold via the matrix exponential), paper Eq. 1-3 and Sec. 7.2, with each of its solvers:
+// "cvode" within the issue's bounds, "exact_hold" to round-off (1e-12 rad).
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -45,16 +48,29 @@ double angle_error(const Vector4d& a, const Vector4d& b) {
     return std::max(std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]));
 }
 
-class plant_open_loop : public ::testing::TestWithParam<double> {};
+const std::string solvers[] = {"cvode", "exact_hold"};
+
+// SetupExperiment, EnterInitializationMode and the solver choice.
+void begin(fmu_session& s, const std::string& solver, double start = 0.0, double tolerance = 0.0) {
+    s.begin(start, tolerance);
+    ASSERT_EQ(s.set_string("solver", solver), fmi2OK);
+}
+
+// The issue's bound for CVODE; round-off for the exact solution.
+double bound(const std::string& solver, double cvode_bound) {
+    return solver == "exact_hold" ? 1e-12 : cvode_bound;
+}
+
+class plant_open_loop : public ::testing::TestWithParam<std::tuple<double, std::string>> {};
 
 // Issue 4: step and piecewise-constant sine inputs, held over each step, within 1e-8 rad.
 TEST_P(plant_open_loop, matches_the_exact_held_input_solution) {
-    const double L = GetParam();
+    const auto& [L, solver] = GetParam();
     const double h = 1e-3;
     const exact_plant ex(L, h);
     for (const bool sine : {false, true}) {
         fmu_session s("flm_plant");
-        s.begin();
+        begin(s, solver);
         ASSERT_EQ(s.set("L", L), fmi2OK);
         s.end_initialization();
         Vector4d x = Vector4d::Zero();
@@ -67,18 +83,23 @@ TEST_P(plant_open_loop, matches_the_exact_held_input_solution) {
             x = ex.step(x, V);
             worst = std::max(worst, angle_error(read_state(s), x));
         }
-        EXPECT_LE(worst, 1e-8) << (sine ? "sine" : "step") << " input at L = " << L;
+        EXPECT_LE(worst, bound(solver, 1e-8)) << (sine ? "sine" : "step") << " input at L = " << L;
         EXPECT_NEAR(s.get("tip"), s.get("theta") + s.get("alpha"), 1e-15);
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(lengths, plant_open_loop, ::testing::Values(0.5, 0.75, 1.0));
+INSTANTIATE_TEST_SUITE_P(lengths, plant_open_loop,
+                         ::testing::Combine(::testing::Values(0.5, 0.75, 1.0), ::testing::ValuesIn(solvers)));
+
+class plant_solver : public ::testing::TestWithParam<std::string> {};
+INSTANTIATE_TEST_SUITE_P(solvers, plant_solver, ::testing::ValuesIn(solvers));
 
 // Runs u = N r - K x at every 0.1 ms point through the FMU and the exact sampled-data loop.
-double closed_loop_error(double L, double t_d, double angle, double t_end, double h) {
+double closed_loop_error(const std::string& solver, double L, double t_d, double angle, double t_end,
+                         double h) {
     const exact_plant ex(L, h);
     fmu_session s("flm_plant");
-    s.begin();
+    begin(s, solver);
     EXPECT_EQ(s.set("L", L), fmi2OK);
     EXPECT_EQ(s.set("disturbance_time", t_d), fmi2OK);
     EXPECT_EQ(s.set("disturbance_angle", angle), fmi2OK);
@@ -102,16 +123,18 @@ double closed_loop_error(double L, double t_d, double angle, double t_end, doubl
 }
 
 // Issue 4: within 1e-6 rad over 5 s at 0.1 ms (the hold itself costs ~1e-4 rad).
-TEST(plant_closed_loop, lqr_matches_the_exact_sampled_data_loop) {
+// exact_hold: the same products in another order, so round-off accumulates over 50,000 steps (1e-10).
+TEST_P(plant_solver, closed_loop_lqr_matches_the_exact_sampled_data_loop) {
     for (const double L : {0.5, 1.0})
-        EXPECT_LE(closed_loop_error(L, 2.0, 0.0, 5.0, 1e-4), 1e-6) << "L = " << L;
+        EXPECT_LE(closed_loop_error(GetParam(), L, 2.0, 0.0, 5.0, 1e-4), GetParam() == "cvode" ? 1e-6 : 1e-10)
+            << "L = " << L;
 }
 
-TEST(plant_disturbance, jump_on_a_communication_point_shows_at_that_point) {
-    EXPECT_LE(closed_loop_error(0.75, 2.0, 0.5, 3.0, 1e-4), 1e-6);
+TEST_P(plant_solver, disturbance_jump_on_a_communication_point_shows_at_that_point) {
+    EXPECT_LE(closed_loop_error(GetParam(), 0.75, 2.0, 0.5, 3.0, 1e-4), GetParam() == "cvode" ? 1e-6 : 1e-10);
     // The output read at t_d already carries the jump.
     fmu_session s("flm_plant");
-    s.begin();
+    begin(s, GetParam());
     s.set("disturbance_time", 0.01);
     s.set("disturbance_angle", 0.5);
     s.end_initialization();
@@ -120,10 +143,10 @@ TEST(plant_disturbance, jump_on_a_communication_point_shows_at_that_point) {
     EXPECT_NEAR(s.get("theta"), 0.5, 1e-12);
 }
 
-TEST(plant_disturbance, jump_strictly_inside_a_step_stops_there) {
+TEST_P(plant_solver, disturbance_jump_strictly_inside_a_step_stops_there) {
     const double h = 1e-3, t_d = 0.0105, angle = 0.5, V = 1.0;
     fmu_session s("flm_plant");
-    s.begin();
+    begin(s, GetParam());
     s.set("disturbance_time", t_d);
     s.set("disturbance_angle", angle);
     s.end_initialization();
@@ -139,15 +162,15 @@ TEST(plant_disturbance, jump_strictly_inside_a_step_stops_there) {
         } else {
             x = full.step(x, V);
         }
-        EXPECT_LE(angle_error(read_state(s), x), 1e-8) << "step " << k;
+        EXPECT_LE(angle_error(read_state(s), x), bound(GetParam(), 1e-8)) << "step " << k;
     }
 }
 
-TEST(plant_inputs, torque_enters_the_link_equation_only) {
+TEST_P(plant_solver, torque_enters_the_link_equation_only) {
     const double h = 1e-3, tau = 0.01;
     const exact_plant ex(0.5, h);
     fmu_session s("flm_plant");
-    s.begin();
+    begin(s, GetParam());
     s.end_initialization();
     Vector4d x = Vector4d::Zero();
     for (long k = 0; k < 200; ++k) {
@@ -155,16 +178,16 @@ TEST(plant_inputs, torque_enters_the_link_equation_only) {
         ASSERT_EQ(s.step(k, h), fmi2OK);
         x = ex.step(x, 0.0, tau);
     }
-    EXPECT_LE(angle_error(read_state(s), x), 1e-8);
+    EXPECT_LE(angle_error(read_state(s), x), bound(GetParam(), 1e-8));
     EXPECT_GT(std::fabs(x[1]), 1e-4); // the torque did move the link
 }
 
-TEST(plant_inputs, voltage_saturation) {
+TEST_P(plant_solver, voltage_saturation) {
     fmu_session a("flm_plant", "saturated"), b("flm_plant", "reference");
-    a.begin();
+    begin(a, GetParam());
     a.set("V_max", 1.0);
     a.end_initialization();
-    b.begin();
+    begin(b, GetParam());
     b.end_initialization();
     for (long k = 0; k < 100; ++k) {
         a.set("V_m", 5.0);
@@ -208,6 +231,34 @@ TEST(plant_parameters, setup_experiment_tolerance_overrides_rtol) {
     EXPECT_LE(tight, 1e-8);
     EXPECT_GT(loose, 10 * tight) << "a loose tolerance from fmi2SetupExperiment must be used";
     EXPECT_LT(loose, 1e-2);
+}
+
+// A step size that changes (the master's truncated last step, a variable-step importer) gets its own
+// exact discretisation, not the cached one of the previous step.
+TEST(plant_parameters, exact_hold_follows_a_changing_step_size) {
+    const double L = 0.75;
+    fmu_session s("flm_plant");
+    begin(s, "exact_hold");
+    ASSERT_EQ(s.set("L", L), fmi2OK);
+    s.end_initialization();
+    Vector4d x = Vector4d::Zero();
+    double t = 0.0;
+    for (int k = 0; k < 40; ++k) {
+        const double h = 1e-3 * (1 + k % 5);
+        const double V = k % 3 == 0 ? 1.0 : -0.5;
+        ASSERT_EQ(s.set("V_m", V), fmi2OK);
+        ASSERT_EQ(s.f().DoStep(s.handle(), t, h, fmi2True), fmi2OK);
+        x = exact_plant(L, h).step(x, V);
+        t += h;
+        EXPECT_LE(angle_error(read_state(s), x), 1e-12) << "step " << k;
+    }
+}
+
+TEST(plant_parameters, unknown_solver_is_an_error) {
+    fmu_session s("flm_plant");
+    begin(s, "rk4");
+    EXPECT_EQ(s.f().ExitInitializationMode(s.handle()), fmi2Error);
+    EXPECT_TRUE(s.sink().has_error_mentioning("rk4"));
 }
 
 TEST(plant_parameters, non_physical_parameters_are_an_error) {

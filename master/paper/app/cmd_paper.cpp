@@ -367,6 +367,9 @@ int run_paper(const std::vector<std::string>& argv) {
          "folder of the generated <run_id>.ssp (default: <folder of flm-cosim>/../examples/paper)"},
         {"paper-values", "FILE", "the paper's printed values (default: <ssp-dir>/paper_values.csv)"},
         {"no-figures", nullptr, "do not draw the figures"},
+        {"set", "INSTANCE.NAME=VALUE",
+         "set a parameter in every system before initialisation (repeatable), e.g. plant.solver=exact_hold",
+         true},
         {"log-level", "LEVEL", "FMU messages shown: error, warning (default), info, debug"},
     };
     const auto args = parse_args(argv, specs);
@@ -459,6 +462,7 @@ int run_paper(const std::vector<std::string>& argv) {
         });
         for (const auto& c : sf.components)
             p.fmus.push_back(cache.get(c.path));
+        apply_sets(p.sys, args, "");
         prepared.push_back(std::move(p));
     }
 

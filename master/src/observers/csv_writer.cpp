@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 #include <unistd.h>
 
 #include "flm/master/errors.hpp"
@@ -115,15 +117,53 @@ void csv_writer::failed(const failure_info& why) {
         wrote_partial_ = true;
 }
 
+void memory_recorder::sample(double t, const std::vector<value>& values) {
+    if (values.size() != headers_.size())
+        throw std::invalid_argument("memory_recorder: a sample has " + std::to_string(values.size()) +
+                                    " values for " + std::to_string(headers_.size()) + " headers");
+    if (all_real_) {
+        const bool reals = std::all_of(values.begin(), values.end(),
+                                       [](const value& v) { return std::holds_alternative<double>(v); });
+        if (reals) {
+            for (const auto& v : values)
+                reals_.push_back(std::get<double>(v));
+            times_.push_back(t);
+            return;
+        }
+        cells_.assign(reals_.begin(), reals_.end()); // from now on every value keeps its type
+        reals_ = {};
+        all_real_ = false;
+    }
+    cells_.insert(cells_.end(), values.begin(), values.end());
+    times_.push_back(t);
+}
+
+std::vector<value> memory_recorder::row(std::size_t i) const {
+    if (i >= times_.size())
+        throw std::out_of_range("memory_recorder: no sample " + std::to_string(i));
+    const std::size_t n = headers_.size();
+    if (all_real_)
+        return std::vector<value>(reals_.begin() + static_cast<std::ptrdiff_t>(i * n),
+                                  reals_.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
+    return std::vector<value>(cells_.begin() + static_cast<std::ptrdiff_t>(i * n),
+                              cells_.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
+}
+
 std::vector<double> memory_recorder::column(const std::string& header) const {
     std::size_t k = 0;
     while (k < headers_.size() && headers_[k] != header)
         ++k;
     if (k == headers_.size())
         throw std::out_of_range("no column " + header);
+    const std::size_t n = headers_.size();
     std::vector<double> out;
-    for (const auto& row : rows_) {
-        const value& v = row[k];
+    out.reserve(times_.size());
+    for (std::size_t row = 0; row < times_.size(); ++row) {
+        if (all_real_) {
+            out.push_back(reals_[row * n + k]);
+            continue;
+        }
+        const value& v = cells_[row * n + k];
         if (const auto* d = std::get_if<double>(&v))
             out.push_back(*d);
         else if (const auto* i = std::get_if<int>(&v))

@@ -16,6 +16,14 @@ else()
 endif()
 add_test(NAME flm_paper_e2e_run COMMAND flm-cosim ${paper_args})
 set_tests_properties(flm_paper_e2e_run PROPERTIES LABELS e2e FIXTURES_SETUP flm_paper_results TIMEOUT 900)
+# The same runs with the plant's exact held-input solver, figures aside.
+set(exact_results ${CMAKE_CURRENT_BINARY_DIR}/results_exact_hold)
+list(TRANSFORM paper_args REPLACE "^${results}$" "${exact_results}")
+add_test(NAME flm_paper_e2e_run_exact_hold
+  COMMAND flm-cosim ${paper_args} --no-figures --set plant.solver=exact_hold)
+set_tests_properties(flm_paper_e2e_run_exact_hold PROPERTIES
+  LABELS e2e FIXTURES_SETUP flm_paper_results RESOURCE_LOCK flm_paper_cpu TIMEOUT 900)
+set_tests_properties(flm_paper_e2e_run PROPERTIES RESOURCE_LOCK flm_paper_cpu)
 
 add_executable(flm_paper_e2e_tests paper_e2e_test.cpp)
 cmake_path(SET values_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../examples/paper/paper_values.csv")
@@ -23,6 +31,7 @@ cmake_path(SET golden_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../exampl
 target_compile_definitions(flm_paper_e2e_tests PRIVATE
   FLM_COSIM="$<TARGET_FILE:flm-cosim>"
   FLM_PAPER_RESULTS="${results}"
+  FLM_PAPER_EXACT_RESULTS="${exact_results}"
   FLM_PAPER_SUBSET=${subset}
   FLM_PAPER_SSP_DIR="${FLM_PAPER_SSP_DIR}"
   FLM_PAPER_VALUES_CSV="${values_csv}"

@@ -63,9 +63,9 @@ std::vector<row> read_table(const fs::path& f) {
     return rows;
 }
 
-std::map<std::string, row> metrics_by_run() {
+std::map<std::string, row> metrics_by_run(const fs::path& dir = results) {
     std::map<std::string, row> m;
-    for (auto& r : read_table(results / "metrics.csv"))
+    for (auto& r : read_table(dir / "metrics.csv"))
         m[r["run_id"]] = r;
     return m;
 }
@@ -224,10 +224,10 @@ TEST(PaperE2E, CouplingErrorsBelowTheirBounds) {
 // runs are deterministic; this absorbs libm/compiler round-off between trees (sanitizer flags, another
 // machine) in CVODE and in the interpolated crossing times, and catches any change in model or metrics.
 // Regenerate only with: cmake --build build --target paper_golden_update
-TEST(PaperE2E, MatchesTheGoldenMetrics) {
+void expect_matches_golden(const fs::path& dir) {
     const auto golden = read_table(FLM_PAPER_GOLDEN_CSV);
     ASSERT_EQ(golden.size(), 24u) << FLM_PAPER_GOLDEN_CSV;
-    const auto ours = metrics_by_run();
+    const auto ours = metrics_by_run(dir);
     int compared = 0;
     for (const auto& g : golden) {
         const auto it = ours.find(g.at("run_id"));
@@ -250,6 +250,16 @@ TEST(PaperE2E, MatchesTheGoldenMetrics) {
         }
     }
     EXPECT_EQ(compared, subset ? 8 : 24);
+}
+
+TEST(PaperE2E, MatchesTheGoldenMetrics) {
+    expect_matches_golden(results);
+}
+
+// The same study with the plant's exact held-input solver (flm-cosim paper --set plant.solver=exact_hold):
+// the two plant solvers agree on every metric within the golden tolerance.
+TEST(PaperE2E, ExactHoldPlantMatchesTheGoldenMetrics) {
+    expect_matches_golden(FLM_PAPER_EXACT_RESULTS);
 }
 
 TEST(PaperE2E, ReportHasEveryTableAndTheNotes) {

@@ -1,6 +1,6 @@
 # Plant unit tests (STYLE 6.7): Eq. (3) numbers, exact ZOH, and the CVODE wrapper against the exact
 # held-input solution.
-foreach(name state_space zoh cvode_integrator)
+foreach(name state_space zoh exact_hold cvode_integrator)
   add_executable(plant_${name}_test ${name}_test.cpp)
   target_link_libraries(plant_${name}_test PRIVATE flm_cvode GTest::gtest_main flm_warnings)
   gtest_discover_tests(plant_${name}_test PROPERTIES LABELS unit)

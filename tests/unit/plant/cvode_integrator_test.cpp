@@ -21,6 +21,7 @@
 namespace {
 
 using flm::plant::cvode_integrator;
+using flm::plant::cvode_method;
 using flm::plant::integrator_error;
 using flm::plant::reinit_policy;
 using flm::plant::state_space_model;
@@ -141,12 +142,12 @@ struct closed_loop_result {
 
 // Sampled-data closed loop over `steps` steps of h; an optional jump of theta at step `jump_at`.
 closed_loop_result closed_loop(double L, reinit_policy policy, double h, long steps, long jump_at = -1,
-                               double jump = 0.0) {
+                               double jump = 0.0, cvode_method method = cvode_integrator::default_method) {
     const auto m = plant_at(L);
     const exact_plant exact(m, h);
     const double r = 1.0;
     const double N = K_lqr(0);
-    cvode_integrator integ(cvode_integrator::default_rtol, cvode_integrator::default_atol, policy);
+    cvode_integrator integ(cvode_integrator::default_rtol, cvode_integrator::default_atol, policy, method);
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
     Eigen::Vector4d x_ref = x;
     integ.reset(m, 0.0, x);
@@ -184,6 +185,26 @@ TEST(PlantCvode, ClosedLoopLqrMatchesSampledDataLoopEveryStep) {
         RecordProperty(key + "_cvode_steps", std::to_string(res.stats.num_steps));
         RecordProperty(key + "_rhs_evals", std::to_string(res.stats.num_rhs_evals));
     }
+}
+
+// Both of CVODE's methods meet the tolerance; Adams (the default) with fewer steps on this non-stiff plant,
+// also on a 30 cm link, whose link mode is the fastest in the sweeps' range (0.3-1.2 m).
+TEST(PlantCvode, AdamsAndBdfBothMeetTheClosedLoopTolerance) {
+    for (const double L : {0.3, 0.5}) {
+        const auto adams =
+            closed_loop(L, reinit_policy::every_step, 1e-4, 20000, -1, 0.0, cvode_method::adams);
+        const auto bdf = closed_loop(L, reinit_policy::every_step, 1e-4, 20000, -1, 0.0, cvode_method::bdf);
+        EXPECT_LE(adams.worst, closed_loop_tolerance) << "L = " << L;
+        EXPECT_LE(bdf.worst, closed_loop_tolerance) << "L = " << L;
+        EXPECT_LT(adams.stats.num_steps, bdf.stats.num_steps) << "L = " << L;
+        EXPECT_EQ(adams.stats.num_jac_evals, 0) << "fixed-point iteration needs no Jacobian";
+        const std::string key = "L" + std::to_string(L).substr(0, 4);
+        RecordProperty(key + "_adams_max_error", sci(adams.worst));
+        RecordProperty(key + "_bdf_max_error", sci(bdf.worst));
+        RecordProperty(key + "_adams_steps", std::to_string(adams.stats.num_steps));
+        RecordProperty(key + "_bdf_steps", std::to_string(bdf.stats.num_steps));
+    }
+    EXPECT_EQ(cvode_integrator().method(), cvode_method::adams);
 }
 
 TEST(PlantCvode, ClosedLoopOnDemandDecidesTheDefaultPolicy) {
@@ -258,7 +279,8 @@ TEST(PlantCvode, RequestReinitKeepsAccuracyAndIsCounted) {
 }
 
 TEST(PlantCvode, StatsCountStepsAndReinits) {
-    cvode_integrator integ; // default policy
+    cvode_integrator integ(cvode_integrator::default_rtol, cvode_integrator::default_atol,
+                           cvode_integrator::default_policy, cvode_method::bdf);
     EXPECT_EQ(integ.policy(), cvode_integrator::default_policy);
     integ.set_policy(reinit_policy::every_step);
     integ.reset(plant_at(0.5), 0.0, Eigen::Vector4d::Zero());

@@ -1,8 +1,9 @@
 #pragma once
 // CVODE (SUNDIALS 6.4) integration of the plant's linear ODE, paper Eq. (1):
 // x' = A x + B V_m + E tau_d, x = [theta, alpha, theta_dot, alpha_dot], with the inputs held
-// constant over each communication step (the FMU's zero-order hold). BDF, dense linear solver,
-// analytic Jacobian (= A). Every SUNDIALS object is owned by the instance: no globals.
+// constant over each communication step (the FMU's zero-order hold). Adams-Moulton with fixed-point
+// iteration by default (the plant is not stiff); BDF with Newton iteration, a dense linear solver and the
+// analytic Jacobian (= A) on request. Every SUNDIALS object is owned by the instance: no globals.
 
 #include <functional>
 #include <memory>
@@ -36,6 +37,12 @@ enum class reinit_policy {
                 ///< while the inputs stay constant (or change negligibly) between re-initialisations
 };
 
+/// CVODE's linear multistep method and its nonlinear solver.
+enum class cvode_method {
+    adams, ///< Adams-Moulton, fixed-point iteration: for non-stiff problems (CVODE guide), like this plant
+    bdf,   ///< BDF, Newton iteration with the dense linear solver and the analytic Jacobian: for stiff ones
+};
+
 /// CVODE counters, cumulative over every (re)initialisation since reset() was first called.
 struct integrator_stats {
     long num_steps = 0;             ///< CVodeGetNumSteps
@@ -60,11 +67,16 @@ public:
     /// error test fail repeatedly at these tolerances (CV_ERR_FAILURE, h -> 1e-11); CVODE's guide advises
     /// re-initialising at discontinuities of the right-hand side.
     static constexpr reinit_policy default_policy = reinit_policy::every_step;
+    /// adams: the plant's eigenvalues are at most a few hundred 1/s in magnitude, so fixed-point iteration
+    /// converges at the step sizes the tolerances impose. Measured on the LQR loop at h = 0.1 ms: 3.6 CVODE
+    /// steps per communication step instead of BDF's 5.6, no linear algebra, about 0.6x BDF's time, and
+    /// 3x smaller error (1.3e-9 vs 4.2e-9 rad over 5 s). tests/unit/plant/bench_cvode.cpp compares them.
+    static constexpr cvode_method default_method = cvode_method::adams;
 
     /// @throws std::invalid_argument unless rtol and atol are finite and positive;
     ///         integrator_error if SUNDIALS cannot allocate its objects.
     explicit cvode_integrator(double rtol = default_rtol, double atol = default_atol,
-                              reinit_policy policy = default_policy);
+                              reinit_policy policy = default_policy, cvode_method method = default_method);
     ~cvode_integrator();
     cvode_integrator(cvode_integrator&&) noexcept;
     cvode_integrator& operator=(cvode_integrator&&) noexcept;
@@ -106,6 +118,7 @@ public:
     [[nodiscard]] integrator_stats stats() const;
     [[nodiscard]] double rtol() const;
     [[nodiscard]] double atol() const;
+    [[nodiscard]] cvode_method method() const;
 
 private:
     struct impl;

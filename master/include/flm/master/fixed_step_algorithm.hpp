@@ -86,7 +86,8 @@ public:
     void run();
 
 private:
-    void transfer();
+    /// One transfer sweep; `track_inputs` keeps last_read_ (for the initialisation's convergence test).
+    void transfer(bool track_inputs);
     void record(double t);
     void check_deadline(double t);
 
@@ -96,6 +97,20 @@ private:
     step_plan plan_;
     std::vector<transfer_op> order_;
     std::vector<value> last_read_; // per connection: value read from the source
+    /// Consecutive transfer ops of one kind on one instance, resolved (see the constructor).
+    struct transfer_batch {
+        slave* target = nullptr;
+        bool is_get = true;
+        std::vector<std::size_t> variables;   ///< indices into target's variables
+        std::size_t first_slot = 0;           ///< get: reads into read_[first_slot, + variables.size())
+        std::vector<std::size_t> slots;       ///< set: the read_ slot of each value
+        std::vector<std::size_t> connections; ///< set: the connection of each value
+        std::vector<value> values;            ///< set: the gathered values, reused
+    };
+    std::vector<transfer_batch> batches_;     // order_, batched and resolved
+    std::vector<value> read_;                 // per connected output: the value read in this sweep
+    std::vector<std::size_t> record_indices_; // recorded_'s variable indices, for batched reads
+    std::vector<value> sample_;               // the recorded values of one sample, reused
     std::vector<observer*> observers_;
     std::vector<recorded_variable> recorded_;
     std::function<void(double, bool)> external_;

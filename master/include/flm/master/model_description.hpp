@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -147,6 +148,9 @@ struct model_description {
 /// missing <CoSimulation> element.
 /// `display` names the file in messages (e.g. "plant.fmu/modelDescription.xml"); default `file`.
 model_description parse_model_description(const std::filesystem::path& file, const std::string& display = {});
+/// The same from XML text in memory (the file reader's parser; used by the fuzz target and by
+/// callers that already hold the bytes). `display` names the text in messages.
+model_description parse_model_description_text(std::string_view xml, const std::string& display);
 
 /// Text form of a value ("1.5", "3", "true", the string itself).
 std::string to_string(const value& v);

@@ -60,20 +60,22 @@ private:
     bool wrote_partial_ = false;
 };
 
-/// Keeps every sample in memory (tests, metrics).
+/// Keeps every sample in memory (tests, metrics). Rows are stored one after another: as doubles
+/// (8 bytes a value) while every value recorded is a Real, which is the usual case; from the first
+/// sample with another type on, as values. So a sample costs no allocation of its own.
 class memory_recorder final : public observer {
 public:
     void started(const std::vector<std::string>& headers, double, double) override { headers_ = headers; }
-    void sample(double t, const std::vector<value>& values) override {
-        times_.push_back(t);
-        rows_.push_back(values);
-    }
+    /// Throws std::invalid_argument when `values` does not have one value per header.
+    void sample(double t, const std::vector<value>& values) override;
     void finished() override { complete_ = true; }
     void failed(const failure_info& why) override { failure_ = why; }
 
     const std::vector<std::string>& headers() const noexcept { return headers_; }
     const std::vector<double>& times() const noexcept { return times_; }
-    const std::vector<std::vector<value>>& rows() const noexcept { return rows_; }
+    std::size_t size() const noexcept { return times_.size(); } ///< number of samples
+    /// The values of sample `i` (one per header). Throws std::out_of_range if there is no such sample.
+    std::vector<value> row(std::size_t i) const;
     bool complete() const noexcept { return complete_; }
     const failure_info& failure() const noexcept { return failure_; }
     /// Column by header as doubles (ints and bools converted). Throws std::out_of_range if absent.
@@ -82,7 +84,9 @@ public:
 private:
     std::vector<std::string> headers_;
     std::vector<double> times_;
-    std::vector<std::vector<value>> rows_;
+    bool all_real_ = true;      ///< every value so far was a double: they are in reals_
+    std::vector<double> reals_; ///< row-major, while all_real_
+    std::vector<value> cells_;  ///< row-major, once a value of another type was recorded
     bool complete_ = false;
     failure_info failure_;
 };

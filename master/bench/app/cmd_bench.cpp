@@ -1,0 +1,293 @@
+// `flm-cosim bench`: measures the master's overhead per step on the null FMU (memory recorder and
+// CSV), the peak memory of a long run against a run ten times shorter, and the wall time of
+// `flm-cosim paper` (simulation and metrics, no figures) with --jobs 1 and 2; prints a table with
+// each target and whether it is met. Timings are reported, never asserted: a benchmark on a shared
+// machine measures the machine too, so the table names it.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "flm/bench/long_run.hpp"
+#include "flm/bench/machine.hpp"
+#include "flm/bench/null_loop.hpp"
+#include "flm/bench/paper_timing.hpp"
+#include "flm/master/errors.hpp"
+#include "subcommand.hpp"
+
+namespace flm::cosim_app {
+
+namespace fs = std::filesystem;
+using master::errc;
+using master::error;
+
+namespace {
+
+constexpr double overhead_target_ns = 100.0;  // issue 10: at most 0.1 us per step
+constexpr double paper_target_s = 2.0;        // issue 10: paper suite with --jobs 2 under 2 s
+constexpr long long memory_growth_kib = 4096; // "constant": less than 4 MiB more for 10x the steps
+
+fs::path self_exe() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path("flm-cosim") : exe;
+}
+
+fs::path default_null_fmu() {
+    // build/bin/flm-cosim -> build/tests/unit/master/fixtures/out/null_fmu.fmu (the fixture's build place)
+    return self_exe().parent_path().parent_path() / "tests" / "unit" / "master" / "fixtures" / "out" /
+           "null_fmu.fmu";
+}
+
+long long whole_number(const parsed_args& args, const std::string& name, long long fallback, long long min) {
+    const auto x = args.real(name);
+    if (!x)
+        return fallback;
+    if (*x != std::floor(*x) || *x < static_cast<double>(min) || *x > 1e12)
+        throw error(errc::usage, "--" + name + ": expected a whole number >= " + std::to_string(min));
+    return static_cast<long long>(*x);
+}
+
+/// A temporary folder, removed on destruction unless kept.
+class scratch_dir {
+public:
+    explicit scratch_dir(std::optional<std::string> wanted) {
+        if (wanted) {
+            path_ = *wanted;
+            keep_ = true;
+            std::error_code ec;
+            fs::create_directories(path_, ec);
+            if (ec)
+                throw error(errc::io_error, path_.string() + ": cannot create (" + ec.message() + ")");
+            return;
+        }
+        std::string pattern = (fs::temp_directory_path() / "flm-bench-XXXXXX").string();
+        if (mkdtemp(pattern.data()) == nullptr)
+            throw error(errc::io_error, pattern + ": cannot create a temporary folder");
+        path_ = pattern;
+    }
+    ~scratch_dir() {
+        if (!keep_) {
+            std::error_code ec;
+            fs::remove_all(path_, ec);
+        }
+    }
+    scratch_dir(const scratch_dir&) = delete;
+    scratch_dir& operator=(const scratch_dir&) = delete;
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+    bool keep_ = false;
+};
+
+struct row {
+    std::string what;
+    std::string measured;
+    std::string target;
+    std::string verdict; ///< "met", "not met", or "-" (no target)
+};
+
+std::string fmt(const char* format, double x) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, x);
+    return buf;
+}
+
+std::string mib(long long kib) {
+    return fmt("%.1f MiB", static_cast<double>(kib) / 1024.0);
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Runs the loop `repeat` times; the figure is the median CPU time per step (CPU time, because on
+/// a shared machine wall time also counts the other processes' turns), the minimum wall time beside it.
+row overhead_row(const bench::null_loop& loop, const bench::loop_options& o, int repeat,
+                 const std::string& what, std::optional<double> target_ns) {
+    std::vector<double> cpu;
+    double best_wall = 1e300;
+    long long samples = 0;
+    for (int i = 0; i < repeat; ++i) {
+        if (o.kind == bench::sink::csv) {
+            std::error_code ec;
+            fs::remove(o.csv_file, ec);
+        }
+        const auto r = loop.run(o);
+        cpu.push_back(r.cpu_ns_per_step());
+        best_wall = std::min(best_wall, r.ns_per_step());
+        samples = r.samples;
+    }
+    const double m = median(cpu);
+    std::string label = what;
+    label += " (" + std::to_string(o.steps) + " steps, " + std::to_string(samples) + " samples)";
+    std::string measured = fmt("%.1f ns/step", m);
+    measured += fmt(" (wall min %.1f)", best_wall);
+    if (!target_ns)
+        return {label, measured, std::string(1, '-'), std::string(1, '-')};
+    return {label, measured, fmt("<= %.0f ns/step", *target_ns),
+            std::string(m <= *target_ns ? "met" : "not met")};
+}
+
+void print_table(const std::vector<row>& rows) {
+    std::size_t w[3] = {11, 8, 6};
+    for (const auto& r : rows) {
+        w[0] = std::max(w[0], r.what.size());
+        w[1] = std::max(w[1], r.measured.size());
+        w[2] = std::max(w[2], r.target.size());
+    }
+    auto line = [&](const std::string& a, const std::string& b, const std::string& c, const std::string& d) {
+        std::printf("| %-*s | %-*s | %-*s | %s\n", static_cast<int>(w[0]), a.c_str(), static_cast<int>(w[1]),
+                    b.c_str(), static_cast<int>(w[2]), c.c_str(), d.c_str());
+    };
+    line("measurement", "measured", "target", "result");
+    line(std::string(w[0], '-'), std::string(w[1], '-'), std::string(w[2], '-'), "------");
+    for (const auto& r : rows)
+        line(r.what, r.measured, r.target, r.verdict);
+}
+
+} // namespace
+
+int run_bench(const std::vector<std::string>& argv) {
+    const std::vector<option_spec> specs = {
+        {"null-fmu", "FILE",
+         "the null FMU (default: the build's tests/unit/master/fixtures/out/null_fmu.fmu)"},
+        {"steps", "N", "steps of each overhead run (default 1000000)"},
+        {"repeat", "R", "overhead runs per figure; the median is reported (default 5)"},
+        {"long-steps", "N", "steps of the long run; the short run has N/10 (default 10000000)"},
+        {"no-paper", nullptr, "skip the flm-cosim paper timing"},
+        {"paper-jobs", "A,B,...", "--jobs values to time the paper suite with (default 1,2)"},
+        {"paper-option", "OPTION",
+         "extra option passed to flm-cosim paper, e.g. --paper-option=--lengths=0.5", true},
+        {"out", "DIR",
+         "keep the scratch files (CSV, paper results and logs) in DIR (default: a temporary "
+         "folder, removed)"},
+    };
+    const auto args = parse_args(argv, specs);
+    const std::string usage = "flm-cosim bench [options]";
+    if (args.help) {
+        std::cout << help_text(
+            usage,
+            "Measures the master's overhead per step (two null-FMU instances, 4 reals each way, recording\n"
+            "every 20th step in memory; then to CSV), the peak memory of a long run (recording every\n"
+            "1000th step to CSV) against one ten times shorter, and the wall time of `flm-cosim paper\n"
+            "--no-figures` with --jobs 1 and 2. Prints a table with each target and whether it is met.\n"
+            "Exit 0 when every measurement ran, whether or not the targets are met.",
+            specs);
+        return 0;
+    }
+    if (!args.positional.empty())
+        throw error(errc::usage, "usage: " + usage);
+    const fs::path null_fmu = args.text("null-fmu").value_or(default_null_fmu().string());
+    const long long steps = whole_number(args, "steps", 1'000'000, 1);
+    const int repeat = static_cast<int>(whole_number(args, "repeat", 5, 1));
+    const long long long_steps = whole_number(args, "long-steps", 10'000'000, 10);
+    std::vector<unsigned> paper_jobs = {1, 2};
+    if (auto j = args.text("paper-jobs")) {
+        paper_jobs.clear();
+        std::size_t begin = 0;
+        while (begin <= j->size()) {
+            const std::size_t end = std::min(j->find(',', begin), j->size());
+            const std::string item = j->substr(begin, end - begin);
+            char* stop = nullptr;
+            const unsigned long n = std::strtoul(item.c_str(), &stop, 10);
+            if (item.empty() || *stop != '\0' || n < 1 || n > 256)
+                throw error(errc::usage, "--paper-jobs: '" + item + "' is not a whole number from 1 to 256");
+            paper_jobs.push_back(static_cast<unsigned>(n));
+            begin = end + 1;
+        }
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(null_fmu, ec))
+        throw error(errc::bad_archive, null_fmu.string() +
+                                           ": no such FMU file (the null FMU is built with the tests: cmake "
+                                           "--build build --target flm_master_fixtures; or give --null-fmu)");
+    scratch_dir scratch(args.text("out"));
+
+    std::printf("flm-cosim bench on %s\n", bench::machine_description().c_str());
+    std::printf("null FMU: %s\n\n", null_fmu.string().c_str());
+    std::fflush(stdout);
+    const bench::null_loop loop(null_fmu);
+    std::vector<row> rows;
+
+    // Long runs first, while the process is small: the peak is reset before each run anyway.
+    {
+        const auto shorter =
+            bench::measure_long_run(loop, long_steps / 10, 1000, scratch.path() / "long_short.csv");
+        const auto longer = bench::measure_long_run(loop, long_steps, 1000, scratch.path() / "long.csv");
+        const long long growth = longer.peak_kib - shorter.peak_kib;
+        const std::string kind = longer.peak_was_reset ? "peak RSS" : "process peak RSS (no reset)";
+        rows.push_back({kind + ", " + std::to_string(shorter.steps) + " steps, CSV every 1000th",
+                        mib(shorter.peak_kib), "-", "-"});
+        rows.push_back({kind + ", " + std::to_string(longer.steps) + " steps, CSV every 1000th",
+                        mib(longer.peak_kib) + fmt(" (+%.1f MiB)", static_cast<double>(growth) / 1024.0),
+                        "growth < " + mib(memory_growth_kib),
+                        growth < memory_growth_kib ? "met" : "not met"});
+    }
+
+    bench::loop_options memory;
+    memory.steps = steps;
+    memory.record_every = 20;
+    memory.kind = bench::sink::memory;
+    rows.push_back(overhead_row(loop, memory, repeat, "master overhead, memory recorder every 20th step",
+                                overhead_target_ns));
+    bench::loop_options none = memory;
+    none.kind = bench::sink::none;
+    rows.push_back(overhead_row(loop, none, repeat, "master overhead, no observer", std::nullopt));
+    bench::loop_options csv = memory;
+    csv.kind = bench::sink::csv;
+    csv.csv_file = scratch.path() / "overhead.csv";
+    rows.push_back(overhead_row(loop, csv, repeat, "CSV streaming every 20th step", std::nullopt));
+    bench::loop_options csv_all = csv;
+    csv_all.record_every = 1;
+    rows.push_back(overhead_row(loop, csv_all, repeat, "CSV streaming every step", std::nullopt));
+    fs::remove(csv.csv_file, ec);
+
+    bool paper_failed = false;
+    if (!args.flag("no-paper")) {
+        for (unsigned jobs : paper_jobs) {
+            const fs::path out = scratch.path() / ("paper_jobs" + std::to_string(jobs));
+            const fs::path log = scratch.path() / ("paper_jobs" + std::to_string(jobs) + ".log");
+            std::vector<std::string> pargs = {"paper", "--no-figures", "--jobs", std::to_string(jobs),
+                                              "--out", out.string()};
+            for (const auto& o : args.all("paper-option"))
+                pargs.push_back(o);
+            const auto r = bench::run_timed(self_exe(), pargs, log);
+            row pr{"flm-cosim paper --no-figures --jobs " + std::to_string(jobs) +
+                       " (simulation and metrics)",
+                   fmt("%.2f s", r.seconds) + fmt(" (CPU %.2f s)", r.cpu_seconds), "-", "-"};
+            if (r.exit_code != 0) {
+                paper_failed = true;
+                pr.measured = "failed (exit " + std::to_string(r.exit_code) + ")";
+                std::fprintf(stderr, "flm-cosim bench: flm-cosim paper --jobs %u failed; its last lines:\n%s",
+                             jobs, bench::tail_of(log, 8).c_str());
+            } else if (jobs == 2) {
+                pr.target = fmt("< %.0f s", paper_target_s);
+                pr.verdict = r.seconds < paper_target_s ? "met" : "not met";
+            }
+            rows.push_back(pr);
+        }
+    }
+    print_table(rows);
+    std::printf(
+        "\nns/step: median CPU time of this thread per step over %d runs (wall-clock minimum beside it).\n"
+        "paper: wall time of the child process, its CPU time (all threads) beside it; the target is on wall "
+        "time.\n"
+        "FMU steps (plant, controllers): the Google Benchmark programs of tests/bench "
+        "(bash tests/bench/run.sh runs everything).\n",
+        repeat);
+    if (paper_failed)
+        throw error(errc::model_error, "flm-cosim paper failed; the table above is incomplete");
+    return 0;
+}
+
+} // namespace flm::cosim_app

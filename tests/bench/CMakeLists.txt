@@ -1,0 +1,41 @@
+# Benchmarks (issue 10). Tests (label bench, light, never timed): the null FMU passes
+# `flm-cosim check`, `flm-cosim bench` runs with tiny sizes and prints its table, and the peak memory
+# of a null-FMU run is constant in run length. Google Benchmark programs (fmu_step_bench): only in a
+# release-like tree without sanitizers (FLM_BUILD_BENCHMARKS=ON, FLM_SANITIZE empty).
+# `bash tests/bench/run.sh` builds and runs everything and prints one summary.
+if(NOT TARGET fixture_null_fmu OR NOT TARGET flm_bench)
+  message(STATUS "tests/bench: skipped (needs tests/unit/master's fixtures and master/bench)")
+  return()
+endif()
+set(null_fmu "$<TARGET_FILE_DIR:fixture_null_fmu>/../out/null_fmu.fmu")
+if(FLM_SANITIZE STREQUAL "")
+  set(sanitized 0)
+else()
+  set(sanitized 1)
+endif()
+
+add_executable(flm_bench_tests bench_test.cpp)
+target_link_libraries(flm_bench_tests PRIVATE flm_bench GTest::gtest_main flm_warnings)
+target_compile_definitions(flm_bench_tests PRIVATE
+  FLM_COSIM="$<TARGET_FILE:flm-cosim>"
+  FLM_NULL_FMU="${null_fmu}"
+  FLM_BENCH_SANITIZED=${sanitized}
+  FLM_BENCH_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
+add_dependencies(flm_bench_tests flm-cosim flm_master_fixtures)
+if(TARGET flm_paper_ssp) # the small paper timing needs the generated systems and the FMUs
+  target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=1)
+  add_dependencies(flm_bench_tests flm_paper_ssp)
+else()
+  target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=0)
+endif()
+gtest_discover_tests(flm_bench_tests PROPERTIES LABELS bench TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+if(FLM_BUILD_BENCHMARKS AND FLM_SANITIZE STREQUAL "" AND TARGET flm_test_harness)
+  add_executable(fmu_step_bench fmu_step_bench.cpp)
+  target_link_libraries(fmu_step_bench PRIVATE flm_test_harness benchmark::benchmark flm_warnings)
+  foreach(id flm_plant flm_lqr flm_pd flm_hinf_paper flm_pd_hinf flm_hinf_designed flm_step)
+    if(TARGET ${id}_fmu)
+      add_dependencies(fmu_step_bench ${id}_fmu)
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,179 @@
+// Benchmark plumbing, tested without timing anything (label bench): the null FMU is a valid FMU,
+// `flm-cosim bench` runs end to end, and a null-FMU run's peak memory does not grow with its length.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include "flm/bench/long_run.hpp"
+#include "flm/bench/null_loop.hpp"
+#include "flm/master/observers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct result {
+    int code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+result cosim(const std::string& name, const std::string& args) {
+    const fs::path work = fs::path(FLM_BENCH_WORK) / name;
+    fs::remove_all(work);
+    fs::create_directories(work);
+    const std::string cmd = "cd '" + work.string() + "' && '" FLM_COSIM "' " + args + " > out.txt 2> err.txt";
+    const int status = std::system(cmd.c_str());
+    result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(work / "out.txt");
+    r.err = slurp(work / "err.txt");
+    return r;
+}
+
+TEST(null_fmu, passes_flm_cosim_check_clean) {
+    const result r = cosim("check", std::string("check '") + FLM_NULL_FMU + "'");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("0 errors, 0 warnings"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(": clean"), std::string::npos) << r.out;
+}
+
+TEST(null_fmu, two_instances_exchange_values_and_record_every_nth_step) {
+    const flm::bench::null_loop loop(FLM_NULL_FMU);
+    flm::bench::loop_options o;
+    o.steps = 1000;
+    o.record_every = 20;
+    o.kind = flm::bench::sink::csv;
+    o.csv_file = fs::path(FLM_BENCH_WORK) / "loop.csv";
+    fs::create_directories(o.csv_file.parent_path());
+    fs::remove(o.csv_file);
+    const auto r = loop.run(o);
+    EXPECT_EQ(r.steps, 1000);
+    EXPECT_EQ(r.samples, 1000 / 20 + 1); // t0 and every 20th step
+    // The null FMU's y_i = time + i, so the recorded rows are known exactly.
+    std::istringstream csv(slurp(o.csv_file));
+    std::string header;
+    std::string first;
+    std::getline(csv, header);
+    std::getline(csv, first);
+    EXPECT_EQ(header, "time,a.y1,a.y2,a.y3,a.y4,b.y1,b.y2,b.y3,b.y4");
+    EXPECT_EQ(first, "0,1,2,3,4,1,2,3,4");
+    std::string line;
+    std::string last;
+    while (std::getline(csv, line))
+        last = line;
+    EXPECT_EQ(last, "1,2,3,4,5,2,3,4,5");
+}
+
+TEST(flm_cosim_bench, runs_with_tiny_sizes_and_prints_its_table) {
+    const result r = cosim("smoke", std::string("bench --null-fmu '") + FLM_NULL_FMU +
+                                        "' --steps 2000 --repeat 1 --long-steps 20000 --no-paper");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("flm-cosim bench on "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("CPUs (nproc)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("| measurement"), std::string::npos) << r.out;
+    for (const char* row :
+         {"master overhead, memory recorder every 20th step (2000 steps, 101 samples)",
+          "CSV streaming every 20th step (2000 steps, 101 samples)",
+          "CSV streaming every step (2000 steps, 2001 samples)", "2000 steps, CSV every 1000th",
+          "20000 steps, CSV every 1000th", "<= 100 ns/step"})
+        EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+    EXPECT_EQ(r.out.find("flm-cosim paper"), std::string::npos) << "--no-paper still timed the paper";
+}
+
+#if FLM_BENCH_HAVE_PAPER
+TEST(flm_cosim_bench, times_a_small_paper_suite) {
+    const result r = cosim("paper", std::string("bench --null-fmu '") + FLM_NULL_FMU +
+                                        "' --steps 200 --repeat 1 --long-steps 2000 --paper-jobs 1,2"
+                                        " --paper-option=--controllers=PD --paper-option=--lengths=0.5"
+                                        " --paper-option=--stop-time=2.1");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("flm-cosim paper --no-figures --jobs 1 (simulation and metrics)"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("flm-cosim paper --no-figures --jobs 2 (simulation and metrics)"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("< 2 s"), std::string::npos) << r.out;
+}
+#endif
+
+TEST(flm_cosim_bench, reports_a_failed_paper_run) {
+    const result r = cosim("paper_fails", std::string("bench --null-fmu '") + FLM_NULL_FMU +
+                                              "' --steps 200 --repeat 1 --long-steps 2000 --paper-jobs 1"
+                                              " --paper-option=--lengths=0.3");
+    EXPECT_EQ(r.code, 4) << r.out << r.err;
+    EXPECT_NE(r.out.find("failed (exit 2)"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("--lengths"), std::string::npos) << r.err; // the paper's own message, quoted
+}
+
+TEST(flm_cosim_bench, refuses_a_missing_null_fmu_and_bad_sizes) {
+    const result missing = cosim("missing", "bench --null-fmu no_such.fmu --no-paper");
+    EXPECT_EQ(missing.code, 3) << missing.err;
+    EXPECT_NE(missing.err.find("no_such.fmu"), std::string::npos) << missing.err;
+    const result bad =
+        cosim("bad", std::string("bench --null-fmu '") + FLM_NULL_FMU + "' --steps 1.5 --no-paper");
+    EXPECT_EQ(bad.code, 2) << bad.err;
+}
+
+// memory_recorder stores all-Real samples as doubles (the benchmark's optimisation); a later sample of
+// another type must keep every value, with its type, before and after the switch.
+TEST(memory_recorder, keeps_every_value_and_its_type_across_the_switch_from_reals) {
+    using flm::master::value;
+    flm::master::memory_recorder rec;
+    rec.started({"x", "flag"}, 0.0, 1.0);
+    rec.sample(0.0, {value(1.5), value(2.5)});
+    rec.sample(0.5, {value(3.5), value(true)});
+    rec.sample(1.0, {value(4.5), value(7)});
+    rec.finished();
+    ASSERT_EQ(rec.size(), 3u);
+    EXPECT_EQ(rec.times(), (std::vector<double>{0.0, 0.5, 1.0}));
+    EXPECT_EQ(rec.column("x"), (std::vector<double>{1.5, 3.5, 4.5}));
+    EXPECT_EQ(rec.column("flag"), (std::vector<double>{2.5, 1.0, 7.0}));
+    EXPECT_EQ(rec.row(0), (std::vector<value>{value(1.5), value(2.5)}));
+    EXPECT_EQ(rec.row(1), (std::vector<value>{value(3.5), value(true)}));
+    EXPECT_EQ(rec.row(2), (std::vector<value>{value(4.5), value(7)}));
+    EXPECT_THROW(rec.row(3), std::out_of_range);
+    EXPECT_THROW(rec.sample(1.5, {value(1.0)}), std::invalid_argument); // one value for two headers
+    EXPECT_THROW(rec.column("y"), std::out_of_range);
+}
+
+// The long run of issue 10: 10^7 steps recording every 1000th to CSV must not need more memory than
+// 10^6 steps (release tree; the sanitizer tree runs 10x fewer steps). A positive control shows that
+// the measurement sees growth when there is some: the memory recorder at every step keeps every row.
+TEST(long_run, peak_memory_is_constant_in_run_length) {
+    const long long longer = FLM_BENCH_SANITIZED ? 1'000'000 : 10'000'000;
+    const flm::bench::null_loop loop(FLM_NULL_FMU);
+    const fs::path csv = fs::path(FLM_BENCH_WORK) / "long.csv";
+    fs::create_directories(csv.parent_path());
+    const auto a = flm::bench::measure_long_run(loop, longer / 10, 1000, csv);
+    const auto b = flm::bench::measure_long_run(loop, longer, 1000, csv);
+    ASSERT_EQ(b.steps, longer);
+    EXPECT_EQ(b.samples, longer / 1000 + 1);
+    if (!b.peak_was_reset)
+        GTEST_SKIP() << "the kernel refused to reset the peak RSS (/proc/self/clear_refs)";
+    constexpr long long few_mib = 4 * 1024;
+    EXPECT_LT(b.peak_kib - a.peak_kib, few_mib)
+        << a.steps << " steps: " << a.peak_kib << " KiB, " << b.steps << " steps: " << b.peak_kib << " KiB";
+
+    flm::bench::loop_options keep_all;
+    keep_all.steps = 200'000;
+    keep_all.record_every = 1;
+    keep_all.kind = flm::bench::sink::memory;
+    const auto grows = flm::bench::measure_peak(loop, keep_all);
+    EXPECT_GT(grows.peak_kib - a.peak_kib, few_mib)
+        << "the peak RSS did not see 2*10^5 rows of 8 values kept in memory: the measurement is blind";
+}
+
+} // namespace
