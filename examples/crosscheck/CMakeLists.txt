@@ -44,6 +44,7 @@ RelTol, ${X_REL_TOL}
 OutputIntervalLength, ${X_OUTPUT_INTERVAL}
 " @ONLY)
   string(REPLACE ";" ", " output_list "${X_OUTPUTS}")
+  string(REPLACE ";" "," output_variables "${X_OUTPUTS}")
   if(X_SIGNALS)
     set(input_section
 "Inputs (${id}_in.csv)
@@ -73,6 +74,7 @@ Reference (${id}_ref.csv)
   Computed by flm-cosim ${version}, the flm-fmu project's FMI 2.0 co-simulation master:
     flm-cosim simulate ${id}.fmu${input_option} --start-time ${start} --stop-time ${X_STOP_TIME}
               --step-size ${X_STEP_SIZE} --output-interval ${X_OUTPUT_INTERVAL}
+              --output-variables ${output_variables}
   Fixed communication step StepSize; at each communication point the inputs are set, then the
   outputs are read, then fmi2DoStep is called. fmi2SetupExperiment is called without a tolerance
   (the FMU's own solver settings). The outputs are recorded every ${X_OUTPUT_INTERVAL} s, a coarse grid
@@ -107,7 +109,6 @@ Produced by
         --start ${start} --stop ${X_STOP_TIME} --hold ${X_HOLD} ${signal_args})
     set(input_args --input-file ${dir}/${id}_in.csv)
   endif()
-  string(REPLACE ";" "," output_variables "${X_OUTPUTS}")
   add_custom_command(OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${dir}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}

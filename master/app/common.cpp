@@ -88,13 +88,9 @@ std::unique_ptr<slave> instance_factory::make(const std::filesystem::path& file,
                                               const std::string& instance) {
     if (!isolated_)
         return make_fmu_slave(cache_.get(file), instance, options_);
-    if (timeout_ && !deadline_)
-        deadline_ = std::chrono::steady_clock::now() +
-                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                        std::chrono::duration<double>(*timeout_));
     isolation_options iso;
-    iso.deadline = deadline_;
-    iso.timeout_seconds = timeout_.value_or(0.0);
+    if (timeout_)
+        iso.call_timeout = std::chrono::duration<double>(*timeout_);
     return make_isolated_slave(file, description(file), instance, options_, iso);
 }
 

@@ -1,7 +1,6 @@
 #pragma once
 // Pieces shared by `simulate` and `run`.
 
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -30,7 +29,7 @@ private:
 
 /// Makes the instances of `run` and `simulate`: in this process (the default, which trusts the FMUs'
 /// native code), or with --isolate one child process each (isolated_slave.hpp), where --timeout S
-/// also bounds every fmi2 call (the S seconds count from the first instance made).
+/// also bounds every fmi2 call to S seconds.
 class instance_factory {
 public:
     /// Reads --isolate, --timeout, --log-level and --trace-fmi.
@@ -47,7 +46,6 @@ private:
     master::slave_options options_;
     bool isolated_ = false;
     std::optional<double> timeout_;
-    std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 /// Columns: every output of every instance, or `--output-variables a,b` (names as in the

@@ -173,8 +173,13 @@ private:
     }
 
     // One request, its log/trace lines, its reply. Rethrows the child's failure.
-    reply call(const request& q, double t) {
+    reply call(const request& q, double t) { return call(q, t, iso_.call_timeout); }
+
+    reply call(const request& q, double t, std::optional<std::chrono::duration<double>> bound) {
         const std::string fn = call_name(q, *md_);
+        std::optional<clock::time_point> deadline;
+        if (bound)
+            deadline = clock::now() + std::chrono::duration_cast<clock::duration>(*bound);
         if (gone_)
             throw fmu_error(errc::model_error, name_, fn, t,
                             "the instance's child process is gone (" + why_gone_ + ")");
@@ -185,7 +190,7 @@ private:
             read_status st = read_status::closed;
             child_message m;
             try {
-                st = receive_frame(fd_, in, iso_.deadline);
+                st = receive_frame(fd_, in, deadline);
                 if (st == read_status::ok)
                     m = decode_child_message(in, q);
             } catch (const protocol_error& e) {
@@ -197,8 +202,8 @@ private:
             if (st == read_status::timed_out) {
                 kill_child();
                 throw fmu_error(errc::timeout, name_, fn, t,
-                                "no reply within the --timeout of " + format_real(iso_.timeout_seconds) +
-                                    " s; child killed");
+                                "no reply within the --timeout of " +
+                                    format_real(bound ? bound->count() : 0.0) + " s; child killed");
             }
             if (st == read_status::closed)
                 died(fn, t);
@@ -270,10 +275,7 @@ private:
     void shut_down() noexcept {
         if (!gone_ && fd_ >= 0) {
             try {
-                const auto limit = clock::now() + std::chrono::duration_cast<clock::duration>(iso_.free_wait);
-                iso_.deadline = limit;
-                iso_.timeout_seconds = iso_.free_wait.count();
-                call(free_request{}, time_);
+                call(free_request{}, time_, iso_.free_wait);
             } catch (...) {
                 // Reported nowhere: the run's own error (if any) is the one that matters.
             }

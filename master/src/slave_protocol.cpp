@@ -7,6 +7,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "overloaded.hpp"
+
 namespace flm::master::protocol {
 
 namespace {
@@ -174,7 +176,7 @@ private:
 
 constexpr auto last_errc = errc::timeout;
 
-template <class... F> struct overloaded : F... { using F::operator()...; };
+using detail::overloaded;
 
 } // namespace
 

@@ -7,6 +7,7 @@
 #include "flm/master/errors.hpp"
 #include "flm/master/slave.hpp"
 #include "flm/master/slave_protocol.hpp"
+#include "overloaded.hpp"
 
 namespace flm::master {
 
@@ -14,7 +15,7 @@ namespace {
 
 using namespace protocol;
 
-template <class... F> struct overloaded : F... { using F::operator()...; };
+using detail::overloaded;
 
 class server {
 public:

@@ -22,7 +22,9 @@ target_compile_definitions(flm_bench_tests PRIVATE
   FLM_BENCH_SANITIZED=${sanitized}
   FLM_BENCH_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
 add_dependencies(flm_bench_tests flm-cosim flm_master_fixtures)
-if(TARGET flm_paper_ssp) # the small paper timing needs the generated systems and the FMUs
+# The small paper timing needs the generated systems and every FMU; in a sanitizer tree it is left to
+# tests/e2e/paper (which runs the paper there anyway), so that these tests stay light to build.
+if(TARGET flm_paper_ssp AND FLM_SANITIZE STREQUAL "")
   target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=1)
   add_dependencies(flm_bench_tests flm_paper_ssp)
 else()

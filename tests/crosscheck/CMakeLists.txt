@@ -12,6 +12,9 @@ target_link_libraries(crosscheck_test PRIVATE flm_test_harness flm_plant_model G
 target_compile_definitions(crosscheck_test PRIVATE
   FLM_CROSSCHECK_DIR="${FLM_CROSSCHECK_DIR}" FLM_FMU_OUTPUT_DIR="${FLM_FMU_OUTPUT_DIR}"
   FLM_VERSION="${PROJECT_VERSION}" FLM_CROSSCHECK_MODELS="${model_list}")
+if(NOT FLM_SANITIZE STREQUAL "")
+  target_compile_definitions(crosscheck_test PRIVATE FLM_CROSSCHECK_SANITIZED)
+endif()
 # Building the test builds the folders it reads.
 add_dependencies(crosscheck_test crosscheck)
 gtest_discover_tests(crosscheck_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS crosscheck)

@@ -136,7 +136,9 @@ TEST_P(crosscheck_model, FmuIsByteIdenticalToTheBuiltArtifact) {
     const std::string copy = slurp(file_of(id, ".fmu"));
     ASSERT_FALSE(copy.empty());
     EXPECT_TRUE(copy == slurp(built_fmu_dir / (id + ".fmu"))) << "stale copy of build/fmus/" << id << ".fmu";
+#ifndef FLM_CROSSCHECK_SANITIZED // sanitizer trees' FMUs carry ASan and debug info (~35 MB): not submitted
     EXPECT_LT(copy.size(), 4000000u) << "FMPy's validator refuses FMUs over 4 MB";
+#endif
 }
 
 TEST_P(crosscheck_model, CsvFilesAndOptionsFollowTheRules) {

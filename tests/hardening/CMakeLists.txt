@@ -11,7 +11,7 @@ if(TARGET flm-cosim AND TARGET fixture_guid_checker AND NOT FLM_SANITIZE STREQUA
     FLM_GUID_CHECKER_SO="$<TARGET_FILE:fixture_guid_checker>"
     FLM_GUID_CHECKER_XML="${PROJECT_SOURCE_DIR}/tests/fixtures/guid_checker/modelDescription.xml")
   add_dependencies(hostile_files_test flm-cosim fixture_guid_checker)
-  gtest_discover_tests(hostile_files_test PROPERTIES LABELS hardening DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(hostile_files_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
 endif()
 
 # Concurrency: the protocol suite's loader (built here too when the protocol folder is not).
@@ -24,4 +24,4 @@ get_property(flm_hardening_fmus GLOBAL PROPERTY FLM_FMUS)
 foreach(id ${flm_hardening_fmus})
   add_dependencies(concurrency_test ${id}_fmu)
 endforeach()
-gtest_discover_tests(concurrency_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "hardening;concurrency")
+gtest_discover_tests(concurrency_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)

@@ -21,23 +21,15 @@ namespace {
 isolation_options real_child(std::optional<std::chrono::duration<double>> timeout = std::nullopt) {
     isolation_options o;
     o.command = {FLM_COSIM, "slave"};
-    if (timeout) {
-        o.deadline = std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(*timeout);
-        o.timeout_seconds = timeout->count();
-    }
+    o.call_timeout = timeout;
     return o;
 }
 
 isolation_options fake_child(const std::string& script, double timeout_s = 0) {
     isolation_options o;
     o.command = {"/bin/sh", "-c", script, "fake-child"};
-    if (timeout_s > 0) {
-        o.deadline = std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                         std::chrono::duration<double>(timeout_s));
-        o.timeout_seconds = timeout_s;
-    }
+    if (timeout_s > 0)
+        o.call_timeout = std::chrono::duration<double>(timeout_s);
     return o;
 }
 

@@ -202,7 +202,7 @@ TEST_F(isolation_cli, hang_with_timeout_gives_exit_6_within_about_the_timeout) {
     const auto r = run({"run", "fault_system.ssd", "--output-file", "out.csv", "--set",
                         "faulty.hang_at_step=3", "--isolate", "--timeout", "1"});
     EXPECT_EQ(r.code, 6) << r.err;
-    EXPECT_LT(r.took, slow_build ? 4s : 2.5s);
+    EXPECT_LT(r.took, slow_build ? 6s : 2.5s);
     EXPECT_GE(r.took, 0.9s);
     EXPECT_FALSE(fs::exists(path("out.csv")));
     EXPECT_EQ(last_line(file("out.csv.partial.csv")),

@@ -7,7 +7,7 @@
 // slave_protocol.hpp. Then:
 //  * a crash of the child (EOF on the channel) becomes fmu_error(model_error, instance, call, t,
 //    "child process died: SIGSEGV") after the child is reaped;
-//  * with a deadline, a call without a reply by then kills the child (SIGKILL), reaps it and becomes
+//  * with a call_timeout, a call without a reply in that time kills the child (SIGKILL), reaps it and becomes
 //    fmu_error(timeout, instance, call, t, "no reply within the --timeout of S s; child killed");
 //  * an fmu_error or error in the child is rethrown here with the same code and fields;
 //  * the child's log and trace lines go to this process's sinks, as they happen.
@@ -33,10 +33,8 @@ struct isolation_options {
     /// argv of the child; "--parent-pid <pid>" is appended. Empty: this executable's `slave`
     /// subcommand (/proc/self/exe slave).
     std::vector<std::string> command;
-    /// Every call (instantiate included) must be answered by then; nullopt: no limit.
-    std::optional<std::chrono::steady_clock::time_point> deadline;
-    /// The limit in seconds, for messages ("--timeout of 1 s").
-    double timeout_seconds = 0.0;
+    /// Every call (instantiate included) must be answered within this time; nullopt: no limit.
+    std::optional<std::chrono::duration<double>> call_timeout;
     /// Bound on the wait for fmi2FreeInstance in the destructor, before SIGKILL.
     std::chrono::duration<double> free_wait = std::chrono::seconds(5);
 };
