@@ -5,48 +5,12 @@
 
 #include "common.hpp"
 #include "flm/master/errors.hpp"
-#include "flm/master/number_format.hpp"
 #include "flm/master/ssp_reader.hpp"
 #include "subcommand.hpp"
 
 namespace flm::cosim_app {
 
 using namespace flm::master;
-
-namespace {
-
-double choose_step(const parsed_args& args, const system_file& sf, const system_structure& sys) {
-    if (auto h = args.real("step-size"))
-        return *h;
-    if (sf.step_size)
-        return *sf.step_size;
-    std::optional<double> agreed;
-    std::string first;
-    for (const auto& inst : sys.instances()) {
-        const auto& h = inst.description->experiment.step_size;
-        if (!h)
-            continue;
-        if (agreed && *agreed != *h)
-            throw error(errc::usage,
-                        "no step size given: SSP 1.0 has none, " + sf.display +
-                            " has no org.flm-fmu stepSize annotation, and the FMUs' DefaultExperiment "
-                            "step sizes differ ('" +
-                            first + "' " + format_real(*agreed) + ", '" + inst.name + "' " + format_real(*h) +
-                            "); use --step-size");
-        if (!agreed) {
-            agreed = h;
-            first = inst.name;
-        }
-    }
-    if (!agreed)
-        throw error(errc::usage,
-                    "no step size given: SSP 1.0 has none, " + sf.display +
-                        " has no org.flm-fmu stepSize annotation, and no FMU has a DefaultExperiment "
-                        "stepSize; use --step-size");
-    return *agreed;
-}
-
-} // namespace
 
 int run_run(const std::vector<std::string>& argv) {
     auto specs = common_options();

@@ -11,6 +11,7 @@
 #include "arguments.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
 #include "flm/master/slave.hpp"
+#include "flm/master/ssp_reader.hpp"
 #include "flm/master/system.hpp"
 
 namespace flm::cosim_app {
@@ -62,6 +63,11 @@ void run_to_csv(master::fixed_step_algorithm& algo, const std::filesystem::path&
 
 /// `<stem of input>_out.csv` in the current folder.
 std::filesystem::path default_output(const std::filesystem::path& input);
+
+/// The communication step of a system file: --step-size, else the file's org.flm-fmu stepSize
+/// annotation, else the FMUs' DefaultExperiment stepSize if they all agree; a usage error otherwise.
+double choose_step(const parsed_args& args, const master::system_file& sf,
+                   const master::system_structure& sys);
 
 /// Options common to simulate and run.
 std::vector<option_spec> common_options();

@@ -108,26 +108,6 @@ std::size_t whole_option(const parsed_args& args, const std::string& name, doubl
     return static_cast<std::size_t>(*x);
 }
 
-double choose_step(const parsed_args& args, const system_file& sf, const system_structure& sys) {
-    if (auto h = args.real("step-size"))
-        return *h;
-    if (sf.step_size)
-        return *sf.step_size;
-    std::optional<double> agreed;
-    for (const auto& inst : sys.instances()) {
-        const auto& h = inst.description->experiment.step_size;
-        if (h && agreed && *agreed != *h)
-            throw error(errc::usage, "no step size given and the FMUs' DefaultExperiment step sizes differ; "
-                                     "use --step-size");
-        if (h)
-            agreed = h;
-    }
-    if (!agreed)
-        throw error(errc::usage, "no step size given: " + sf.display +
-                                     " has no org.flm-fmu stepSize annotation; use --step-size");
-    return *agreed;
-}
-
 variable_ref resolve_option(const system_structure& sys, const std::string& name, const std::string& option) {
     try {
         return sys.resolve(variable_id::parse(name));
