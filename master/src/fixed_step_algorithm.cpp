@@ -154,15 +154,19 @@ void fixed_step_algorithm::transfer(bool track_inputs) {
     }
 }
 
+void fixed_step_algorithm::set_recorded(std::vector<recorded_variable> vars) {
+    recorded_ = std::move(vars);
+    record_indices_.clear();
+    for (const auto& r : recorded_)
+        record_indices_.push_back(r.var.variable);
+    sample_.assign(recorded_.size(), value{});
+}
+
 void fixed_step_algorithm::record(double t) {
     if (observers_.empty())
         return;
-    // sample_ and record_indices_ are kept between samples: no allocation per sample. Consecutive
+    // sample_ and record_indices_ are sized by set_recorded: no allocation per sample. Consecutive
     // columns of one instance are read in one call.
-    sample_.resize(recorded_.size());
-    record_indices_.resize(recorded_.size());
-    for (std::size_t k = 0; k < recorded_.size(); ++k)
-        record_indices_[k] = recorded_[k].var.variable;
     for (std::size_t k = 0; k < recorded_.size();) {
         std::size_t end = k + 1;
         while (end < recorded_.size() && recorded_[end].var.instance == recorded_[k].var.instance)

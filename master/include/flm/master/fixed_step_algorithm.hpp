@@ -72,7 +72,7 @@ public:
     fixed_step_algorithm(const system_structure& sys, std::vector<slave*> slaves, experiment ex);
 
     void add_observer(observer* o) { observers_.push_back(o); }
-    void set_recorded(std::vector<recorded_variable> vars) { recorded_ = std::move(vars); }
+    void set_recorded(std::vector<recorded_variable> vars);
     /// Called at every communication point before the transfer sweep (and once before the
     /// initialisation sweeps, with initializing = true).
     void set_external_inputs(std::function<void(double t, bool initializing)> f) { external_ = std::move(f); }
