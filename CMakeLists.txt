@@ -14,8 +14,10 @@ endif()
 
 option(FLM_WARNINGS_AS_ERRORS "Treat warnings in flm-fmu's own code as errors" ON)
 set(FLM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
-option(FLM_BUILD_TESTS "Build the test suites" ON)
-option(FLM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# A plain configure builds what the main command runs (the FMUs, flm-cosim, the paper's systems);
+# the test command turns the tests and benchmarks on (CMakePresets.json: release-tests, asan, ...).
+option(FLM_BUILD_TESTS "Build the test suites" OFF)
+option(FLM_BUILD_BENCHMARKS "Build the Google Benchmark programs (needs FLM_BUILD_TESTS)" OFF)
 option(FLM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang; see tests/fuzz)" OFF)
 set(FLM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only shared material (paper, FMI 2.0 XSD); optional")
@@ -40,6 +42,11 @@ endif()
 
 set(FLM_FMU_OUTPUT_DIR "${PROJECT_BINARY_DIR}/fmus")
 
+# The version, from project(VERSION) only: flm/version.hpp for the programs.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/flm/version.hpp @ONLY)
+add_library(flm_version INTERFACE)
+target_include_directories(flm_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
 add_subdirectory(modelDescription)
 add_subdirectory(fmu_plant)
 add_subdirectory(fmu_controllers)
@@ -48,6 +55,6 @@ add_subdirectory(examples)
 if(FLM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(FLM_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+if(FLM_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()

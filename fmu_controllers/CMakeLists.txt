@@ -1,6 +1,2 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/design/CMakeLists.txt)
-  add_subdirectory(design)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fmus.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/fmus.cmake)
-endif()
+add_subdirectory(design)
+include(fmus.cmake)

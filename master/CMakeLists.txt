@@ -17,30 +17,33 @@ add_library(flm_master STATIC
   src/input_csv.cpp
   src/observers/csv_writer.cpp
   src/observers/progress_bar.cpp)
-target_include_directories(flm_master PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${PROJECT_SOURCE_DIR}/modelDescription/include)
+target_include_directories(flm_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_master
-  PUBLIC LibXml2::LibXml2 PkgConfig::LIBZIP ${CMAKE_DL_LIBS} Threads::Threads
+  PUBLIC flm_fmi2_headers LibXml2::LibXml2 PkgConfig::LIBZIP ${CMAKE_DL_LIBS} Threads::Threads
   PRIVATE flm_warnings)
 target_compile_features(flm_master PUBLIC cxx_std_20)
 
-add_executable(flm-cosim
-  app/main.cpp
-  app/subcommands.cpp
+# flm_cli: the command-line layer (argument parsing, what run and simulate share) and the core
+# subcommands run, simulate, info and slave. Every subcommand library links it.
+add_library(flm_cli STATIC
   app/arguments.cpp
   app/common.cpp
+  app/core_subcommands.cpp
   app/cmd_info.cpp
   app/cmd_simulate.cpp
   app/cmd_run.cpp
   app/cmd_slave.cpp)
-target_link_libraries(flm-cosim PRIVATE flm_master flm_warnings)
-set_target_properties(flm-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_compile_definitions(flm-cosim PRIVATE FLM_HAVE_SLAVE) # --isolate's child (app/cmd_slave.cpp)
+target_include_directories(flm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
+target_link_libraries(flm_cli PUBLIC flm_master PRIVATE flm_warnings)
 
-# Subcommands in their own libraries; each links itself into flm-cosim and defines FLM_HAVE_<NAME>.
-foreach(sub check paper sweep bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
-endforeach()
+# The subcommand libraries, each linking flm_cli and what it uses.
+add_subdirectory(check)
+add_subdirectory(paper)
+add_subdirectory(sweep)
+add_subdirectory(bench)
+
+# The executable: main.cpp only, listing the subcommands the libraries export.
+add_executable(flm-cosim app/main.cpp)
+target_link_libraries(flm-cosim PRIVATE
+  flm_cli flm_check_app flm_paper_app flm_sweep_app flm_bench_app flm_version flm_warnings)
+set_target_properties(flm-cosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,8 +1,10 @@
 # The FMU framework: FMI 2.0 headers, the variable table, the fmi2 entry points, and the
 # build-time generator of modelDescription.xml. It knows nothing of Eigen or SUNDIALS.
 
+# The FMI 2.0 headers alone (ours, written from the standard): what an importer such as the master
+# needs, without the framework's own headers.
 add_library(flm_fmi2_headers INTERFACE)
-target_include_directories(flm_fmi2_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(flm_fmi2_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/fmi2/include)
 
 add_library(flm_fmu_core STATIC
   src/variable.cpp src/rules.cpp src/variable_table.cpp src/model.cpp src/state_io.cpp

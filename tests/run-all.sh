@@ -19,7 +19,10 @@ case "${1:-}" in
   *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--all]" >&2; exit 2 ;;
 esac
 
-bash "$root/.ci/install-deps.sh"
+case "$mode" in
+  fuzz|tsan) bash "$root/.ci/install-deps.sh" main test clang ;;
+  *) bash "$root/.ci/install-deps.sh" main test ;;
+esac
 jobs=$(nproc)
 
 case "$mode" in
@@ -34,11 +37,10 @@ if [ "$mode" = release ]; then
     (cd "$root" && clang-format --dry-run -Werror "${sources[@]}")
   fi
   build="$root/build"
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFLM_WARNINGS_AS_ERRORS=ON
+  (cd "$root" && cmake --preset release-tests)
 else
   build="$root/build-asan"
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DFLM_SANITIZE=address,undefined -DFLM_BUILD_BENCHMARKS=OFF
+  (cd "$root" && cmake --preset asan)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi

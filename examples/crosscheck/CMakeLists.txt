@@ -1,4 +1,4 @@
-# FMI cross-check artifacts (issue 9): for each FMU, the exporter's folder of the public
+# FMI cross-check artifacts: for each FMU, the exporter's folder of the public
 # cross-check layout under
 #   build/crosscheck/fmus/2.0/cs/linux64/flm-fmu/<version>/<modelIdentifier>/
 # with <id>.fmu (copy of build/fmus/<id>.fmu), <id>_in.csv (when the FMU has inputs),

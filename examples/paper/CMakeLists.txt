@@ -1,4 +1,4 @@
-# The paper's 24 runs (issue 8) as SSP archives, generated from one template at build time:
+# The paper's 24 runs as SSP archives, generated from one template at build time:
 #   build/examples/paper/<run_id>.ssp  (SystemStructure.ssd + resources/{flm_step,<controller>,flm_plant}.fmu)
 # plus a copy of paper_values.csv next to them; `flm-cosim paper` finds both relative to itself
 # (bin/../examples/paper) and runs exactly these files.

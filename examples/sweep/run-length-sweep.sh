@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10's example: the paper's LQR and our designed H-infinity controller (flm_hinf_designed) over
+# The length sweep: the paper's LQR and our designed H-infinity controller (flm_hinf_designed) over
 # plant link lengths L = 0.30 .. 1.20 m (91 points, 1 cm apart), each controller keeping its design
 # length (LQR 0.50 m, Hinf-designed 0.65 m), 1 rad step, 0 to 5 s at h = 0.1 ms, sampled every 2 ms as
 # in `flm-cosim paper`. Writes, under OUT (default results/length-sweep):

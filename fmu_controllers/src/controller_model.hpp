@@ -37,7 +37,7 @@ private:
     Eigen::Matrix<double, N, M> Gamma_;
 };
 
-/// The paper's Eq. 16 controller (data, NOTES.md) and its state, driven by alpha.
+/// The paper's Eq. 16 controller (data, docs/paper-notes.md) and its state, driven by alpha.
 struct eq16_block {
     eq16_block(); ///< defaults: the printed Eq. 16
     held_lti<4, 1> lti;

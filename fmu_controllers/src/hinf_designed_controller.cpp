@@ -1,6 +1,6 @@
 // flm_hinf_designed: flm-fmu's robust H-infinity controller, synthesised inside the FMU
 // (gamma iteration, X_inf and Y_inf Riccati equations, Glover-Doyle central controller,
-// Eq. 9-15 corrected as NOTES.md says) from a well-posed generalised plant built on the plant
+// Eq. 9-15 corrected as docs/paper-notes.md says) from a well-posed generalised plant built on the plant
 // model at L_design. Measurements: r, theta, alpha, theta_dot, alpha_dot; u = V_m.
 
 #include "controller_model.hpp"

@@ -1,5 +1,5 @@
 // flm_hinf_paper: the paper's printed H-infinity controller, Eq. 16, unpacked as Eq. 11
-// (NOTES.md): x_k' = A_k x_k + B_k alpha, u = C_k x_k + D_k alpha. It cannot be re-derived
+// (docs/paper-notes.md): x_k' = A_k x_k + B_k alpha, u = C_k x_k + D_k alpha. It cannot be re-derived
 // (with alpha alone the hub angle is not detectable), so it is carried as the paper's data.
 
 #include "controller_model.hpp"

@@ -1,6 +1,6 @@
 // flm_lqr: the paper's LQR (Sec. 4, Fig. 3), designed inside the FMU from its parameters:
 //   K = R^-1 B' P with A'P + PA - P B R^-1 B' P + Q = 0       (Eq. 4-5), Q = diag(q_1..q_4) (Eq. 6)
-//   V_m = N r - K x,  N = K_1 (removes the steady-state error, NOTES.md)
+//   V_m = N r - K x,  N = K_1 (removes the steady-state error, docs/paper-notes.md)
 // The design uses the plant at L_design (0.50 m, as the paper) and is kept for longer links.
 
 #include "controller_model.hpp"

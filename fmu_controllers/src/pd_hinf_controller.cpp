@@ -1,5 +1,5 @@
 // flm_pd_hinf: the paper's PD/H-infinity integrated controller (Fig. 4) in the wiring that is
-// stable at every length (NOTES.md):
+// stable at every length (docs/paper-notes.md):
 //   V_m = K_p (r - theta) - K_d theta_dot + u_hinf,   u_hinf from Eq. 16 driven by alpha.
 
 #include "controller_model.hpp"

@@ -1,4 +1,4 @@
-#include "arguments.hpp"
+#include "flm/cli/arguments.hpp"
 
 #include <cmath>
 

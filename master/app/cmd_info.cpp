@@ -2,12 +2,12 @@
 
 #include <iostream>
 
-#include "arguments.hpp"
+#include "flm/cli/arguments.hpp"
+#include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/fmu_archive.hpp"
 #include "flm/master/model_description.hpp"
 #include "flm/master/number_format.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 

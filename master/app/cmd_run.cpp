@@ -3,10 +3,10 @@
 #include <cmath>
 #include <iostream>
 
-#include "common.hpp"
+#include "flm/cli/common.hpp"
+#include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/ssp_reader.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 

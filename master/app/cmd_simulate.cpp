@@ -3,10 +3,10 @@
 #include <iostream>
 #include <optional>
 
-#include "common.hpp"
+#include "flm/cli/common.hpp"
+#include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/input_csv.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 

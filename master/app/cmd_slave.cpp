@@ -8,10 +8,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/slave_protocol.hpp"
 #include "flm/master/slave_server.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 

@@ -1,4 +1,4 @@
-#include "common.hpp"
+#include "flm/cli/common.hpp"
 
 #include <iostream>
 #include <sstream>

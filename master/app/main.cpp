@@ -1,4 +1,5 @@
-// flm-cosim: the master's command line. Subcommands come from the table in subcommands.cpp.
+// flm-cosim: the master's command line. Each command library exports its subcommands; this file
+// lists them, in the order `flm-cosim --help` shows.
 // Exit codes: 0 ok, 1 output could not be written, 2 usage, 3 bad input file, 4 FMU error,
 // 5 `check` found violations, 6 timeout.
 
@@ -8,15 +9,39 @@
 #include <string>
 #include <vector>
 
+#include "flm/cli/bench_command.hpp"
+#include "flm/cli/check_command.hpp"
+#include "flm/cli/core_commands.hpp"
+#include "flm/cli/paper_command.hpp"
+#include "flm/cli/sweep_commands.hpp"
 #include "flm/master/errors.hpp"
-#include "subcommand.hpp"
+#include "flm/version.hpp"
 
 namespace {
+
+using flm::cosim_app::subcommand;
+
+const std::vector<subcommand>& subcommands() {
+    static const std::vector<subcommand> all = [] {
+        using namespace flm::cosim_app;
+        std::vector<subcommand> list;
+        for (const auto& s : core_commands())
+            list.push_back(s);
+        list.push_back(check_command());
+        list.push_back(paper_command());
+        for (const auto& s : sweep_commands())
+            list.push_back(s);
+        list.push_back(bench_command());
+        list.push_back(slave_command());
+        return list;
+    }();
+    return all;
+}
 
 void print_help(std::ostream& out) {
     out << "usage: flm-cosim <command> [options]\n\n"
            "Loads, connects and steps FMI 2.0 co-simulation FMUs.\n\ncommands:\n";
-    for (const auto& s : flm::cosim_app::subcommands()) {
+    for (const auto& s : subcommands()) {
         std::string name = s.name;
         name.resize(12, ' ');
         out << "  " << name << s.summary << "\n";
@@ -41,11 +66,11 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (command == "--version") {
-            std::cout << "flm-cosim 0.1.0 (FMI 2.0 co-simulation)\n";
+            std::cout << "flm-cosim " << flm::version << " (FMI 2.0 co-simulation)\n";
             return 0;
         }
         const std::vector<std::string> args(argv + 2, argv + argc);
-        for (const auto& s : flm::cosim_app::subcommands())
+        for (const auto& s : subcommands())
             if (command == s.name)
                 return s.run(args);
         std::cerr << "flm-cosim: unknown command '" << command << "' (try flm-cosim --help)\n";

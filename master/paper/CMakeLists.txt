@@ -1,5 +1,5 @@
-# Paper comparison: metrics of Sec. 6 (Eq. 17-19, shared/paper/NOTES.md), the paper's printed values of
-# Tables 3-19, and gnuplot figures. Added by master/CMakeLists.txt (add_subdirectory(paper)).
+# Paper comparison: metrics of Sec. 6 (Eq. 17-19, docs/paper-notes.md), the paper's printed values of
+# Tables 3-19, and gnuplot figures.
 add_library(flm_paper_metrics STATIC
   src/csv.cpp
   src/metrics.cpp
@@ -22,13 +22,10 @@ add_library(flm_paper_reference STATIC src/reference_loops.cpp)
 target_include_directories(flm_paper_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_paper_reference PUBLIC flm_design flm_plant_model PRIVATE flm_warnings)
 
-# `flm-cosim paper` (issue 8). The core flm_master links neither design nor model code; this library
-# does, and links itself into flm-cosim. It uses the CLI's own helpers (master/app: arguments, common),
-# whose objects flm-cosim already contains.
+# `flm-cosim paper`. The core flm_master links neither design nor model code; this library does,
+# through flm_paper_reference.
 add_library(flm_paper_app STATIC app/cmd_paper.cpp)
-target_include_directories(flm_paper_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../app)
+target_include_directories(flm_paper_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_link_libraries(flm_paper_app
-  PUBLIC flm_master flm_paper_reference flm_paper_metrics flm_paper_figures
-  PRIVATE flm_warnings)
-target_link_libraries(flm-cosim PRIVATE flm_paper_app)
-target_compile_definitions(flm-cosim PRIVATE FLM_HAVE_PAPER)
+  PUBLIC flm_cli
+  PRIVATE flm_master flm_paper_reference flm_paper_metrics flm_paper_figures flm_warnings)

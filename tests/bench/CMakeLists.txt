@@ -1,4 +1,4 @@
-# Benchmarks (issue 10). Tests (label bench, light, never timed): the null FMU passes
+# Benchmarks. Tests (label bench, light, never timed): the null FMU passes
 # `flm-cosim check`, `flm-cosim bench` runs with tiny sizes and prints its table, and the peak memory
 # of a null-FMU run is constant in run length. Google Benchmark programs (fmu_step_bench): only in a
 # release-like tree without sanitizers (FLM_BUILD_BENCHMARKS=ON, FLM_SANITIZE empty).

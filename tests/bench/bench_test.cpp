@@ -149,7 +149,7 @@ TEST(memory_recorder, keeps_every_value_and_its_type_across_the_switch_from_real
     EXPECT_THROW(rec.column("y"), std::out_of_range);
 }
 
-// The long run of issue 10: 10^7 steps recording every 1000th to CSV must not need more memory than
+// The long run of the memory target: 10^7 steps recording every 1000th to CSV must not need more memory than
 // 10^6 steps (release tree; the sanitizer tree runs 10x fewer steps). A positive control shows that
 // the measurement sees growth when there is some: the memory recorder at every step keeps every row.
 TEST(long_run, peak_memory_is_constant_in_run_length) {

@@ -24,7 +24,7 @@ namespace {
 
 using namespace flm::protocol;
 
-constexpr double plant_target_us = 2.0; // issue 10: plant closed-loop fmi2DoStep at 0.1 ms
+constexpr double plant_target_us = 2.0; // target: plant closed-loop fmi2DoStep at 0.1 ms
 
 const fmu_under_test& built(const std::string& id) {
     static const auto all = built_fmus();

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 10's benchmarks in one command: builds what they need (release tree), runs `flm-cosim bench`
+# The benchmarks in one command: builds what they need (release tree), runs `flm-cosim bench`
 # (master overhead on the null FMU, CSV streaming, peak memory of a long run, `flm-cosim paper`
 # with --jobs 1 and 2) and the Google Benchmark program fmu_step_bench (each FMU's fmi2DoStep with
 # changing inputs), and prints one summary, also written to <build>/bench/summary.txt.
@@ -19,8 +19,8 @@ for arg in "$@"; do
   esac
 done
 
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DFLM_WARNINGS_AS_ERRORS=ON
+if [ ! -f "$build/CMakeCache.txt" ] || ! grep -q '^FLM_BUILD_BENCHMARKS:BOOL=ON' "$build/CMakeCache.txt"; then
+  (cd "$root" && cmake --preset release-tests -B "$build" > /dev/null)
 fi
 type=$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$build/CMakeCache.txt")
 sanitize=$(sed -n 's/^FLM_SANITIZE:[A-Z]*=//p' "$build/CMakeCache.txt")

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 9, "Fuzzing"). Only in a clang tree configured with FLM_BUILD_FUZZERS=ON
+# libFuzzer targets. Only in a clang tree configured with FLM_BUILD_FUZZERS=ON
 # (tests/fuzz/run.sh makes one): the targets link -fsanitize=fuzzer,address,undefined, and the
 # libraries they link are compiled here with -fsanitize=fuzzer-no-link,address,undefined so that
 # libFuzzer sees their coverage. Build the aggregate target `fuzzers` only: the FMU packaging and
@@ -17,9 +17,8 @@ set(FLM_FUZZ_MASTER_SOURCES errors.cpp number_format.cpp xml_document.cpp fmu_ar
     model_description.cpp system.cpp ssp_reader.cpp input_csv.cpp)
 list(TRANSFORM FLM_FUZZ_MASTER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/master/src/)
 add_library(flm_fuzz_master STATIC ${FLM_FUZZ_MASTER_SOURCES})
-target_include_directories(flm_fuzz_master PUBLIC ${PROJECT_SOURCE_DIR}/master/include
-                           ${PROJECT_SOURCE_DIR}/modelDescription/include)
-target_link_libraries(flm_fuzz_master PUBLIC LibXml2::LibXml2 PkgConfig::LIBZIP PRIVATE flm_warnings)
+target_include_directories(flm_fuzz_master PUBLIC ${PROJECT_SOURCE_DIR}/master/include)
+target_link_libraries(flm_fuzz_master PUBLIC flm_fmi2_headers LibXml2::LibXml2 PkgConfig::LIBZIP PRIVATE flm_warnings)
 # The plant FMU's objects with the framework, instrumented in place.
 foreach(lib flm_fuzz_master flm_fmu_core flm_fmu_entry flm_plant_objects flm_cvode flm_plant_model)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${flm_fuzz_sanitizers} ${flm_fuzz_flags})

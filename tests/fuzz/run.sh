@@ -19,9 +19,7 @@ if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 echo "== configure (clang-14, libFuzzer + ASan + UBSan)"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DFLM_BUILD_FUZZERS=ON \
-  -DFLM_BUILD_TESTS=OFF -DFLM_BUILD_BENCHMARKS=OFF -DFLM_WARNINGS_AS_ERRORS=ON "${launcher[@]}" > /dev/null
+(cd "$root" && cmake --preset fuzz -B "$build" "${launcher[@]}" > /dev/null)
 echo "== build (target fuzzers only)"
 start=$(date +%s)
 cmake --build "$build" --target fuzzers -j"$(nproc)"

@@ -1,4 +1,4 @@
-# Hardening (issue 9): hostile files against the flm-cosim command line, and concurrency of the FMUs.
+# Hardening: hostile files against the flm-cosim command line, and concurrency of the FMUs.
 # The ThreadSanitizer tree (run-tsan.sh, FLM_TEST_DIRS=hardening) builds only the concurrency test.
 
 # The hostile-file cases need flm-cosim and the guid_checker fixture; not in the TSan tree.

@@ -1,4 +1,4 @@
-// Concurrency (issue 9): for every FMU the build makes, 8 instances with different parameters and
+// Concurrency: for every FMU the build makes, 8 instances with different parameters and
 // different deterministic input sequences step in 8 threads through one shared dlopen handle, and
 // every output after every step is bit-identical to the same 8 runs made one after another in one
 // thread. Run under ThreadSanitizer by tests/hardening/run-tsan.sh.

@@ -1,4 +1,4 @@
-// Malformed and hostile FMU files against the flm-cosim command line (issue 9).
+// Malformed and hostile FMU files against the flm-cosim command line.
 //
 // Every case builds its .fmu at run time around one good raw-C binary (tests/fixtures/guid_checker,
 // which checks its GUID like a real FMU) and runs `simulate`, `run` (through a one-component .ssd),

@@ -10,8 +10,7 @@ if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 echo "== configure (ThreadSanitizer, FLM_TEST_DIRS=hardening)"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFLM_SANITIZE=thread \
-  -DFLM_BUILD_BENCHMARKS=OFF -DFLM_TEST_DIRS=hardening "${launcher[@]}"
+(cd "$root" && cmake --preset tsan -B "$build" "${launcher[@]}")
 echo "== build (the FMUs and concurrency_test only)"
 cmake --build "$build" --target concurrency_test -j"$(nproc)"
 echo "== concurrency test under ThreadSanitizer"

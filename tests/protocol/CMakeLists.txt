@@ -33,7 +33,7 @@ foreach(id ${fmus})
   endif()
 endforeach()
 
-# Misuse at scale and state replay (issue 9): more generic suites, also run once per FMU.
+# Misuse at scale and state replay: more generic suites, also run once per FMU.
 foreach(suite misuse_at_scale state_replay)
   add_executable(${suite}_test ${suite}_test.cpp)
   target_link_libraries(${suite}_test PRIVATE flm_test_harness GTest::gtest_main flm_warnings)

@@ -63,7 +63,7 @@ double bound(const std::string& solver, double cvode_bound) {
 
 class plant_open_loop : public ::testing::TestWithParam<std::tuple<double, std::string>> {};
 
-// Issue 4: step and piecewise-constant sine inputs, held over each step, within 1e-8 rad.
+// Accuracy, open loop: step and piecewise-constant sine inputs, held over each step, within 1e-8 rad.
 TEST_P(plant_open_loop, matches_the_exact_held_input_solution) {
     const auto& [L, solver] = GetParam();
     const double h = 1e-3;
@@ -122,7 +122,7 @@ double closed_loop_error(const std::string& solver, double L, double t_d, double
     return worst;
 }
 
-// Issue 4: within 1e-6 rad over 5 s at 0.1 ms (the hold itself costs ~1e-4 rad).
+// Accuracy, closed loop: within 1e-6 rad over 5 s at 0.1 ms (the hold itself costs ~1e-4 rad).
 // exact_hold: the same products in another order, so round-off accumulates over 50,000 steps (1e-10).
 TEST_P(plant_solver, closed_loop_lqr_matches_the_exact_sampled_data_loop) {
     for (const double L : {0.5, 1.0})

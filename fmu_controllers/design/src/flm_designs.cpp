@@ -50,7 +50,7 @@ closed_loop make_outputs(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, con
 
 closed_loop lqr_closed_loop(const plant::plant_parameters& p, const Eigen::RowVector4d& K) {
     const plant::state_space_model m = plant::state_space(p);
-    const double N = K(0); // NOTES.md: N = K(1) makes x = [r 0 0 0] the equilibrium
+    const double N = K(0); // docs/paper-notes.md: N = K(1) makes x = [r 0 0 0] the equilibrium
     return make_outputs(m.A - m.B * K, m.B * N, -K, N);
 }
 

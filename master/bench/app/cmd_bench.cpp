@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "arguments.hpp"
 #include "flm/bench/long_run.hpp"
 #include "flm/bench/machine.hpp"
 #include "flm/bench/null_loop.hpp"
 #include "flm/bench/paper_timing.hpp"
+#include "flm/cli/arguments.hpp"
+#include "flm/cli/bench_command.hpp"
 #include "flm/master/errors.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 
@@ -29,8 +29,8 @@ using master::error;
 
 namespace {
 
-constexpr double overhead_target_ns = 100.0;  // issue 10: at most 0.1 us per step
-constexpr double paper_target_s = 2.0;        // issue 10: paper suite with --jobs 2 under 2 s
+constexpr double overhead_target_ns = 100.0;  // target: at most 0.1 us per step
+constexpr double paper_target_s = 2.0;        // target: paper suite with --jobs 2 under 2 s
 constexpr long long memory_growth_kib = 4096; // "constant": less than 4 MiB more for 10x the steps
 
 fs::path self_exe() {
@@ -288,6 +288,10 @@ int run_bench(const std::vector<std::string>& argv) {
     if (paper_failed)
         throw error(errc::model_error, "flm-cosim paper failed; the table above is incomplete");
     return 0;
+}
+
+subcommand bench_command() {
+    return {"bench", "measure the master's overhead, the FMUs' steps and the paper suite", run_bench};
 }
 
 } // namespace flm::cosim_app

@@ -1,4 +1,4 @@
-// `flm-cosim paper`: the paper's study end to end (issue 8). Runs the generated SSP systems
+// `flm-cosim paper`: the paper's study end to end. Runs the generated SSP systems
 // build/examples/paper/<run_id>.ssp with the master's own machinery (ssp_reader, system_structure,
 // fmu_slave, fixed_step_algorithm, csv_writer, memory_recorder), then writes metrics.csv, coupling.csv,
 // report.md and the figures. If any run fails, metrics.csv and report.md are not written:
@@ -16,8 +16,9 @@
 #include <sstream>
 #include <thread>
 
-#include "arguments.hpp"
-#include "common.hpp"
+#include "flm/cli/arguments.hpp"
+#include "flm/cli/common.hpp"
+#include "flm/cli/paper_command.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
 #include "flm/master/number_format.hpp"
@@ -29,7 +30,6 @@
 #include "flm/paper/reference_loops.hpp"
 #include "flm/paper/report.hpp"
 #include "flm/paper/scenarios.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 
@@ -38,12 +38,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bound of the coupling error against the exact sampled-data loop (issue 8): CVODE's error alone
+// Bound of the coupling error against the exact sampled-data loop: CVODE's error alone
 // (README: measured <= 4.2e-9 rad for the LQR loop). The continuous-loop bound is per run
 // (run_result::coupling_continuous_bound_rad).
 constexpr double sampled_data_bound_rad = 1e-6;
 
-// Columns of results/<run_id>.csv (issue 8), in this order, and where each comes from.
+// Columns of results/<run_id>.csv, in this order, and where each comes from.
 const std::pair<const char*, const char*> result_columns[] = {
     {"r", "reference.r"},
     {"theta", "plant.theta"},
@@ -583,6 +583,10 @@ int run_paper(const std::vector<std::string>& argv) {
         "\nflm-cosim paper: %zu runs in %.1f s wall time; metrics.csv, coupling.csv, report.md in %s\n",
         results.size(), wall, st.out.string().c_str());
     return 0;
+}
+
+subcommand paper_command() {
+    return {"paper", "run the paper's study: 24 scenarios, metrics, report and figures", run_paper};
 }
 
 } // namespace flm::cosim_app

@@ -14,8 +14,8 @@ struct band_exit {
     double time = 0.0; ///< interpolated last exit time when kind == exited
 };
 
-/// Last exit of y from |y - center| <= half_width (NOTES.md: "last exit from the band"). The crossing
-/// between the last outside sample k and sample k + 1 is interpolated linearly on the boundary that
+/// Last exit of y from |y - center| <= half_width (docs/paper-notes.md: "last exit from the band"). The
+/// crossing between the last outside sample k and sample k + 1 is interpolated linearly on the boundary that
 /// y_k lies beyond. Expects validated input.
 [[nodiscard]] band_exit last_exit(std::span<const double> t, std::span<const double> y, double center,
                                   double half_width);

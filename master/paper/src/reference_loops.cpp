@@ -1,4 +1,4 @@
-// Continuous-time and exact sampled-data reference loops for the coupling error (issue 8).
+// Continuous-time and exact sampled-data reference loops for the coupling error.
 #include "flm/paper/reference_loops.hpp"
 
 #include <algorithm>
@@ -101,7 +101,7 @@ loop_controller controller_from_fmu(std::string_view fmu, const value_lookup& ge
         states(0);
         const double K_p = get("K_p"), K_d = get("K_d");
         k.D_k << K_p, -K_p, 0.0, -K_d, 0.0;
-    } else if (fmu == "flm_pd_hinf") { // PD + Eq. 16 on alpha (Fig. 4, NOTES.md wiring)
+    } else if (fmu == "flm_pd_hinf") { // PD + Eq. 16 on alpha (Fig. 4, docs/paper-notes.md wiring)
         states(4);
         const double K_p = get("K_p"), K_d = get("K_d");
         for (int i = 0; i < 4; ++i) {

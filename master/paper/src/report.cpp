@@ -1,4 +1,4 @@
-// report.md and the end-of-run summary of `flm-cosim paper` (issue 8).
+// report.md and the end-of-run summary of `flm-cosim paper`.
 #include "flm/paper/report.hpp"
 
 #include <algorithm>
@@ -244,15 +244,17 @@ std::string make_report(const report_inputs& in, const paper_values& values) {
          "0 to " +
          fmt("%g", in.stop_time) + " s, communication step " + fmt("%g", in.step_size) +
          " s, recorded every " + fmt("%g", in.output_interval) +
-         " s (NOTES.md: the paper's grid; 2501 samples at the defaults). Metrics on theta (position) and "
+         " s (docs/paper-notes.md: the paper's grid; 2501 samples at the defaults). Metrics on theta "
+         "(position) and "
          "alpha "
-         "(vibration) as defined in `shared/paper/NOTES.md`: Tr 10-90 % of r interpolated; Ts last exit from "
+         "(vibration) as defined in `docs/paper-notes.md`: Tr 10-90 % of r interpolated; Ts last exit from "
          "the "
          "+-2 % band; OS Eq. 17; RMSE Eq. 18 over all samples; RI Eq. 19 (length runs against the same "
          "controller at 50 cm, disturbance runs against the same controller and length without disturbance); "
          "vibration stable time = last time |alpha| > " +
          fmt("%g", in.alpha_threshold) +
-         " rad (the paper's values look read off plots). Disturbance (Sec. 7.2, NOTES.md): theta jumps +0.5 "
+         " rad (the paper's values look read off plots). Disturbance (Sec. 7.2, docs/paper-notes.md): theta "
+         "jumps +0.5 "
          "rad at "
          "t = 2 s; Tr, Ts, OS, ess on [0, 2 s), vibration over the whole window, `dist_*` from t_d (the "
          "sample at "
@@ -342,13 +344,15 @@ std::string make_report(const report_inputs& in, const paper_values& values) {
     s +=
         "- **LQR with the disturbance (Tables 11-19).** The reading that best matches the tables is a jump "
         "of "
-        "theta by +0.5 rad at t = 2 s (NOTES.md). Maximum deflection of theta at 50 / 75 / 100 cm: " +
+        "theta by +0.5 rad at t = 2 s (docs/paper-notes.md). Maximum deflection of theta at 50 / 75 / 100 "
+        "cm: " +
         vs("LQR", "L050_dist", 11, "dist_max_deflection_rad") + " / " +
         vs("LQR", "L075_dist", 14, "dist_max_deflection_rad") + " / " +
         vs("LQR", "L100_dist", 17, "dist_max_deflection_rad") +
         " rad. RMSE with the disturbance: " + vs("LQR", "L050_dist", 12, "RMSE_rad") + " / " +
         vs("LQR", "L075_dist", 15, "RMSE_rad") + " / " + vs("LQR", "L100_dist", 18, "RMSE_rad") +
-        " rad: 75 and 100 cm agree within about 0.3 %, 50 cm does not (Table 12; NOTES.md found no reading "
+        " rad: 75 and 100 cm agree within about 0.3 %, 50 cm does not (Table 12; docs/paper-notes.md found "
+        "no reading "
         "of "
         "Sec. 7.2 that matches it). Nor do the paper's alpha values after the disturbance (largest |alpha| " +
         vs("LQR", "L050_dist", 13, "dist_max_alpha_rad") + " / " +
@@ -380,7 +384,7 @@ std::string make_report(const report_inputs& in, const paper_values& values) {
             ? std::string("it stays close to PD alone")
             : "it stays close to PD alone: Tr, OS, RMSE and alpha's peak-to-peak differ from PD's by " +
                   fmt("%.1f", 100.0 * pd_worst) + " % at most (" + pd_worst_what +
-                  "; NOTES.md says about 1 %)";
+                  "; docs/paper-notes.md says about 1 %)";
     double z_lo = INFINITY, z_hi = -INFINITY;
     for (const auto& d : in.eigenvalues) {
         if (d.controller != "PD-Hinf")
@@ -400,7 +404,8 @@ std::string make_report(const report_inputs& in, const paper_values& values) {
          "only by "
          "the deflection. A hub that settles within 2 % by 0.083 s (the paper's Ts) therefore forces a "
          "deflection "
-         "of at least about 0.32 / 0.60 / 0.78 rad at 50 / 75 / 100 cm (NOTES.md), while the paper reports a "
+         "of at least about 0.32 / 0.60 / 0.78 rad at 50 / 75 / 100 cm (docs/paper-notes.md), while the "
+         "paper reports a "
          "peak-to-peak of 0.053 / 0.069 / 0.09 rad; its identical transient figures at every length are "
          "likewise "
          "impossible, since theta couples to alpha through J_link. Simulated honestly (Eq. 16 as printed, "
@@ -418,7 +423,7 @@ std::string make_report(const report_inputs& in, const paper_values& values) {
          "problem, so the FMU carries Eq. 16 as the paper's data. Nothing was tuned to imitate the printed "
          "numbers.\n";
     s += "- **The paper's H-infinity formulas** (Eq. 12-15) are printed with errors; our synthesis uses the "
-         "standard Glover-Doyle central controller (Zhou, Doyle and Glover), see NOTES.md.\n";
+         "standard Glover-Doyle central controller (Zhou, Doyle and Glover), see docs/paper-notes.md.\n";
 
     s += "\n## Our robust controller (Hinf-designed): the result beyond the paper\n\n";
     s +=

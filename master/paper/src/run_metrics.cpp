@@ -1,4 +1,5 @@
-// One run's metrics (NOTES.md "What the tables measure", "Disturbance") and RI across runs (Eq. 19).
+// One run's metrics (docs/paper-notes.md "What the tables measure", "Disturbance") and RI across runs (Eq.
+// 19).
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -98,7 +99,7 @@ run_metrics compute_run_metrics(const run_identity& id, const run_columns& c,
     m.OS_pct = overshoot_pct(theta, r_step);
     m.ess_rad = steady_state_error(t, theta, r_step);
 
-    // Whole run (issue 8: vib_* over the whole window, also for disturbance runs): Eq. 18, the
+    // Whole run (vib_* over the whole window, also for disturbance runs): Eq. 18, the
     // vibration pair and the actuator peak.
     m.vib_p2p_rad = peak_to_peak(c.alpha);
     m.vib_stable_s = stable_time(c.time, c.alpha, alpha_threshold);

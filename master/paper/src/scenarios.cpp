@@ -1,4 +1,4 @@
-// The run list of issue 8.
+// The paper's run list.
 #include "flm/paper/scenarios.hpp"
 
 #include <algorithm>

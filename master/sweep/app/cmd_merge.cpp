@@ -1,15 +1,14 @@
-// `flm-cosim merge DIR1 DIR2 ... --out DIR` (issue 10): joins the sweep.csv of shards (each DIR from
+// `flm-cosim merge DIR1 DIR2 ... --out DIR`: joins the sweep.csv of shards (each DIR from
 // `flm-cosim sweep --shard i/n --out DIR`) into DIR/sweep.csv and DIR/sweep.manifest, after the checks
 // of flm/sweep/merge.hpp. Any problem: a message naming the folders, exit code 3, nothing written.
 
 #include <iostream>
 
-#include "arguments.hpp"
+#include "flm/cli/arguments.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/sweep/manifest.hpp"
 #include "flm/sweep/merge.hpp"
 #include "flm/sweep/sweep_table.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 

@@ -1,4 +1,4 @@
-// `flm-cosim sweep SYSTEM.ssd|.ssp --vary inst.var=START:STOP:COUNT ... --out DIR` (issue 10): one system
+// `flm-cosim sweep SYSTEM.ssd|.ssp --vary inst.var=START:STOP:COUNT ... --out DIR`: one system
 // run many times over varied parameters, each run with its own FMU instances, runs in parallel
 // (--jobs), the paper's metrics per run in DIR/sweep.csv. If any run fails, DIR/sweep.csv is not
 // written: DIR/sweep.partial.csv has every row (failed ones with empty metrics), a `# FAILED:` line per
@@ -13,8 +13,9 @@
 #include <mutex>
 #include <thread>
 
-#include "arguments.hpp"
-#include "common.hpp"
+#include "flm/cli/arguments.hpp"
+#include "flm/cli/common.hpp"
+#include "flm/cli/sweep_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
 #include "flm/master/ssp_reader.hpp"
@@ -22,7 +23,6 @@
 #include "flm/sweep/runner.hpp"
 #include "flm/sweep/sweep_definition.hpp"
 #include "flm/sweep/sweep_table.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 
@@ -409,6 +409,17 @@ int run_sweep(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "flm-cosim sweep: %zu runs in %.2f s wall time (%zu in parallel); %s\n", rows.size(),
                  wall, threads, (out / "sweep.csv").string().c_str());
     return 0;
+}
+
+int run_merge(const std::vector<std::string>& argv); // cmd_merge.cpp
+
+std::span<const subcommand> sweep_commands() {
+    static const subcommand table[] = {
+        {"sweep", "run one system many times over varied parameters (grid or random samples, shards)",
+         run_sweep},
+        {"merge", "join the sweep.csv files of shards, checking for missing and duplicate runs", run_merge},
+    };
+    return table;
 }
 
 } // namespace flm::cosim_app

@@ -1,4 +1,4 @@
-# `flm-cosim paper` end to end (issue 8, label e2e). One CTest test runs the study into a results folder
+# `flm-cosim paper` end to end (label e2e). One CTest test runs the study into a results folder
 # (fixture setup); the GoogleTest cases check what it wrote. Release tree: all 24 runs. Sanitizer tree:
 # one length (0.75 m: Tables 5, 6 (75 cm row), 7, 14-16), to stay inside the CI budget.
 if(NOT TARGET flm_paper_app OR NOT TARGET flm_paper_ssp)

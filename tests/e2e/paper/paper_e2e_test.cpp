@@ -1,4 +1,4 @@
-// `flm-cosim paper` end to end (issue 8). The CTest fixture flm_paper_e2e_run has written FLM_PAPER_RESULTS
+// `flm-cosim paper` end to end. The CTest fixture flm_paper_e2e_run has written FLM_PAPER_RESULTS
 // (all 24 runs in the release tree; one length, 0.75 m, in the sanitizer tree: FLM_PAPER_SUBSET).
 // Expectations and their tolerances come from the issue; the paper's values from paper_values.csv.
 #include <cmath>
@@ -136,13 +136,13 @@ TEST(PaperE2E, MetricsCsvHasTheExactHeaderAndOneRowPerRun) {
     EXPECT_FALSE(fs::exists(results / "metrics.partial.csv"));
 }
 
-// Tables 3, 5, 8 (Tr, Ts, OS) and 6, 9 (RMSE): within 1 % of the paper (issue 8).
+// Tables 3, 5, 8 (Tr, Ts, OS) and 6, 9 (RMSE): within 1 % of the paper.
 TEST(PaperE2E, LqrTransientAndRmseWithinOnePercent) {
     expect_lqr_within({3, 5, 8}, {"Tr_s", "Ts_s", "OS_pct"}, {}, 0.01);
     expect_lqr_within({6, 9}, {"RMSE_rad"}, {}, 0.01);
 }
 
-// Tables 15, 18: LQR RMSE with the disturbance at 75 and 100 cm within 0.5 % (issue 8; NOTES.md: 50 cm
+// Tables 15, 18: LQR RMSE with the disturbance at 75 and 100 cm within 0.5 % (docs/paper-notes.md: 50 cm
 // does not match, Table 12).
 TEST(PaperE2E, LqrDisturbanceRmseAt75And100WithinHalfAPercent) {
     expect_lqr_within({15, 18}, {"RMSE_rad"}, {"L075_dist", "L100_dist"}, 0.005);
@@ -207,7 +207,7 @@ TEST(PaperE2E, HinfDesignedAcceptance) {
 
 // Coupling errors below their bounds (report.md states them): against the continuous-time loop h max|x'|
 // per run (the hold of V_m acts like a delay of h/2; twice that estimate), against the exact sampled-data
-// loop 1e-6 rad (the plant integrator's error, issue 8).
+// loop 1e-6 rad (the plant integrator's error).
 TEST(PaperE2E, CouplingErrorsBelowTheirBounds) {
     const auto rows = read_table(results / "coupling.csv");
     EXPECT_EQ(rows.size(), subset ? 8u : 24u);

@@ -8,7 +8,7 @@ foreach(id ${check_ids})
   add_library(fixture_${id} MODULE fixtures/check_fmu.c)
   set_target_properties(fixture_${id} PROPERTIES PREFIX "" OUTPUT_NAME ${id} C_STANDARD 99
     LIBRARY_OUTPUT_DIRECTORY ${check_lib_dir})
-  target_include_directories(fixture_${id} PRIVATE ${PROJECT_SOURCE_DIR}/modelDescription/include/fmi2)
+  target_include_directories(fixture_${id} PRIVATE ${PROJECT_SOURCE_DIR}/modelDescription/fmi2/include/fmi2)
   string(TOUPPER ${id} define)
   string(REPLACE "CHECK_GOOD" "CHECK_NOTHING_BROKEN" define ${define})
   target_compile_definitions(fixture_${id} PRIVATE ${define})
@@ -32,7 +32,7 @@ endif()
 set(check_master_fixture_dir ${PROJECT_BINARY_DIR}/tests/unit/master/fixtures/out)
 
 string(REPLACE ";" "," check_fmu_list "${check_fmus}")
-get_filename_component(check_schema_dir ${PROJECT_SOURCE_DIR}/../shared/fmi2-schema ABSOLUTE)
+get_filename_component(check_schema_dir ${FLM_SHARED_DIR}/fmi2-schema ABSOLUTE)
 set(check_definitions
   FLM_FIXTURE_DIR="${check_master_fixture_dir}"
   FLM_CHECK_LIB_DIR="${check_lib_dir}"

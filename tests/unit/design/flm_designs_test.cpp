@@ -39,7 +39,8 @@ TEST(PaperDesigns, Eq16IsThePrintedData) {
 }
 
 TEST(PaperDesigns, LqrDesignedAtHalfMetreIsStableAtEveryLength) {
-    const Eigen::RowVector4d K = paper_lqr_gain(at_length(0.5)); // designed once at 50 cm (NOTES.md)
+    const Eigen::RowVector4d K =
+        paper_lqr_gain(at_length(0.5)); // designed once at 50 cm (docs/paper-notes.md)
     for (const double L : {0.5, 0.75, 1.0}) {
         const closed_loop cl = lqr_closed_loop(at_length(L), K);
         const test::pole_metrics pm = test::poles(cl.A);
@@ -47,7 +48,8 @@ TEST(PaperDesigns, LqrDesignedAtHalfMetreIsStableAtEveryLength) {
         RecordProperty("lqr_eigenvalues_L" + std::to_string(static_cast<int>(L * 100)), eig_text(cl.A));
         std::printf("LQR L=%.2f: %s\n", L, eig_text(cl.A).c_str());
         if (L == 1.0) {
-            // NOTES.md: slowest poles "about -0.97 +- 6.1j"; 0.02 / 0.1 cover its two printed digits.
+            // docs/paper-notes.md: slowest poles "about -0.97 +- 6.1j"; 0.02 / 0.1 cover its two printed
+            // digits.
             EXPECT_NEAR(pm.max_re, -0.97, 0.02);
         }
     }
@@ -61,7 +63,8 @@ TEST(PaperDesigns, PdHinfIsStableAtEveryLength) {
         RecordProperty("pd_hinf_eigenvalues_L" + std::to_string(static_cast<int>(L * 100)), eig_text(cl.A));
         std::printf("PD/Hinf L=%.2f: %s\n", L, eig_text(cl.A).c_str());
         // DC gain r -> theta is 1: the equilibrium is theta = r. (Not tested at 5 s: the link mode is almost
-        // undamped, e.g. -0.07 +- 8.4j at 100 cm, as NOTES.md says, so theta is still ringing then.)
+        // undamped, e.g. -0.07 +- 8.4j at 100 cm, as docs/paper-notes.md says, so theta is still ringing
+        // then.)
         const double dc = (cl.D - cl.C * cl.A.partialPivLu().solve(cl.B))(0, 0);
         EXPECT_NEAR(dc, 1.0, 1e-9) << "L = " << L; // a linear solve on an O(1e3)-scaled matrix
     }
@@ -144,8 +147,8 @@ TEST_F(FlmHinf, BadWeightThrows) {
 }
 
 TEST(PaperDesigns, LqrStepMatchesNotesAtOneMetre) {
-    // Cross-check of the simulator helper against NOTES.md: the 100 cm LQR deflection p2p is the paper's
-    // 0.769 rad within 0.3 % (NOTES: physical plant matches to about 0.3 %).
+    // Cross-check of the simulator helper against docs/paper-notes.md: the 100 cm LQR deflection p2p is the
+    // paper's 0.769 rad within 0.3 % (docs/paper-notes.md: physical plant matches to about 0.3 %).
     const closed_loop cl = lqr_closed_loop(at_length(1.0), paper_lqr_gain(at_length(0.5)));
     const test::step_metrics s = test::unit_step(cl, 0.002, 2501);
     std::printf("LQR L=1.00: alpha p2p %.4f, peak|V_m| %.3f V\n", s.alpha_p2p, s.peak_u);

@@ -285,7 +285,7 @@ TEST(HinfAssumptions, WrongSizesThrowInvalidArgument) {
 
 TEST(HinfAssumptions, PaperProblemWithOnlyAlphaMeasuredIsRejected) {
     // Sec. 5.2 as described: only the deflection alpha measured, C2 = [0 1 0 0]. The hub angle is a pure
-    // integrator (lambda = 0) that alpha does not see, so (C2, A) is not detectable (NOTES.md).
+    // integrator (lambda = 0) that alpha does not see, so (C2, A) is not detectable (docs/paper-notes.md).
     const plant::state_space_model m = plant::state_space(plant::plant_parameters{});
     generalised_plant P;
     P.A = m.A;

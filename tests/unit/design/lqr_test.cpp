@@ -50,7 +50,8 @@ TEST(Lqr, PhysicalPlantAtHalfMetre) {
     const lqr_result r = lqr(m.A, m.B, eq6_Q(), MatrixXd::Identity(1, 1));
     // K(1) = sqrt(q1 / R) exactly for this plant (hub integrator): 17.3205 to the printed digits.
     EXPECT_NEAR(r.K(0, 0), std::sqrt(300.0), 1e-9);
-    // NOTES.md quotes [17.3205 -7.886 0.827 0.328] to 3 decimals: 1e-3 covers its rounding (5e-4) twice.
+    // docs/paper-notes.md quotes [17.3205 -7.886 0.827 0.328] to 3 decimals: 1e-3 covers its rounding (5e-4)
+    // twice.
     EXPECT_NEAR(r.K(0, 1), -7.886, 1e-3);
     EXPECT_NEAR(r.K(0, 2), 0.827, 1e-3);
     EXPECT_NEAR(r.K(0, 3), 0.328, 1e-3);

@@ -1,6 +1,7 @@
 #pragma once
 // Test helper: exact step response of a closed_loop (zero-order hold of a constant r is exact for a step)
-// on the paper's grid (2 ms, 0..5 s, 2501 samples; NOTES.md), and the metrics of the acceptance tests.
+// on the paper's grid (2 ms, 0..5 s, 2501 samples; docs/paper-notes.md), and the metrics of the acceptance
+// tests.
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-# Isolation (--isolate, issue 9): the pipe protocol, the parent side against fake children, and
+# Isolation (--isolate): the pipe protocol, the parent side against fake children, and
 # flm-cosim run/simulate --isolate on the fault-injection FMU (tests/fixtures/fault_fmu), all with
 # label isolation. The fixtures are built by unit/master (tests/fixtures).
 set(isolation_fixture_dir ${PROJECT_BINARY_DIR}/tests/unit/master/fixtures/out)

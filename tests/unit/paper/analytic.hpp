@@ -1,6 +1,6 @@
 #pragma once
-// Test helpers: the 2 ms grid of NOTES.md, sampling of closed forms, exact crossings by bisection, and
-// the linear-interpolation error bound used for the tolerances.
+// Test helpers: the 2 ms grid of docs/paper-notes.md, sampling of closed forms, exact crossings by bisection,
+// and the linear-interpolation error bound used for the tolerances.
 
 #include <cmath>
 #include <cstddef>
@@ -10,7 +10,7 @@
 
 namespace flm::paper::test {
 
-/// Sampling step and window of the study (NOTES.md: 2 ms over 0..5 s, 2501 samples).
+/// Sampling step and window of the study (docs/paper-notes.md: 2 ms over 0..5 s, 2501 samples).
 inline constexpr double h = 0.002;
 inline constexpr std::size_t n_samples = 2501;
 

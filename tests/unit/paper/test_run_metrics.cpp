@@ -1,4 +1,5 @@
-// compute_run_metrics and the disturbance window (NOTES.md "Disturbance"), fill_robustness_indices (Eq. 19).
+// compute_run_metrics and the disturbance window (docs/paper-notes.md "Disturbance"), fill_robustness_indices
+// (Eq. 19).
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -60,7 +61,7 @@ TEST(RunMetrics, DisturbanceWindows) {
     EXPECT_EQ(m.OS_pct, 0.0); // the post-jump sample at t_d (1.5 rad) is not in the window: else 50 %
     EXPECT_NEAR(*m.ess_rad, std::exp(-(d.t_d - h) / d.tau), 1e-15);
     EXPECT_TRUE(m.vib_stable_s.has_value());
-    // vib_* over the whole window (issue 8), also in a disturbance run: the post-t_d ringing counts.
+    // vib_* over the whole window, also in a disturbance run: the post-t_d ringing counts.
     EXPECT_EQ(m.vib_p2p_rad, peak_to_peak(c.alpha));
     EXPECT_EQ(m.vib_stable_s, stable_time(c.t, c.alpha));
     EXPECT_GT(*m.vib_stable_s, d.t_d);

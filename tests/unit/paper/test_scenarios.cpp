@@ -1,4 +1,4 @@
-// The run list of issue 8: 4 controllers x 3 lengths x 2 = 24 runs, ids, selection.
+// The paper's run list: 4 controllers x 3 lengths x 2 = 24 runs, ids, selection.
 #include <set>
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-// Vibration metrics on alpha (NOTES.md): peak-to-peak and the stable time of a decaying sinusoid.
+// Vibration metrics on alpha (docs/paper-notes.md): peak-to-peak and the stable time of a decaying sinusoid.
 #include <cmath>
 #include <numbers>
 #include <stdexcept>

@@ -177,7 +177,7 @@ TEST(PlantCvode, ClosedLoopLqrMatchesSampledDataLoopEveryStep) {
         const auto res = closed_loop(L, reinit_policy::every_step, 1e-4, 50000);
         EXPECT_LE(res.worst, closed_loop_tolerance);
         if (L == 0.5) {
-            // The loop settles at theta = r (NOTES.md: the equilibrium x = [r 0 0 0] needs u = 0).
+            // The loop settles at theta = r (docs/paper-notes.md: the equilibrium x = [r 0 0 0] needs u = 0).
             EXPECT_NEAR(res.final_state(0), 1.0, 1e-3);
         }
         const std::string key = "every_step_L" + std::to_string(L).substr(0, 4);
@@ -226,7 +226,7 @@ TEST(PlantCvode, ClosedLoopOnDemandDecidesTheDefaultPolicy) {
 }
 
 TEST(PlantCvode, StateJumpContinuesExactly) {
-    // The paper's disturbance reading (NOTES.md): theta jumps by +0.5 rad at t = 2 s.
+    // The paper's disturbance reading (docs/paper-notes.md): theta jumps by +0.5 rad at t = 2 s.
     const auto res = closed_loop(0.5, reinit_policy::every_step, 1e-4, 30000, 20000, 0.5);
     EXPECT_LE(res.worst, closed_loop_tolerance);
     RecordProperty("every_step_jump_max_error", sci(res.worst));

@@ -1,4 +1,4 @@
-// state_space() against paper Eq. (3) at Table 1, with the readings of ../shared/paper/NOTES.md.
+// state_space() against paper Eq. (3) at Table 1, with the readings of docs/paper-notes.md.
 // Paper indices are 1-based (A(3,2)); Eigen's are 0-based (A(2, 1)).
 
 #include <cmath>
@@ -19,7 +19,7 @@ TEST(PlantStateSpace, MatchesEquation3AtDefaultParameters) {
     // Eq. (3) prints 673.07; K_s / J_eq = 1.4 / 0.00208 = 673.0769...
     EXPECT_NEAR(m.A(2, 1), 673.07, 0.01);
     EXPECT_NEAR(m.A(2, 1), 1.4 / 0.00208, 1e-12);
-    // B(3) = 61.7325 with K_t = 0.00768 (NOTES.md), to Eq. (3)'s printed precision.
+    // B(3) = 61.7325 with K_t = 0.00768 (docs/paper-notes.md), to Eq. (3)'s printed precision.
     EXPECT_NEAR(m.B(2), 61.7325, 5e-5);
     EXPECT_DOUBLE_EQ(m.B(3), -m.B(2));
     // Structure: kinematic rows and the tip output, Eq. (1)-(2).
@@ -31,7 +31,8 @@ TEST(PlantStateSpace, MatchesEquation3AtDefaultParameters) {
 
 TEST(PlantStateSpace, DampingIsThePhysicalValueNotEquation3s) {
     const auto m = state_space(plant_parameters{});
-    // Table 1 gives -35.1105; Eq. (3) prints -35.1667, 0.16 % away. NOTES.md: keep the physical formula.
+    // Table 1 gives -35.1105; Eq. (3) prints -35.1667, 0.16 % away. docs/paper-notes.md: keep the physical
+    // formula.
     EXPECT_NEAR(m.A(2, 2), -35.1105, 1e-4);
     const double relative = std::abs(m.A(2, 2) - (-35.1667)) / 35.1667;
     EXPECT_GT(relative, 0.0015);
@@ -46,7 +47,7 @@ TEST(PlantStateSpace, LinkStiffnessRowExplainedByRoundedLinkInertia) {
     const double expected = -1.4 * (0.00208 + 0.0022875) / (0.00208 * 0.0022875);
     EXPECT_NEAR(m.A(3, 1), expected, 1e-9);
     EXPECT_NEAR(m.A(3, 1), -1285.0988, 1e-4);
-    // Eq. (3) prints -1281.77: that is the same formula with J_link rounded to 0.0023 (NOTES.md).
+    // Eq. (3) prints -1281.77: that is the same formula with J_link rounded to 0.0023 (docs/paper-notes.md).
     // M = 0.0023 * 3 / 0.5^3 gives J_link = 0.0023 exactly.
     plant_parameters rounded;
     rounded.M = 0.0023 * 3.0 / (0.5 * 0.5 * 0.5);
@@ -66,7 +67,7 @@ TEST(PlantStateSpace, LinkLengthScalesOnlyTheLinkInertia) {
         const auto m = state_space(p);
         EXPECT_NEAR(m.A(3, 1), -1.4 * (0.00208 + J_link) / (0.00208 * J_link), 1e-9) << "L = " << L;
         EXPECT_NEAR(m.E(3), 1.0 / J_link, 1e-9) << "L = " << L;
-        // Motor terms and the hub row are length independent (NOTES.md).
+        // Motor terms and the hub row are length independent (docs/paper-notes.md).
         EXPECT_EQ(m.A(2, 1), base.A(2, 1));
         EXPECT_EQ(m.A(2, 2), base.A(2, 2));
         EXPECT_EQ(m.B, base.B);

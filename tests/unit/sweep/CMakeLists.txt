@@ -1,4 +1,4 @@
-# Parameter sweeps (issue 10, label sweep): the library's pure parts (grid, samples, shards, table,
+# Parameter sweeps (label sweep): the library's pure parts (grid, samples, shards, table,
 # manifest, merge) and `flm-cosim sweep` / `merge` end to end on flm_step + flm_test_lag.
 if(NOT TARGET flm_sweep)
   message(STATUS "tests/unit/sweep: skipped (needs master/sweep)")

@@ -1,6 +1,6 @@
 #pragma once
 // Physical parameters of the rotary flexible link, paper Table 1, with the readings of
-// ../shared/paper/NOTES.md (K_g = 70 for "14:5"; K_t = 0.00768; M is a mass per unit length).
+// docs/paper-notes.md (K_g = 70 for "14:5"; K_t = 0.00768; M is a mass per unit length).
 
 namespace flm::plant {
 

@@ -18,20 +18,20 @@ struct closed_loop {
     Eigen::MatrixXd D; ///< 3 x 1
 };
 
-/// Eq. (16) as printed, unpacked as in Eq. (11) (NOTES.md): A_k = rows/cols 1-4, B_k = column 5 rows 1-4,
-/// C_k = row 5 cols 1-4 = [-2 -0.025 -0.057 -0.030], D_k = 0; the measurement is alpha only.
-/// It is DATA, not a design: with only alpha measured the hub angle (a pure integrator) is not detectable,
-/// so the H-infinity problem of Sec. 5.2 is ill-posed and no solver can re-derive Eq. (16)
-/// (hinf_synthesis rejects it: "(C2, A) detectable").
+/// Eq. (16) as printed, unpacked as in Eq. (11) (docs/paper-notes.md): A_k = rows/cols 1-4, B_k = column 5
+/// rows 1-4, C_k = row 5 cols 1-4 = [-2 -0.025 -0.057 -0.030], D_k = 0; the measurement is alpha only. It is
+/// DATA, not a design: with only alpha measured the hub angle (a pure integrator) is not detectable, so the
+/// H-infinity problem of Sec. 5.2 is ill-posed and no solver can re-derive Eq. (16) (hinf_synthesis rejects
+/// it: "(C2, A) detectable").
 [[nodiscard]] state_space_controller paper_eq16_controller();
 
 /// Eq. (7)-style LQR gain at the given parameters: Q = diag(300, 300, 0, 0), R = 1 (Eq. 6-7), 1 x 4.
 [[nodiscard]] Eigen::RowVector4d paper_lqr_gain(const plant::plant_parameters& p_design);
 
-/// LQR loop (Fig. 3): u = N r - K x with N = K(1) (NOTES.md), plant state_space(p).
+/// LQR loop (Fig. 3): u = N r - K x with N = K(1) (docs/paper-notes.md), plant state_space(p).
 [[nodiscard]] closed_loop lqr_closed_loop(const plant::plant_parameters& p, const Eigen::RowVector4d& K);
 
-/// PD/H-infinity loop (Fig. 4, NOTES.md wiring): u = K_p (r - theta) - K_d theta_dot + u_hinf,
+/// PD/H-infinity loop (Fig. 4, docs/paper-notes.md wiring): u = K_p (r - theta) - K_d theta_dot + u_hinf,
 /// u_hinf = C_k x_k + D_k alpha, x_k' = A_k x_k + B_k alpha. Defaults: Table 2 (K_p = 100, K_d = 2), Eq. 16.
 /// @throws std::invalid_argument if the controller does not have one input and one output.
 [[nodiscard]] closed_loop pd_hinf_closed_loop(const plant::plant_parameters& p, double K_p = 100.0,
@@ -50,7 +50,7 @@ struct closed_loop {
 /// - w_theta = 3 (1/rad): hub tracking error. With w_u = 1 it sets the hub loop's proportional action near
 ///   3 V/rad (the LQR of Eq. 7 has 17.3): a rigid-mode bandwidth of a few rad/s, enough for 2 % settling
 ///   within 2 s yet far below the link mode (27-36 rad/s over 100-50 cm), so the link is barely excited.
-///   This, not a large gain, is what keeps alpha small (NOTES.md bound) and the loop robust to L.
+///   This, not a large gain, is what keeps alpha small (docs/paper-notes.md bound) and the loop robust to L.
 /// - w_alpha = 8 (1/rad): deflection; penalises the link mode directly (vibration suppression). It is also
 ///   the output side of the length-uncertainty channel (with w_link).
 /// - w_theta_dot = 0.9 (s/rad): hub velocity; damps the rigid mode, whose plant pole moves from -16.7 (50 cm)

@@ -14,7 +14,8 @@ namespace flm::design {
                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
                                   const Eigen::Ref<const Eigen::MatrixXd>& D, double omega);
 
-/// Eq. (13), corrected (NOTES.md): ||C (sI - A)^-1 B + D||_inf. gamma > ||G||_inf iff the Hamiltonian
+/// Eq. (13), corrected (docs/paper-notes.md): ||C (sI - A)^-1 B + D||_inf. gamma > ||G||_inf iff the
+/// Hamiltonian
 ///   H = [A - B R^-1 D'C, -gamma B R^-1 B'; gamma C' S^-1 C, -A' + C'D R^-1 B'],
 ///   R = D'D - gamma^2 I, S = DD' - gamma^2 I (for D = 0 this is [A, B B'/gamma; -C'C/gamma, -A'], similar
 ///   to the printed Eq. 13 with -C'C), has no imaginary-axis eigenvalues. The two-step iteration of Boyd,

@@ -1,5 +1,5 @@
 #pragma once
-// H-infinity output-feedback synthesis, paper Eq. (9)-(15) with the corrections of NOTES.md: gamma
+// H-infinity output-feedback synthesis, paper Eq. (9)-(15) with the corrections of docs/paper-notes.md: gamma
 // iteration on the two Riccati equations and the Glover-Doyle central controller (Zhou, Doyle & Glover,
 // Robust and Optimal Control, Thm. 16.4 / 17.1 form with its gamma^-2 factors).
 

@@ -18,7 +18,7 @@ struct memory_result {
 /// Resets the peak RSS, runs the null loop with `options`, and reads the peak RSS.
 memory_result measure_peak(const null_loop& loop, const loop_options& options);
 
-/// The long run of issue 10: `steps` steps recording every `record_every`-th step to `csv_file`
+/// The long run of the memory target: `steps` steps recording every `record_every`-th step to `csv_file`
 /// (removed afterwards).
 memory_result measure_long_run(const null_loop& loop, long long steps, long long record_every,
                                const std::filesystem::path& csv_file);

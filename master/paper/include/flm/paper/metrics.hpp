@@ -1,16 +1,16 @@
 #pragma once
 // Performance metrics of the paper's Sec. 6 (Eq. 17-19) on sampled signals, with the definitions fixed in
-// shared/paper/NOTES.md. Pure functions, no I/O. Signals are (time, value) columns of equal length,
+// docs/paper-notes.md. Pure functions, no I/O. Signals are (time, value) columns of equal length,
 // time strictly increasing, every value finite; violations throw std::invalid_argument.
 //
 // Time conventions: times are on the data's time axis (the master starts the 1 rad step at t = 0), so
 // Ts and the alpha stable time are absolute times; the dist_* times are measured from the disturbance
 // time t_d. "Not settled" is an empty std::optional (nan in metrics.csv).
 //
-// Disturbance runs (NOTES.md "Disturbance"): the sample at t_d is the post-jump value. A sample belongs
-// to the post-disturbance window [t_d, T] when t >= t_d - 1e-9 * max(1, |t_d|) (absorbs rounding of
+// Disturbance runs (docs/paper-notes.md "Disturbance"): the sample at t_d is the post-jump value. A sample
+// belongs to the post-disturbance window [t_d, T] when t >= t_d - 1e-9 * max(1, |t_d|) (absorbs rounding of
 // t_d on the grid); Tr, Ts, OS and ess are measured on the pre-disturbance window [0, t_d); RMSE, the
-// vibration pair (vib_p2p, vib_stable) and the peak |V_m| on the whole run (issue 8).
+// vibration pair (vib_p2p, vib_stable) and the peak |V_m| on the whole run.
 
 #include <cstddef>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Reference loops for the coupling error of a co-simulated run (issue 8), built from values read back
+// Reference loops for the coupling error of a co-simulated run, built from values read back
 // from the FMUs:
 //  - the continuous-time closed loop (no sampling at all): what co-simulation at step h costs;
 //  - the exact sampled-data loop at the same step: plant ZOH over h with V_m held, controller ZOH over h

@@ -1,5 +1,5 @@
 #pragma once
-// results/report.md of `flm-cosim paper` (issue 8): Tables 3-19 rebuilt (paper's printed value, ours,
+// results/report.md of `flm-cosim paper`: Tables 3-19 rebuilt (paper's printed value, ours,
 // difference), notes on the differences, closed-loop eigenvalues, coupling errors, the designed controller.
 // Pure text generation: no I/O.
 

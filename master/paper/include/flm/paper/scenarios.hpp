@@ -1,5 +1,5 @@
 #pragma once
-// The paper's study as a list of runs (issue 8): {LQR, PD-Hinf, Hinf-designed, PD} x L {0.50, 0.75, 1.00 m}
+// The paper's study as a list of runs: {LQR, PD-Hinf, Hinf-designed, PD} x L {0.50, 0.75, 1.00 m}
 // x {no disturbance, theta jumps +0.5 rad at t = 2 s}. Run ids name the generated .ssp files
 // (build/examples/paper/<run_id>.ssp) and the result files (results/<run_id>.csv).
 
@@ -9,7 +9,7 @@
 
 namespace flm::paper {
 
-/// Sec. 7.2 reading of NOTES.md: theta jumps by this angle at this time (plant parameters).
+/// Sec. 7.2 reading of docs/paper-notes.md: theta jumps by this angle at this time (plant parameters).
 inline constexpr double paper_disturbance_time = 2.0;
 inline constexpr double paper_disturbance_angle = 0.5;
 

@@ -3,10 +3,10 @@
 
 #include <iostream>
 
-#include "arguments.hpp"
 #include "flm/check/check.hpp"
+#include "flm/cli/arguments.hpp"
+#include "flm/cli/check_command.hpp"
 #include "flm/master/errors.hpp"
-#include "subcommand.hpp"
 
 namespace flm::cosim_app {
 
@@ -61,6 +61,11 @@ int run_check(const std::vector<std::string>& argv) {
         check::write_text(std::cout, r);
     std::cout << std::flush;
     return r.clean() ? 0 : 5;
+}
+
+subcommand check_command() {
+    return {"check", "validate an FMU against the FMI 2.0 co-simulation rules (exit 5 on violations)",
+            run_check};
 }
 
 } // namespace flm::cosim_app

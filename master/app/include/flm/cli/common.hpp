@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "arguments.hpp"
+#include "flm/cli/arguments.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
 #include "flm/master/slave.hpp"
 #include "flm/master/ssp_reader.hpp"
