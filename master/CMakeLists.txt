@@ -2,6 +2,8 @@
 # nor any model code: it only reads FMUs, so it can run anyone's.
 add_library(flm_master STATIC
   src/errors.cpp
+  src/interruption.cpp
+  src/safe_output.cpp
   src/number_format.cpp
   src/xml_document.cpp
   src/fmu_archive.cpp

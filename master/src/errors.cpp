@@ -1,5 +1,6 @@
 #include "flm/master/errors.hpp"
 
+#include "flm/master/interruption.hpp"
 #include "flm/master/number_format.hpp"
 
 namespace flm::master {
@@ -21,6 +22,8 @@ int exit_code(errc code) noexcept {
         return 4;
     case errc::timeout:
         return 6;
+    case errc::interrupted:
+        return 128 + SIGINT;
     case errc::io_error:
         return 1;
     }
@@ -53,12 +56,25 @@ const char* to_string(errc code) noexcept {
         return "io_error";
     case errc::timeout:
         return "timeout";
+    case errc::interrupted:
+        return "interrupted";
     }
     return "unknown";
 }
 
 std::string fmu_error::format_time(double t) {
     return format_real(t);
+}
+
+interrupted_error::interrupted_error(int signal, double time)
+    : error(errc::interrupted,
+            "interrupted by " + interruption::signal_name(signal) + " at t=" + format_real(time)),
+      signal_(signal), time_(time) {}
+
+int exit_code(const error& e) noexcept {
+    if (const auto* i = dynamic_cast<const interrupted_error*>(&e))
+        return 128 + i->signal();
+    return exit_code(e.code());
 }
 
 } // namespace flm::master

@@ -13,20 +13,27 @@
 #include <zip.h>
 
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
 
 namespace flm::master {
 
 namespace fs = std::filesystem;
 
 temp_dir::temp_dir(const std::string& prefix) {
-    const char* base = std::getenv("TMPDIR");
-    std::string templ =
-        std::string(base != nullptr && *base != '\0' ? base : "/tmp") + "/" + prefix + "XXXXXX";
+    const char* env = std::getenv("TMPDIR");
+    const std::string base = env != nullptr && *env != '\0' ? env : "/tmp";
+    std::string templ = base + "/" + prefix + "XXXXXX";
     std::vector<char> buf(templ.begin(), templ.end());
     buf.push_back('\0');
-    if (::mkdtemp(buf.data()) == nullptr)
-        throw error(errc::io_error, templ + ": cannot create temporary folder: " + std::strerror(errno));
-    path_ = buf.data();
+    // Registered while it is made, so that an immediate exit on a signal removes it (interruption.hpp).
+    path_ = interruption::create_temporary([&] {
+        if (::mkdtemp(buf.data()) == nullptr) {
+            std::string msg = "temporary files not written: "; // appended: GCC 12 -Wrestrict on "..." + s
+            msg.append(base).append(" (TMPDIR): cannot create a folder: ").append(std::strerror(errno));
+            throw error(errc::io_error, msg);
+        }
+        return fs::path(buf.data());
+    });
 }
 
 temp_dir::temp_dir(temp_dir&& other) noexcept : path_(std::move(other.path_)) {
@@ -36,8 +43,10 @@ temp_dir::temp_dir(temp_dir&& other) noexcept : path_(std::move(other.path_)) {
 temp_dir& temp_dir::operator=(temp_dir&& other) noexcept {
     if (this != &other) {
         std::error_code ec;
-        if (!path_.empty())
+        if (!path_.empty()) {
             fs::remove_all(path_, ec);
+            interruption::forget_temporary(path_);
+        }
         path_ = std::move(other.path_);
         other.path_.clear();
     }
@@ -48,6 +57,7 @@ temp_dir::~temp_dir() {
     if (!path_.empty()) {
         std::error_code ec; // never throw from a destructor
         fs::remove_all(path_, ec);
+        interruption::forget_temporary(path_); // after the removal: an exit meanwhile removes it too
     }
 }
 
@@ -72,6 +82,17 @@ struct fd_closer {
     if (!entry.empty())
         msg += "entry '" + entry + "': ";
     throw error(errc::bad_archive, msg + why);
+}
+
+// Writing into our own private folder fails for reasons of the machine (a full disk or TMPDIR, a
+// quota, an I/O error), never of the archive, whose names were checked before: exit 1, naming the
+// folder, not exit 3 blaming an entry.
+[[noreturn]] void cannot_extract(const fs::path& zip, const fs::path& folder, const std::string& entry,
+                                 int e) {
+    std::string msg = "temporary files not written: ";
+    msg.append(folder.string()).append(" (TMPDIR): ").append(std::strerror(e));
+    msg.append(" (extracting '").append(entry).append("' of ").append(zip.string()).append(")");
+    throw error(errc::io_error, msg);
 }
 
 // Splits a zip entry name into safe components, or refuses it.
@@ -144,7 +165,7 @@ extracted_archive::extracted_archive(const fs::path& zip_path, const std::string
         zip_stat_t st;
         zip_stat_init(&st);
         if (zip_stat_index(archive.get(), i, ZIP_FL_ENC_RAW, &st) != 0 || (st.valid & ZIP_STAT_NAME) == 0)
-            refuse(zip_path, "#" + std::to_string(i), "unreadable entry header");
+            refuse(zip_path, std::string("#").append(std::to_string(i)), "unreadable entry header");
         std::string name = st.name;
         const bool directory = !name.empty() && name.back() == '/';
         auto parts = checked_components(zip_path, name);
@@ -193,7 +214,7 @@ extracted_archive::extracted_archive(const fs::path& zip_path, const std::string
         for (std::size_t k = 0; k < folders; ++k) {
             target /= e.parts[k];
             if (::mkdir(target.c_str(), 0700) != 0 && errno != EEXIST)
-                refuse(zip_path, e.name, std::string("cannot create folder: ") + std::strerror(errno));
+                cannot_extract(zip_path, dir_.path(), e.name, errno);
             struct stat sb;
             if (::lstat(target.c_str(), &sb) != 0 || !S_ISDIR(sb.st_mode))
                 refuse(zip_path, e.name, "a file is in the way of a folder");
@@ -205,8 +226,10 @@ extracted_archive::extracted_archive(const fs::path& zip_path, const std::string
         if (!in)
             refuse(zip_path, e.name, std::string("cannot open entry: ") + zip_strerror(archive.get()));
         fd_closer out{::open(target.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600)};
+        if (out.fd < 0 && errno == EEXIST)
+            refuse(zip_path, e.name, "a folder or file of the same name is in the way");
         if (out.fd < 0)
-            refuse(zip_path, e.name, std::string("cannot create file: ") + std::strerror(errno));
+            cannot_extract(zip_path, dir_.path(), e.name, errno);
         std::vector<char> buf(1 << 16);
         std::uint64_t written = 0;
         for (;;) {
@@ -225,7 +248,7 @@ extracted_archive::extracted_archive(const fs::path& zip_path, const std::string
                 if (w < 0) {
                     if (errno == EINTR)
                         continue;
-                    refuse(zip_path, e.name, std::string("cannot write: ") + std::strerror(errno));
+                    cannot_extract(zip_path, dir_.path(), e.name, errno);
                 }
                 p += w;
                 left -= static_cast<std::size_t>(w);

@@ -9,6 +9,8 @@ add_executable(flm_master_tests
   system_test.cpp
   fixed_step_algorithm_test.cpp
   csv_writer_test.cpp
+  safe_output_test.cpp
+  interruption_test.cpp
   ssp_reader_test.cpp)
 target_link_libraries(flm_master_tests PRIVATE flm_master GTest::gtest_main flm_warnings)
 target_compile_definitions(flm_master_tests PRIVATE

@@ -22,10 +22,12 @@ enum class errc {
     model_error,           ///< the FMU returned fmi2Error/fmi2Fatal/fmi2Discard/fmi2Pending
     io_error,              ///< the master could not write its output
     timeout,               ///< wall-clock limit exceeded
+    interrupted,           ///< SIGINT, SIGTERM or SIGHUP asked the run to stop (interrupted_error)
 };
 
 /// Process exit code for an error category: 2 usage, 3 bad input file, 4 FMU error, 6 timeout,
-/// 1 anything else (output could not be written).
+/// 130 interrupted (the exit_code(const error&) overload gives 128 + the actual signal), 1 anything
+/// else (output could not be written).
 int exit_code(errc code) noexcept;
 
 /// Name of the code for messages ("bad_archive").
@@ -60,6 +62,22 @@ private:
     double time_;
     std::string detail_;
 };
+
+/// A run stopped by a signal (interruption.hpp) at simulation time `time`. Its message is the
+/// partial-result reason: "interrupted by SIGTERM at t=0.35".
+class interrupted_error : public error {
+public:
+    interrupted_error(int signal, double time);
+    int signal() const noexcept { return signal_; }
+    double time() const noexcept { return time_; }
+
+private:
+    int signal_;
+    double time_;
+};
+
+/// The exit code for `e`: 128 + signal for an interrupted_error, else exit_code(e.code()).
+int exit_code(const error& e) noexcept;
 
 } // namespace flm::master
 
