@@ -6,6 +6,7 @@
 #include "flm/cli/common.hpp"
 #include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/master/ssp_reader.hpp"
 
 namespace flm::cosim_app {
@@ -34,14 +35,20 @@ int run_run(const std::vector<std::string>& argv) {
     }
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
+    const interruption::graceful_scope graceful; // SIGINT/SIGTERM/SIGHUP stop the run between steps
     const std::filesystem::path file = args.positional.front();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
         throw error(errc::bad_system, file.string() + ": no such file");
+    const output_target output = output_before_loading(args, file);
     instance_factory instances(args);
     const system_file sf = read_system_file(file);
     for (const auto& n : sf.notices)
         std::cerr << n << "\n";
+    std::vector<std::filesystem::path> inputs = {file};
+    for (const auto& c : sf.components)
+        inputs.push_back(c.path);
+    output.refuse_inputs(inputs); // before any FMU is loaded
 
     system_structure sys =
         build_system(sf, [&](const std::filesystem::path& p) { return instances.description(p); });
@@ -59,11 +66,11 @@ int run_run(const std::vector<std::string>& argv) {
     ex.step_size = choose_step(args, sf, sys);
     ex.output_interval = args.real("output-interval");
     ex.jacobi = args.flag("jacobi");
+    ex.allow_nonfinite = args.flag("allow-nonfinite");
     if (auto t = args.real("timeout"))
         ex.timeout = std::chrono::duration<double>(*t);
 
     const auto recorded = choose_recorded(sys, args, false);
-    const auto output = args.text("output-file").value_or(default_output(file).string());
 
     std::vector<std::unique_ptr<slave>> slaves;
     std::vector<slave*> raw;

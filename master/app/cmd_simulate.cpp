@@ -7,6 +7,7 @@
 #include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/input_csv.hpp"
+#include "flm/master/interruption.hpp"
 
 namespace flm::cosim_app {
 
@@ -32,7 +33,13 @@ int run_simulate(const std::vector<std::string>& argv) {
     }
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
+    const interruption::graceful_scope graceful; // SIGINT/SIGTERM/SIGHUP stop the run between steps
     const std::filesystem::path file = args.positional.front();
+    const output_target output = output_before_loading(args, file);
+    std::vector<std::filesystem::path> input_files = {file};
+    if (auto in = args.text("input-file"))
+        input_files.emplace_back(*in);
+    output.refuse_inputs(input_files); // before the FMU is loaded
     instance_factory instances(args);
     const auto description = instances.description(file);
     const auto& md = *description;
@@ -50,13 +57,13 @@ int run_simulate(const std::vector<std::string>& argv) {
     ex.output_interval = args.real("output-interval");
     if (auto t = args.real("timeout"))
         ex.timeout = std::chrono::duration<double>(*t);
+    ex.allow_nonfinite = args.flag("allow-nonfinite");
 
     std::optional<input_schedule> inputs;
     if (auto in = args.text("input-file"))
         inputs.emplace(read_input_csv(*in), md);
 
     const auto recorded = choose_recorded(sys, args, true);
-    const auto output = args.text("output-file").value_or(default_output(file).string());
 
     auto s = instances.make(file, instance);
     fixed_step_algorithm algo(sys, {s.get()}, ex);

@@ -42,6 +42,10 @@ int run_slave(const std::vector<std::string>& argv) {
     struct stat st {};
     if (::fstat(protocol::slave_channel_fd, &st) != 0 || !S_ISSOCK(st.st_mode))
         throw error(errc::usage, "fd 3 is not a socket; usage: " + usage);
+    // SIGINT, SIGTERM and SIGHUP are the master's to handle (a Ctrl-C reaches the whole process
+    // group): it stops the run between steps and frees this instance, or kills us on a second signal.
+    for (int sig : {SIGINT, SIGTERM, SIGHUP})
+        ::signal(sig, SIG_IGN);
     // End with the parent even if it is killed without a chance to free us; checked after the
     // prctl, since the parent may already be gone.
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);

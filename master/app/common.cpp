@@ -17,7 +17,10 @@ std::vector<option_spec> common_options() {
         {"start-time", "T", "start time (default: the file's DefaultExperiment, else 0)"},
         {"stop-time", "T", "stop time"},
         {"step-size", "H", "communication step size"},
-        {"output-file", "FILE", "result CSV (default: <name>_out.csv in the current folder)"},
+        {"output-file", "FILE",
+         "result CSV (default: <name>_out.csv in the current folder; - for standard output; devices and "
+         "FIFOs "
+         "are written through, symlinks followed)"},
         {"output-interval", "DT", "record every DT (a whole multiple of the step size; default: every step)"},
         {"output-variables", "A,B,...", "columns to record (default: every output)"},
         {"set", "NAME=VALUE", "set a parameter or input before initialisation", true},
@@ -29,6 +32,8 @@ std::vector<option_spec> common_options() {
         {"isolate", nullptr,
          "run each FMU instance in its own child process: a crash or hang of its code is reported, not "
          "shared"},
+        {"allow-nonfinite", nullptr,
+         "record and pass on NaN and +-Inf values (said once) instead of stopping with exit code 4"},
     };
 }
 
@@ -150,15 +155,23 @@ void apply_sets(system_structure& sys, const parsed_args& args, const std::strin
     }
 }
 
-void run_to_csv(fixed_step_algorithm& algo, const std::filesystem::path& output) {
+output_target output_before_loading(const parsed_args& args, const std::filesystem::path& input) {
+    return output_target(args.text("output-file").value_or(default_output(input).string()));
+}
+
+void run_to_csv(fixed_step_algorithm& algo, const output_target& output) {
     csv_writer csv(output);
     progress_bar bar;
     algo.add_observer(&csv);
     algo.add_observer(&bar);
+    algo.set_notice_sink([](const std::string& line) { std::cerr << "flm-cosim: " << line << "\n"; });
     try {
         algo.run();
     } catch (const error&) {
-        if (csv.wrote_partial())
+        if (csv.wrote_partial() && output.is_stream())
+            std::cerr << "flm-cosim: the run did not complete; the rows written to " << output.display()
+                      << " end with a '# INCOMPLETE:' line\n";
+        else if (csv.wrote_partial())
             std::cerr << "flm-cosim: the run did not complete; what was recorded is in "
                       << csv.partial_path().string() << "\n";
         throw;

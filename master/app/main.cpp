@@ -1,7 +1,8 @@
 // flm-cosim: the master's command line. Each command library exports its subcommands; this file
 // lists them, in the order `flm-cosim --help` shows.
-// Exit codes: 0 ok, 1 output could not be written, 2 usage, 3 bad input file, 4 FMU error,
-// 5 `check` found violations, 6 timeout.
+// Exit codes: 0 ok, 1 output (or temporary files) could not be written, 2 usage, 3 bad input file,
+// 4 FMU error, 5 `check` found violations, 6 timeout, 128 + N stopped by signal N (SIGINT, SIGTERM,
+// SIGHUP: see master/include/flm/master/interruption.hpp).
 
 #include <cstring>
 #include <exception>
@@ -15,6 +16,7 @@
 #include "flm/cli/paper_command.hpp"
 #include "flm/cli/sweep_commands.hpp"
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/version.hpp"
 
 namespace {
@@ -48,7 +50,8 @@ void print_help(std::ostream& out) {
     }
     out << "\n`flm-cosim <command> --help` describes each command.\n"
            "exit codes: 0 ok, 1 output not written, 2 usage, 3 bad input file, 4 FMU error,\n"
-           "            5 check found violations, 6 timeout\n";
+           "            5 check found violations, 6 timeout, 128+N stopped by signal N\n"
+           "            (130 SIGINT, 143 SIGTERM, 129 SIGHUP; a second signal stops at once)\n";
 }
 
 } // namespace
@@ -69,6 +72,9 @@ int main(int argc, char** argv) {
             std::cout << "flm-cosim " << flm::version << " (FMI 2.0 co-simulation)\n";
             return 0;
         }
+        // Before any thread exists. The isolation child leaves the signals to its master.
+        if (command != "slave")
+            flm::master::interruption::install();
         const std::vector<std::string> args(argv + 2, argv + argc);
         for (const auto& s : subcommands())
             if (command == s.name)
@@ -77,7 +83,7 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const flm::master::error& e) {
         std::cerr << "flm-cosim: error: " << e.what() << "\n";
-        return flm::master::exit_code(e.code());
+        return flm::master::exit_code(e);
     } catch (const std::bad_alloc&) {
         std::cerr << "flm-cosim: error: out of memory\n";
         return 1;

@@ -66,6 +66,11 @@ std::string fmu_error::format_time(double t) {
     return format_real(t);
 }
 
+nonfinite_error::nonfinite_error(std::string instance, std::string variable, double time, double value)
+    : fmu_error(errc::model_error, std::move(instance), "fmi2GetReal", time,
+                variable + " = " + format_real(value) + ": a non-finite value"),
+      variable_(std::move(variable)), value_(value) {}
+
 interrupted_error::interrupted_error(int signal, double time)
     : error(errc::interrupted,
             "interrupted by " + interruption::signal_name(signal) + " at t=" + format_real(time)),

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/master/number_format.hpp"
 
 namespace flm::master {
@@ -134,7 +135,7 @@ fixed_step_algorithm::fixed_step_algorithm(const system_structure& sys, std::vec
     read_.resize(slot_of.size());
 }
 
-void fixed_step_algorithm::transfer(bool track_inputs) {
+void fixed_step_algorithm::transfer(double t, bool track_inputs) {
     for (auto& b : batches_) {
         if (b.is_get) {
             b.target->get(b.variables, std::span<value>(read_).subspan(b.first_slot, b.variables.size()));
@@ -142,10 +143,14 @@ void fixed_step_algorithm::transfer(bool track_inputs) {
         }
         for (std::size_t m = 0; m < b.slots.size(); ++m) {
             const value& v = read_[b.slots[m]];
-            if (const auto* d = std::get_if<double>(&v)) // the common case, without the variant's visitation
+            if (const auto* d =
+                    std::get_if<double>(&v)) { // the common case, without the variant's visitation
+                if (!std::isfinite(*d)) [[unlikely]]
+                    nonfinite(sys_.connections()[b.connections[m]].source, *d, t);
                 b.values[m] = *d;
-            else
+            } else {
                 b.values[m] = v;
+            }
         }
         b.target->set(b.variables, b.values);
         if (track_inputs)
@@ -176,20 +181,40 @@ void fixed_step_algorithm::record(double t) {
             std::span<value>(sample_).subspan(k, end - k));
         k = end;
     }
+    for (std::size_t k = 0; k < sample_.size(); ++k)
+        if (const auto* d = std::get_if<double>(&sample_[k]); d != nullptr && !std::isfinite(*d)) [[unlikely]]
+            nonfinite(recorded_[k].var, *d, t);
     for (auto* o : observers_)
         o->sample(t, sample_);
+}
+
+void fixed_step_algorithm::nonfinite(const variable_ref& source, double v, double t) {
+    const std::string name = sys_.name_of(source);
+    if (!ex_.allow_nonfinite)
+        throw nonfinite_error(sys_.instances()[source.instance].name, name, t, v);
+    if (told_nonfinite_)
+        return;
+    told_nonfinite_ = true;
+    if (notice_)
+        notice_("warning: " + name + " = " + format_real(v) + " at t=" + format_real(t) +
+                ": a non-finite value; going on as allowed (later non-finite values are not reported)");
 }
 
 void fixed_step_algorithm::check_deadline(double t) {
     if (ex_.timeout && std::chrono::steady_clock::now() - began_ > *ex_.timeout)
         throw fmu_error(errc::timeout, "flm-cosim", "timeout", t,
                         "wall-clock limit of " + format_real(ex_.timeout->count()) + " s exceeded");
+    if (const int sig = interruption::requested(); sig != 0) [[unlikely]]
+        throw interrupted_error(sig, t);
 }
 
 void fixed_step_algorithm::run() {
     began_ = std::chrono::steady_clock::now();
+    ended_.reset();
+    told_nonfinite_ = false;
     const double t0 = ex_.start_time;
     // --- Initialisation: nothing is reported to observers if this fails.
+    check_deadline(t0);
     for (const auto& p : sys_.parameters()) {
         const std::size_t idx = p.target.variable;
         slaves_[p.target.instance]->set({&idx, 1}, {&p.v, 1});
@@ -205,7 +230,7 @@ void fixed_step_algorithm::run() {
     std::string still_changing;
     for (int sweep = 0; sweep < max_sweeps && !converged; ++sweep) {
         const auto before = last_read_;
-        transfer(true);
+        transfer(t0, true);
         if (sweep > 0) {
             converged = true;
             for (std::size_t k = 0; k < before.size() && converged; ++k)
@@ -219,6 +244,7 @@ void fixed_step_algorithm::run() {
     if (!converged)
         throw error(errc::model_error, "initialisation did not converge in " + std::to_string(max_sweeps) +
                                            " sweeps: " + still_changing + " still changes");
+    check_deadline(t0);
     for (auto* s : slaves_)
         s->exit_initialization_mode();
 
@@ -232,26 +258,45 @@ void fixed_step_algorithm::run() {
     try {
         record(t0);
         const long long n = plan_.full_steps + (plan_.last_step > 0 ? 1 : 0);
-        for (long long k = 0; k < n; ++k) {
+        check_deadline(t0);
+        for (long long k = 0; k < n && !ended_; ++k) {
             t = plan_.time_at(k);
             const bool last = k + 1 == n;
             const double h = (k < plan_.full_steps) ? plan_.h : plan_.last_step;
             for (auto* s : slaves_)
-                s->do_step(t, h);
+                if (s->do_step(t, h) == step_result::terminated) {
+                    ended_ = early_end{s->name(), t};
+                    break;
+                }
+            if (ended_)
+                break;
             const double t_next = (k < plan_.full_steps) ? plan_.time_at(k + 1) : ex_.stop_time;
             t = t_next;
             if (external_)
                 external_(t_next, false);
-            transfer(false);
+            transfer(t_next, false);
             if (last || (k + 1) % plan_.output_every == 0)
                 record(t_next);
             check_deadline(t_next);
         }
+        if (ended_ && notice_)
+            notice_("notice: " + ended_->instance +
+                    " asked to stop the simulation at t=" + format_real(ended_->time) +
+                    " (fmi2DoStep returned fmi2Discard with fmi2Terminated = true); the run ends there");
         for (auto* s : slaves_)
             s->terminate();
     } catch (const fmu_error& e) {
+        failure_info why{e.instance(), e.function(), e.time(), e.detail()};
+        if (const auto* nf = dynamic_cast<const nonfinite_error*>(&e))
+            why.variable = nf->variable();
         for (auto* o : observers_)
-            o->failed({e.instance(), e.function(), e.time(), e.detail()});
+            o->failed(why);
+        throw;
+    } catch (const interrupted_error& e) {
+        failure_info why{"", "", e.time(), e.what()};
+        why.signal = e.signal();
+        for (auto* o : observers_)
+            o->failed(why);
         throw;
     } catch (const std::exception& e) {
         for (auto* o : observers_)

@@ -14,6 +14,7 @@
 
 #include "flm/master/errors.hpp"
 #include "flm/master/fmu_archive.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/master/number_format.hpp"
 #include "flm/master/slave_protocol.hpp"
 
@@ -102,9 +103,12 @@ public:
     }
     void enter_initialization_mode() override { call(enter_init_request{}, time_); }
     void exit_initialization_mode() override { call(exit_init_request{}, time_); }
-    void do_step(double t, double h) override {
-        call(do_step_request{t, h}, t);
+    step_result do_step(double t, double h) override {
+        const reply r = call(do_step_request{t, h}, t);
+        if (r.terminated)
+            return step_result::terminated;
         time_ = t + h;
+        return step_result::done;
     }
     void terminate() override { call(terminate_request{}, time_); }
 
@@ -149,18 +153,48 @@ private:
             argv.push_back(a.data());
         argv.push_back(nullptr);
 
+        // The child's TMPDIR is a folder of ours: whatever it extracts (or its FMU leaves there) is
+        // removed with the folder after the child is reaped, also if it is killed, and by an
+        // immediate exit on a signal (the folder is registered with the interruption facility).
+        try {
+            child_tmp_.emplace("flm-cosim-child-");
+        } catch (const error& e) {
+            ::close(child_end);
+            throw cannot_start(e.what());
+        }
+        std::vector<std::string> env_text;
+        for (char** e = environ; *e != nullptr; ++e)
+            if (std::strncmp(*e, "TMPDIR=", 7) != 0)
+                env_text.emplace_back(*e);
+        env_text.push_back("TMPDIR=" + child_tmp_->path().string());
+        std::vector<char*> envp;
+        for (auto& e : env_text)
+            envp.push_back(e.data());
+        envp.push_back(nullptr);
+
         posix_spawn_file_actions_t actions;
         posix_spawn_file_actions_init(&actions);
         posix_spawn_file_actions_adddup2(&actions, child_end, slave_channel_fd);
         posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO); // FMU stdout -> stderr
         posix_spawn_file_actions_addclosefrom_np(&actions, slave_channel_fd + 1);
+        posix_spawnattr_t attr;
+        posix_spawnattr_init(&attr);
+        int rc = interruption::reset_signals(attr); // not the master's blocked mask
         pid_t pid = -1;
-        const int rc = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+        if (rc == 0)
+            rc = ::posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), envp.data());
+        posix_spawnattr_destroy(&attr);
         posix_spawn_file_actions_destroy(&actions);
         ::close(child_end);
         if (rc != 0)
             throw cannot_start(args.front() + ": " + std::strerror(rc));
         pid_ = pid;
+        try {
+            interruption::add_child(pid_);
+        } catch (...) {
+            kill_child();
+            throw;
+        }
     }
 
     fmu_error cannot_start(const std::string& why) {
@@ -254,6 +288,7 @@ private:
                 break;
             if (w < 0 && errno != EINTR) {
                 why_gone_ = std::string("waitpid: ") + std::strerror(errno);
+                interruption::forget_child(pid_);
                 pid_ = -1;
                 return;
             }
@@ -269,6 +304,7 @@ private:
         }
         if (why_gone_.empty())
             why_gone_ = describe_status(status);
+        interruption::forget_child(pid_);
         pid_ = -1;
     }
 
@@ -288,6 +324,7 @@ private:
     isolation_options iso_;
     std::function<void(log_level, const std::string&)> log_sink_;
     std::function<void(const std::string&)> trace_sink_;
+    std::optional<temp_dir> child_tmp_; ///< the child's TMPDIR; removed after the child is reaped
     int fd_ = -1;
     pid_t pid_ = -1;
     bool gone_ = false;

@@ -6,16 +6,20 @@
 
 namespace flm::master {
 
+char* format_real_to(char* out, double x) noexcept {
+    if (!std::isfinite(x)) [[unlikely]] {
+        const char* text = std::isnan(x) ? "nan" : x < 0 ? "-inf" : "inf";
+        while (*text != '\0')
+            *out++ = *text++;
+        return out;
+    }
+    // Cannot fail with max_real_chars bytes (std::to_chars's shortest form of a double is at most 24).
+    return std::to_chars(out, out + max_real_chars, x).ptr;
+}
+
 std::string format_real(double x) {
-    if (std::isnan(x))
-        return "nan";
-    if (std::isinf(x))
-        return x < 0 ? "-inf" : "inf";
-    char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    if (ec != std::errc{})
-        return "nan"; // cannot happen with 64 bytes
-    return std::string(buf, end);
+    char buf[max_real_chars];
+    return std::string(buf, format_real_to(buf, x));
 }
 
 std::string_view trim(std::string_view text) {

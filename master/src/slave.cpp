@@ -83,6 +83,12 @@ struct log_context {
     log_level threshold = log_level::warning;
     std::function<void(log_level, const std::string&)> sink;
     std::string last_error; // the FMU's last error message, quoted in exceptions
+    const char* call = "";  // the fmi2 function being called, set before each call
+    // The first call during which the FMU logged an error (fmi2Error or fmi2Fatal) and its message:
+    // an FMU that logs an error but returns fmi2OK fails later in another call, and the message must
+    // name the call that failed first.
+    std::string first_error_call;
+    std::string first_error;
 };
 
 void fmu_logger(fmi2ComponentEnvironment env, fmi2String instance_name, fmi2Status status,
@@ -102,6 +108,10 @@ void fmu_logger(fmi2ComponentEnvironment env, fmi2String instance_name, fmi2Stat
             level = log_level::error;
         if (level == log_level::error)
             ctx->last_error = text;
+        if ((status == fmi2Error || status == fmi2Fatal) && ctx->first_error_call.empty()) {
+            ctx->first_error_call = ctx->call;
+            ctx->first_error = text;
+        }
         if (level > ctx->threshold)
             return;
         std::string line =
@@ -150,6 +160,7 @@ public:
         }
         const std::string uri = file_uri(std::filesystem::absolute(fmu_->root() / "resources"));
         const fmi2Boolean logging_on = options.level >= log_level::debug ? fmi2True : fmi2False;
+        log_.call = "fmi2Instantiate";
         component_ = fn_.instantiate(name_.c_str(), fmi2CoSimulation, md_.guid.c_str(), uri.c_str(),
                                      &callbacks_, fmi2False, logging_on);
         if (trace_)
@@ -166,13 +177,18 @@ public:
         }
     }
 
+    // The FMI 2.0 co-simulation state machine (section 4.2.4): fmi2Terminate only from Step Complete or
+    // Step Failed; an instance that never left Instantiated or Initialization Mode, or that is in the
+    // error state, gets fmi2FreeInstance alone; after fmi2Fatal nothing may be called.
     ~fmu_slave() override {
-        if (component_ != nullptr && !fatal_) {
-            if (state_ == state::initialising || state_ == state::stepping) {
+        if (component_ != nullptr && state_ != state::fatal) {
+            if (state_ == state::step_complete || state_ == state::step_failed) {
+                log_.call = "fmi2Terminate";
                 const fmi2Status s = fn_.terminate(component_);
                 if (trace_)
                     trace(std::string("fmi2Terminate() -> ") + fmi2_status_name(s));
             }
+            log_.call = "fmi2FreeInstance";
             fn_.freeInstance(component_);
             if (trace_)
                 trace("fmi2FreeInstance()");
@@ -186,6 +202,7 @@ public:
     void setup_experiment(double start, std::optional<double> stop,
                           std::optional<double> tolerance) override {
         time_ = start;
+        log_.call = "fmi2SetupExperiment";
         const fmi2Status s =
             fn_.setupExperiment(component_, tolerance ? fmi2True : fmi2False, tolerance.value_or(0.0), start,
                                 stop ? fmi2True : fmi2False, stop.value_or(0.0));
@@ -199,38 +216,49 @@ public:
     }
 
     void enter_initialization_mode() override {
+        log_.call = "fmi2EnterInitializationMode";
         const fmi2Status s = fn_.enterInitializationMode(component_);
         if (trace_)
             trace(std::string("fmi2EnterInitializationMode() -> ") + fmi2_status_name(s));
         check(s, "fmi2EnterInitializationMode");
-        state_ = state::initialising;
+        state_ = state::initialization;
     }
 
     void exit_initialization_mode() override {
+        log_.call = "fmi2ExitInitializationMode";
         const fmi2Status s = fn_.exitInitializationMode(component_);
         if (trace_)
             trace(std::string("fmi2ExitInitializationMode() -> ") + fmi2_status_name(s));
         check(s, "fmi2ExitInitializationMode");
-        state_ = state::stepping;
+        state_ = state::step_complete;
     }
 
-    void do_step(double t, double h) override {
+    step_result do_step(double t, double h) override {
+        log_.call = "fmi2DoStep";
         const fmi2Status s = fn_.doStep(component_, t, h, fmi2True);
         if (trace_)
             trace("fmi2DoStep(currentCommunicationPoint=" + format_real(t) + ", communicationStepSize=" +
                   format_real(h) + ", noSetFMUStatePriorToCurrentPoint=fmi2True) -> " + fmi2_status_name(s));
         time_ = t;
-        if (s == fmi2Pending)
+        if (s == fmi2Pending) {
+            state_ = state::error; // a step in progress that we will not wait for: only free it
             fail("fmi2DoStep",
                  "returned fmi2Pending, but this master runs steps synchronously (stepFinished is "
                  "NULL and canRunAsynchronuously is not used)");
+        }
+        if (s == fmi2Discard && asked_to_terminate()) {
+            state_ = state::step_failed;
+            return step_result::terminated;
+        }
         check(s, "fmi2DoStep");
         time_ = t + h;
+        return step_result::done;
     }
 
     void terminate() override {
-        if (state_ != state::initialising && state_ != state::stepping)
+        if (state_ != state::step_complete && state_ != state::step_failed)
             return;
+        log_.call = "fmi2Terminate";
         const fmi2Status s = fn_.terminate(component_);
         if (trace_)
             trace(std::string("fmi2Terminate() -> ") + fmi2_status_name(s));
@@ -245,6 +273,7 @@ public:
         FLM_INPUT_CHECK(indices.size() == out.size());
         if (gather_reals(indices)) {
             real_scratch_.resize(indices.size());
+            log_.call = "fmi2GetReal";
             const fmi2Status s =
                 fn_.getReal(component_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data());
             if (s != fmi2OK)
@@ -271,6 +300,7 @@ public:
                     real_scratch_[k] = *r;
             }
             if (all_double) {
+                log_.call = "fmi2SetReal";
                 const fmi2Status s =
                     fn_.setReal(component_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data());
                 if (s != fmi2OK)
@@ -285,7 +315,22 @@ public:
     }
 
 private:
-    enum class state { instantiated, initialising, stepping, terminated, failed };
+    /// The states of FMI 2.0 section 4.2.4 that this master can reach (steps are synchronous).
+    enum class state { instantiated, initialization, step_complete, step_failed, terminated, error, fatal };
+
+    /// After a fmi2Discard of fmi2DoStep: whether the FMU asks to end the simulation
+    /// (fmi2GetBooleanStatus(fmi2Terminated) = fmi2True).
+    bool asked_to_terminate() {
+        if (fn_.getBooleanStatus == nullptr)
+            return false;
+        fmi2Boolean terminated = fmi2False;
+        log_.call = "fmi2GetBooleanStatus";
+        const fmi2Status s = fn_.getBooleanStatus(component_, fmi2Terminated, &terminated);
+        if (trace_)
+            trace(std::string("fmi2GetBooleanStatus(s=fmi2Terminated) -> ") + fmi2_status_name(s) +
+                  " value=" + (terminated != fmi2False ? "fmi2True" : "fmi2False"));
+        return (s == fmi2OK || s == fmi2Warning) && terminated != fmi2False;
+    }
 
     /// True when not tracing and every variable is a Real; then vr_scratch_ holds their value
     /// references. (Out-of-range indices are refused by the one-at-a-time path.)
@@ -307,6 +352,7 @@ private:
         switch (v.type) {
         case var_type::real: {
             fmi2Real x = 0;
+            log_.call = "fmi2GetReal";
             call_get("fmi2GetReal", fn_.getReal(component_, &vr, 1, &x), vrs, [&] { return format_real(x); });
             out = x;
             break;
@@ -314,6 +360,7 @@ private:
         case var_type::integer:
         case var_type::enumeration: {
             fmi2Integer x = 0;
+            log_.call = "fmi2GetInteger";
             call_get("fmi2GetInteger", fn_.getInteger(component_, &vr, 1, &x), vrs,
                      [&] { return std::to_string(x); });
             out = static_cast<int>(x);
@@ -321,6 +368,7 @@ private:
         }
         case var_type::boolean: {
             fmi2Boolean x = fmi2False;
+            log_.call = "fmi2GetBoolean";
             call_get("fmi2GetBoolean", fn_.getBoolean(component_, &vr, 1, &x), vrs,
                      [&] { return std::string(x ? "fmi2True" : "fmi2False"); });
             out = x != fmi2False;
@@ -328,6 +376,7 @@ private:
         }
         case var_type::string: {
             fmi2String x = nullptr;
+            log_.call = "fmi2GetString";
             const fmi2Status s = fn_.getString(component_, &vr, 1, &x);
             std::string copy = x != nullptr ? x : "";
             call_get("fmi2GetString", s, vrs, [&] { return "\"" + copy + "\""; });
@@ -343,18 +392,21 @@ private:
         switch (v.type) {
         case var_type::real: {
             const fmi2Real r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
+            log_.call = "fmi2SetReal";
             call_set("fmi2SetReal", fn_.setReal(component_, &vr, 1, &r), vrs, [&] { return format_real(r); });
             break;
         }
         case var_type::integer:
         case var_type::enumeration: {
             const fmi2Integer i = expect<int>(x, v);
+            log_.call = "fmi2SetInteger";
             call_set("fmi2SetInteger", fn_.setInteger(component_, &vr, 1, &i), vrs,
                      [&] { return std::to_string(i); });
             break;
         }
         case var_type::boolean: {
             const fmi2Boolean b = expect<bool>(x, v) ? fmi2True : fmi2False;
+            log_.call = "fmi2SetBoolean";
             call_set("fmi2SetBoolean", fn_.setBoolean(component_, &vr, 1, &b), vrs,
                      [&] { return std::string(b ? "fmi2True" : "fmi2False"); });
             break;
@@ -362,6 +414,7 @@ private:
         case var_type::string: {
             const std::string& str = expect<std::string>(x, v);
             const fmi2String p = str.c_str();
+            log_.call = "fmi2SetString";
             call_set("fmi2SetString", fn_.setString(component_, &vr, 1, &p), vrs,
                      [&] { return "\"" + str + "\""; });
             break;
@@ -408,32 +461,41 @@ private:
         check(s, fn);
     }
 
+    /// Throws for the failed call `fn`. When the FMU had logged an error during an earlier call that it
+    /// reported as successful, that call is the one named: it is where things went wrong first.
     [[noreturn]] void fail(const char* fn, const std::string& what) {
-        state_ = state::failed;
+        if (!log_.first_error_call.empty() && log_.first_error_call != fn)
+            throw fmu_error(errc::model_error, name_, log_.first_error_call, time_,
+                            "logged an error but returned fmi2OK or fmi2Warning: " + log_.first_error + " (" +
+                                fn + " then " + what + ")");
         throw fmu_error(errc::model_error, name_, fn, time_, what);
     }
 
-    // The one place where fmi2Status becomes an exception. fmi2OK returns before any string is made.
+    // The one place where fmi2Status becomes an exception, and the state the FMU is then in. fmi2OK
+    // returns before any string is made.
     void check(fmi2Status s, const char* fn) {
         if (s == fmi2OK || s == fmi2Warning)
             return;
         const std::string said = log_.last_error.empty() ? std::string() : ": " + log_.last_error;
+        log_.last_error.clear();
         switch (s) {
         case fmi2OK:
         case fmi2Warning:
             return;
-        case fmi2Discard:
-            log_.last_error.clear();
+        case fmi2Discard: // from fmi2DoStep: Step Failed, which still allows fmi2Terminate
+            state_ = std::string_view(fn) == "fmi2DoStep" ? state::step_failed : state::error;
             fail(fn, "returned fmi2Discard" + said);
         case fmi2Error:
-            log_.last_error.clear();
+            state_ = state::error;
             fail(fn, "returned fmi2Error" + said);
         case fmi2Fatal:
-            fatal_ = true;
+            state_ = state::fatal;
             fail(fn, "returned fmi2Fatal" + said);
         case fmi2Pending:
+            state_ = state::error;
             fail(fn, "returned fmi2Pending, which is only allowed from fmi2DoStep of an asynchronous FMU");
         }
+        state_ = state::error;
         fail(fn, "returned the invalid status " + std::to_string(static_cast<int>(s)));
     }
 
@@ -456,7 +518,6 @@ private:
     const fmi2CallbackFunctions callbacks_{fmu_logger, std::calloc, std::free, nullptr, &log_};
     fmi2Component component_ = nullptr;
     state state_ = state::instantiated;
-    bool fatal_ = false;
     bool once_registered_ = false;
     double time_ = 0.0;
     // Reused by get/set so that a transfer sweep allocates nothing.

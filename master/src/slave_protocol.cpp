@@ -174,7 +174,7 @@ private:
     std::size_t pos_ = 0;
 };
 
-constexpr auto last_errc = errc::timeout;
+constexpr auto last_errc = errc::interrupted;
 
 using detail::overloaded;
 
@@ -264,6 +264,8 @@ bytes encode(const reply& r, const request& answered) {
         w.count(r.values.size());
         for (const auto& v : r.values)
             w.val(v);
+    } else if (std::holds_alternative<do_step_request>(answered)) {
+        w.boolean(r.terminated);
     }
     return w.finish();
 }
@@ -373,6 +375,8 @@ child_message decode_child_message(std::span<const std::byte> payload, const req
             r.values.resize(in.count(2));
             for (auto& v : r.values)
                 v = in.val();
+        } else if (std::holds_alternative<do_step_request>(answered)) {
+            r.terminated = in.boolean();
         }
         out = std::move(r);
         break;

@@ -75,7 +75,9 @@ private:
                     [&](const setup_request& q) { live().setup_experiment(q.start, q.stop, q.tolerance); },
                     [&](const enter_init_request&) { live().enter_initialization_mode(); },
                     [&](const exit_init_request&) { live().exit_initialization_mode(); },
-                    [&](const do_step_request& q) { live().do_step(q.t, q.h); },
+                    [&](const do_step_request& q) {
+                        out.terminated = live().do_step(q.t, q.h) == step_result::terminated;
+                    },
                     [&](const terminate_request&) { live().terminate(); },
                     [&](const get_request& q) {
                         out.values.resize(q.indices.size());

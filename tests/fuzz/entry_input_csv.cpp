@@ -21,7 +21,7 @@ public:
     void setup_experiment(double, std::optional<double>, std::optional<double>) override {}
     void enter_initialization_mode() override {}
     void exit_initialization_mode() override {}
-    void do_step(double, double) override {}
+    master::step_result do_step(double, double) override { return master::step_result::done; }
     void terminate() override {}
     void get(std::span<const std::size_t>, std::span<master::value>) override {}
     void set(std::span<const std::size_t> indices, std::span<const master::value> values) override {

@@ -1,8 +1,6 @@
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
+#include <charconv>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
@@ -10,111 +8,130 @@
 
 namespace flm::master {
 
-std::string csv_field(const value& v) {
-    if (const auto* s = std::get_if<std::string>(&v)) {
-        std::string out = "\"";
-        for (char c : *s) {
+std::size_t csv_field_size(const value& v) noexcept {
+    if (const auto* s = std::get_if<std::string>(&v))
+        return 2 * s->size() + 2;
+    return max_real_chars;
+}
+
+char* csv_field_to(char* out, const value& v) noexcept {
+    switch (v.index()) {
+    case 0:
+        return format_real_to(out, *std::get_if<double>(&v));
+    case 1:
+        return std::to_chars(out, out + max_real_chars, *std::get_if<int>(&v)).ptr;
+    case 2:
+        *out++ = *std::get_if<bool>(&v) ? '1' : '0';
+        return out;
+    default: {
+        *out++ = '"';
+        for (char c : *std::get_if<std::string>(&v)) {
             if (c == '"')
-                out += '"';
-            out += c;
+                *out++ = '"';
+            *out++ = c;
         }
-        return out + "\"";
+        *out++ = '"';
+        return out;
     }
-    if (const auto* b = std::get_if<bool>(&v))
-        return *b ? "1" : "0";
-    return to_string(v);
+    }
+}
+
+std::string csv_field(const value& v) {
+    std::string out(csv_field_size(v), '\0');
+    out.resize(static_cast<std::size_t>(csv_field_to(out.data(), v) - out.data()));
+    return out;
+}
+
+std::string failure_info::reason() const {
+    if (instance.empty())
+        return message;
+    return instance + " " + function + " at t=" + format_real(time) + ": " + message;
 }
 
 namespace {
+
+constexpr std::size_t buffer_bytes = 1 << 16; // one write(2) per 64 KiB
+
 std::string quoted_header(const std::string& h) {
     if (h.find_first_of(",\"\n\r") == std::string::npos)
         return h;
     return csv_field(value(h));
 }
+
 } // namespace
 
-csv_writer::csv_writer(std::filesystem::path output) : output_(std::move(output)) {
-    temp_ = output_;
-    temp_ += ".tmp-" + std::to_string(::getpid());
-}
+csv_writer::csv_writer(std::filesystem::path output) : target_(std::move(output)) {}
 
-csv_writer::~csv_writer() {
-    if (file_ != nullptr) {
-        std::fclose(file_);
-        std::error_code ec;
-        std::filesystem::remove(temp_, ec);
-    }
-}
+csv_writer::csv_writer(output_target target) : target_(std::move(target)) {}
+
+csv_writer::~csv_writer() = default; // an unfinished output_file removes its temporary
 
 std::filesystem::path csv_writer::partial_path() const {
-    auto p = output_;
-    p += ".partial.csv";
-    return p;
+    return target_.is_stream() ? target_.path() : target_.partial_file();
 }
 
-void csv_writer::write(const std::string& text) {
-    if (file_ == nullptr)
-        return;
-    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size())
-        throw error(errc::io_error, temp_.string() + ": cannot write: " + std::strerror(errno));
+void csv_writer::flush() {
+    if (used_ > 0 && file_)
+        file_->write(std::string_view(buffer_.data(), used_));
+    used_ = 0;
 }
 
 void csv_writer::started(const std::vector<std::string>& headers, double, double) {
-    file_ = std::fopen(temp_.c_str(), "wx");
-    if (file_ == nullptr)
-        throw error(errc::io_error, temp_.string() + ": cannot create: " + std::strerror(errno));
+    file_.emplace(target_);
+    buffer_.resize(buffer_bytes);
+    used_ = 0;
     std::string line = "time";
     for (const auto& h : headers)
         line.append(",").append(quoted_header(h));
-    write(line + "\n");
+    line += '\n';
+    flush();
+    file_->write(line);
 }
 
 void csv_writer::sample(double t, const std::vector<value>& values) {
-    std::string line = format_real(t);
+    if (!file_)
+        return;
+    std::size_t need = max_real_chars + 1; // time and the newline
     for (const auto& v : values)
-        line.append(",").append(csv_field(v));
-    write(line + "\n");
+        need += csv_field_size(v) + 1;
+    if (buffer_.size() - used_ < need) {
+        flush();
+        if (buffer_.size() < need)
+            buffer_.resize(need);
+    }
+    char* const begin = buffer_.data();
+    char* p = format_real_to(begin + used_, t);
+    for (const auto& v : values) {
+        *p++ = ',';
+        p = csv_field_to(p, v);
+    }
+    *p++ = '\n';
+    used_ = static_cast<std::size_t>(p - begin);
 }
 
 void csv_writer::finished() {
-    if (file_ == nullptr)
+    if (!file_)
         return;
-    const bool ok = std::fflush(file_) == 0;
-    std::fclose(file_);
-    file_ = nullptr;
-    std::error_code ec;
-    if (!ok)
-        std::filesystem::remove(temp_, ec);
-    if (!ok)
-        throw error(errc::io_error, temp_.string() + ": cannot write: " + std::strerror(errno));
-    std::filesystem::rename(temp_, output_, ec);
-    if (ec) {
-        std::filesystem::remove(temp_, ec);
-        throw error(errc::io_error, output_.string() + ": cannot create: " + ec.message());
+    try {
+        flush();
+        file_->commit();
+    } catch (...) {
+        file_.reset(); // removes the temporary; the target stays as it was
+        throw;
     }
+    file_.reset();
 }
 
 void csv_writer::failed(const failure_info& why) {
-    if (file_ == nullptr)
+    if (!file_)
         return; // failed before the first sample: no file at all
-    std::string msg = why.message;
-    for (char& c : msg)
-        if (c == '\n' || c == '\r')
-            c = ' ';
     try {
-        write("# INCOMPLETE: " + why.instance + " " + why.function + " at t=" + format_real(why.time) + ": " +
-              msg + "\n");
+        flush();
     } catch (const error&) {
-        // keep going: the partial file is still better than nothing
+        // keep going: the rows written so far are still better than nothing
     }
-    std::fclose(file_);
-    file_ = nullptr;
-    std::error_code ec;
-    std::filesystem::rename(temp_, partial_path(), ec);
-    if (ec)
-        std::filesystem::remove(temp_, ec);
-    else
-        wrote_partial_ = true;
+    wrote_partial_ = file_->commit_partial(why.reason()).has_value();
+    file_.reset();
 }
 
 void memory_recorder::sample(double t, const std::vector<value>& values) {

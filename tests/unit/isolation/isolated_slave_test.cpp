@@ -75,7 +75,7 @@ std::vector<value> drive_gain(slave& s) {
         std::vector<value> out(reads.size());
         s.get(reads, out);
         all.insert(all.end(), out.begin(), out.end());
-        s.do_step(0.1 * k, 0.1);
+        EXPECT_EQ(s.do_step(0.1 * k, 0.1), step_result::done);
     }
     s.terminate();
     return all;
@@ -179,9 +179,9 @@ TEST_F(isolated_slave_test, a_segfault_is_reported_with_instance_call_time_and_s
     s->setup_experiment(0, 1, std::nullopt);
     s->enter_initialization_mode();
     s->exit_initialization_mode();
-    s->do_step(0.0, 0.25);
+    EXPECT_EQ(s->do_step(0.0, 0.25), step_result::done);
     try {
-        s->do_step(0.25, 0.25);
+        EXPECT_EQ(s->do_step(0.25, 0.25), step_result::done);
         FAIL() << "no error";
     } catch (const fmu_error& e) {
         EXPECT_EQ(e.code(), errc::model_error);
@@ -211,7 +211,7 @@ TEST_F(isolated_slave_test, a_hang_times_out_and_the_child_is_killed) {
     s->exit_initialization_mode();
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        s->do_step(0.0, 0.5);
+        EXPECT_EQ(s->do_step(0.0, 0.5), step_result::done);
         FAIL() << "no error";
     } catch (const fmu_error& e) {
         EXPECT_EQ(e.code(), errc::timeout);

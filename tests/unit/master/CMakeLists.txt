@@ -10,6 +10,7 @@ add_executable(flm_master_tests
   fixed_step_algorithm_test.cpp
   csv_writer_test.cpp
   safe_output_test.cpp
+  slave_lifecycle_test.cpp
   interruption_test.cpp
   ssp_reader_test.cpp)
 target_link_libraries(flm_master_tests PRIVATE flm_master GTest::gtest_main flm_warnings)

@@ -1,4 +1,10 @@
+#include <bit>
+#include <charconv>
+#include <climits>
 #include <cmath>
+#include <random>
+#include <sys/stat.h>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -83,14 +89,135 @@ TEST(csv_writer, destroyed_without_finish_leaves_nothing) {
     EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
-TEST(csv_writer, unwritable_folder_is_an_io_error) {
-    csv_writer csv("/nonexistent-folder-flm/out.csv");
+// The folder is checked when the writer is made, before any work (a run loads its FMUs after that).
+TEST(csv_writer, missing_folder_is_an_io_error_when_made) {
     try {
-        csv.started({"x"}, 0.0, 1.0);
+        csv_writer csv("/nonexistent-folder-flm/out.csv");
         FAIL();
     } catch (const error& e) {
         EXPECT_EQ(e.code(), errc::io_error);
+        EXPECT_NE(std::string(e.what()).find("/nonexistent-folder-flm: no such folder"), std::string::npos)
+            << e.what();
     }
+}
+
+// The formatter of the previous CSV writer (a std::string per value), kept here as the oracle: the
+// buffer formatter must produce the same bytes for every value.
+std::string old_format_real(double x) {
+    if (std::isnan(x))
+        return "nan";
+    if (std::isinf(x))
+        return x < 0 ? "-inf" : "inf";
+    char buf[64];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, end);
+}
+
+std::string old_csv_field(const value& v) {
+    if (const auto* s = std::get_if<std::string>(&v)) {
+        std::string out = "\"";
+        for (char c : *s) {
+            if (c == '"')
+                out += '"';
+            out += c;
+        }
+        out += '"';
+        return out;
+    }
+    if (const auto* b = std::get_if<bool>(&v))
+        return *b ? "1" : "0";
+    if (const auto* i = std::get_if<int>(&v))
+        return std::to_string(*i);
+    return old_format_real(std::get<double>(v));
+}
+
+std::vector<double> awkward_doubles() {
+    std::vector<double> xs = {0.0,
+                              -0.0,
+                              1.0,
+                              -1.0,
+                              0.1,
+                              1.0 / 3.0,
+                              1e22,
+                              1e23,
+                              5e-324,
+                              -2.2250738585072014e-308,
+                              std::numeric_limits<double>::max(),
+                              std::numeric_limits<double>::lowest(),
+                              std::numeric_limits<double>::denorm_min(),
+                              NAN,
+                              -NAN,
+                              INFINITY,
+                              -INFINITY,
+                              0.30000000000000004,
+                              123456789012345680.0};
+    std::mt19937_64 bits(20240501); // fixed seed: every bit pattern class, subnormals and huge exponents
+    for (int i = 0; i < 20000; ++i)
+        xs.push_back(std::bit_cast<double>(bits()));
+    std::mt19937_64 gen(7);
+    std::uniform_real_distribution<double> u(-10.0, 10.0);
+    for (int i = 0; i < 20000; ++i)
+        xs.push_back(u(gen)); // ordinary magnitudes, as signals have
+    return xs;
+}
+
+TEST(number_format, buffer_formatter_matches_the_old_format_real) {
+    char buf[max_real_chars];
+    for (double x : awkward_doubles()) {
+        const std::string expected = old_format_real(x);
+        EXPECT_EQ(std::string(buf, format_real_to(buf, x)), expected);
+        EXPECT_EQ(format_real(x), expected);
+    }
+}
+
+TEST(csv_writer, bytes_match_the_old_formatter_across_buffer_boundaries) {
+    temp_dir dir("flm-csv-test-");
+    const fs::path out = dir.path() / "out.csv";
+    const auto xs = awkward_doubles();
+    std::string expected = "time,r,i,b,s\n";
+    {
+        csv_writer csv(out);
+        csv.started({"r", "i", "b", "s"}, 0.0, 1.0);
+        std::mt19937 gen(3);
+        for (std::size_t k = 0; k < xs.size(); ++k) {
+            const int i = k % 3 == 0 ? INT_MIN : k % 3 == 1 ? INT_MAX : static_cast<int>(gen());
+            std::string text = k % 1000 == 0 ? std::string(70000, '"') : std::string("a,\"b\"\n");
+            text.append(std::to_string(k)); // appended: GCC 12 -Wrestrict on "..." + std::string
+            const std::vector<value> row = {xs[k], i, k % 2 == 0, text};
+            const double t = static_cast<double>(k) * 1e-3;
+            csv.sample(t, row);
+            expected += old_format_real(t);
+            for (const auto& v : row)
+                expected.append(",").append(old_csv_field(v));
+            expected += "\n";
+        }
+        csv.finished();
+    }
+    const std::string got = read_file(out);
+    ASSERT_EQ(got.size(), expected.size());
+    EXPECT_TRUE(got == expected);
+    for (const auto& v : std::vector<value>{0.1, -7, false, std::string("q\"q")})
+        EXPECT_EQ(csv_field(v), old_csv_field(v));
+}
+
+TEST(csv_writer, stream_target_keeps_rows_and_the_incomplete_line) {
+    temp_dir dir("flm-csv-test-");
+    ASSERT_EQ(::mkfifo((dir.path() / "fifo").c_str(), 0600), 0);
+    std::string received;
+    std::thread reader([&] { received = read_file(dir.path() / "fifo"); });
+    {
+        csv_writer csv(dir.path() / "fifo");
+        csv.started({"x"}, 0.0, 1.0);
+        csv.sample(0.0, {1.0});
+        failure_info why;
+        why.time = 0.1;
+        why.message = "interrupted by SIGINT at t=0";
+        csv.failed(why);
+        EXPECT_TRUE(csv.wrote_partial());
+        EXPECT_EQ(csv.partial_path(), dir.path() / "fifo");
+    }
+    reader.join();
+    EXPECT_EQ(received, "time,x\n0,1\n# INCOMPLETE: interrupted by SIGINT at t=0\n");
 }
 
 } // namespace

@@ -1,9 +1,13 @@
+#include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
+#include "flm/master/interruption.hpp"
 #include "mock_slave.hpp"
 
 using namespace flm::master;
@@ -214,6 +218,125 @@ TEST(fixed_step_algorithm, parameters_are_set_before_initialisation) {
     algo.run();
     EXPECT_EQ(l.log.at(0), "plant set u=0.5");
     EXPECT_EQ(l.log.at(1), "plant setup");
+}
+
+// FMI 2.0 stop semantics: fmi2Discard with fmi2Terminated = true (step_result::terminated) ends the
+// run at the start of the refused step; the samples before it are complete and the run is a success.
+TEST(fixed_step_algorithm, model_asking_to_stop_ends_the_run_cleanly) {
+    loop l;
+    l.ctrl->ask_to_stop_at = 0.3; // the plant steps [0.3, 0.4] first, then the controller refuses
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(1.0, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{0, 1}, "plant.x"}});
+    std::vector<std::string> notices;
+    algo.set_notice_sink([&](const std::string& n) { notices.push_back(n); });
+    algo.run();
+    EXPECT_TRUE(rec.complete());
+    EXPECT_EQ(rec.times(), (std::vector<double>{0.0, 0.1, 0.2, 0.3}));
+    ASSERT_TRUE(algo.ended_early());
+    EXPECT_EQ(algo.ended_early()->instance, "ctrl");
+    EXPECT_DOUBLE_EQ(algo.ended_early()->time, 0.3);
+    ASSERT_EQ(notices.size(), 1u);
+    EXPECT_NE(notices[0].find("ctrl asked to stop the simulation at t=0.3"), std::string::npos) << notices[0];
+    // Both instances are terminated (Step Complete and Step Failed allow it).
+    EXPECT_EQ(std::count(l.log.begin(), l.log.end(), "plant terminate"), 1);
+    EXPECT_EQ(std::count(l.log.begin(), l.log.end(), "ctrl terminate"), 1);
+}
+
+// A Real that becomes NaN stops the run naming instance.variable and the time, whether it is
+// transferred (plant.x to the controller, caught at the transfer) or only recorded.
+TEST(fixed_step_algorithm, non_finite_transferred_value_stops_the_run_naming_it) {
+    loop l;
+    l.plant->on_step = [](mock_slave& s, double t, double) {
+        if (t > 0.15)
+            s.values["x"] = std::numeric_limits<double>::quiet_NaN();
+    };
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(1.0, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{1, 1}, "ctrl.u"}});
+    try {
+        algo.run();
+        FAIL();
+    } catch (const nonfinite_error& e) {
+        EXPECT_EQ(e.variable(), "plant.x");
+        EXPECT_EQ(e.instance(), "plant");
+        EXPECT_DOUBLE_EQ(e.time(), 0.3);
+        EXPECT_EQ(exit_code(e), 4);
+    }
+    EXPECT_EQ(rec.failure().variable, "plant.x");
+    EXPECT_EQ(rec.failure().reason(), "plant fmi2GetReal at t=0.3: plant.x = nan: a non-finite value");
+    EXPECT_EQ(rec.size(), 3u); // 0, 0.1, 0.2
+}
+
+TEST(fixed_step_algorithm, non_finite_recorded_value_stops_the_run) {
+    std::vector<std::string> log;
+    system_structure sys;
+    auto md = mock_description("solo", {{"y", causality::output, std::vector<std::size_t>{}}});
+    sys.add_instance("solo", md);
+    mock_slave solo("solo", md, &log);
+    solo.on_step = [](mock_slave& s, double t, double) {
+        if (t > 0.05)
+            s.values["y"] = -std::numeric_limits<double>::infinity();
+    };
+    fixed_step_algorithm algo(sys, {&solo}, ex(1.0, 0.1));
+    algo.set_recorded({{{0, 0}, "solo.y"}});
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    EXPECT_THROW(algo.run(), nonfinite_error);
+    EXPECT_EQ(rec.failure().variable, "solo.y");
+    EXPECT_EQ(rec.failure().reason(), "solo fmi2GetReal at t=0.2: solo.y = -inf: a non-finite value");
+    EXPECT_EQ(rec.size(), 2u); // 0, 0.1
+    // An instance that failed mid-run is still terminated by its owner (the destructor), not here.
+    EXPECT_EQ(std::count(log.begin(), log.end(), "solo terminate"), 0);
+}
+
+TEST(fixed_step_algorithm, allowed_non_finite_values_are_told_once) {
+    loop l;
+    l.plant->on_step = [](mock_slave& s, double, double) {
+        s.values["x"] = std::numeric_limits<double>::infinity();
+    };
+    experiment e = ex(1.0, 0.1);
+    e.allow_nonfinite = true;
+    fixed_step_algorithm algo(l.sys, l.slaves(), e);
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{0, 1}, "plant.x"}});
+    std::vector<std::string> notices;
+    algo.set_notice_sink([&](const std::string& n) { notices.push_back(n); });
+    algo.run();
+    EXPECT_TRUE(rec.complete());
+    EXPECT_EQ(rec.size(), 11u);
+    EXPECT_TRUE(std::isinf(rec.column("plant.x").back()));
+    ASSERT_EQ(notices.size(), 1u);
+    EXPECT_NE(notices[0].find("plant.x = inf at t=0.1"), std::string::npos) << notices[0];
+}
+
+// A stop request (the first SIGINT/SIGTERM/SIGHUP in a graceful scope) ends the run between two
+// steps with interrupted_error; the observers get the reason for the `# INCOMPLETE:` line.
+TEST(fixed_step_algorithm, stop_request_ends_the_run_between_steps) {
+    loop l;
+    l.plant->on_step = [](mock_slave&, double t, double) {
+        if (t > 0.35)
+            interruption::request(SIGTERM);
+    };
+    fixed_step_algorithm algo(l.sys, l.slaves(), ex(1.0, 0.1));
+    memory_recorder rec;
+    algo.add_observer(&rec);
+    algo.set_recorded({{{0, 1}, "plant.x"}});
+    try {
+        algo.run();
+        interruption::clear_request();
+        FAIL();
+    } catch (const interrupted_error& e) {
+        interruption::clear_request();
+        EXPECT_EQ(e.signal(), SIGTERM);
+        EXPECT_EQ(exit_code(e), 128 + SIGTERM);
+    }
+    EXPECT_EQ(rec.failure().reason(), "interrupted by SIGTERM at t=0.5");
+    EXPECT_EQ(rec.failure().signal, SIGTERM);
+    EXPECT_EQ(rec.size(), 6u); // 0 ... 0.5: the step that saw the request was completed and recorded
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "flm/master/fmu_archive.hpp"
 #include "flm/master/model_description.hpp"
 #include "flm/master/slave.hpp"
+#include "slave_capture.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -59,23 +60,6 @@ TEST(fmi2_library, resource_uri_is_percent_encoded) {
     EXPECT_EQ(file_uri("/tmp/a b%/c#d/r\xc3\xa9s"), "file:///tmp/a%20b%25/c%23d/r%C3%A9s");
 }
 
-struct captured {
-    std::vector<std::string> log;
-    std::vector<std::string> trace;
-    slave_options options(bool trace_on = false, log_level level = log_level::info) {
-        slave_options o;
-        o.level = level;
-        o.trace_fmi = trace_on;
-        o.log_sink = [this](log_level, const std::string& line) {
-            log.push_back(line);
-        };
-        o.trace_sink = [this](const std::string& line) {
-            trace.push_back(line);
-        };
-        return o;
-    }
-};
-
 TEST(slave, logger_formats_printf_style_messages_with_instance_name) {
     auto f = fmu::load(fixture("foreign_gain.fmu"));
     captured c;
@@ -108,7 +92,7 @@ TEST(slave, get_set_all_types_and_trace) {
     EXPECT_EQ(std::get<bool>(got[1]), true);
     EXPECT_EQ(std::get<std::string>(got[2]), "gain");
     s->exit_initialization_mode();
-    s->do_step(0.0, 0.1);
+    EXPECT_EQ(s->do_step(0.0, 0.1), step_result::done);
     bool saw_step = false, saw_set = false;
     for (const auto& line : c.trace) {
         saw_step |= line.find("g: fmi2DoStep(currentCommunicationPoint=0, communicationStepSize=0.1, "
@@ -134,9 +118,9 @@ TEST(slave, fmu_error_becomes_exception_with_function_time_and_message) {
     s->setup_experiment(0.0, std::nullopt, std::nullopt);
     s->enter_initialization_mode();
     s->exit_initialization_mode();
-    s->do_step(0.0, 0.1);
+    EXPECT_EQ(s->do_step(0.0, 0.1), step_result::done);
     try {
-        s->do_step(0.1, 0.1);
+        EXPECT_EQ(s->do_step(0.1, 0.1), step_result::done);
         FAIL();
     } catch (const fmu_error& e) {
         EXPECT_EQ(e.code(), errc::model_error);

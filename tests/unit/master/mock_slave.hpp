@@ -54,17 +54,22 @@ public:
     /// Called before a get of `name` (e.g. to compute a feedthrough output).
     std::function<void(mock_slave&, const std::string& name)> on_get;
     std::vector<std::pair<double, double>> steps; ///< (t, h) of each do_step
+    /// The step from this time on is refused as an FMU asking to stop (step_result::terminated).
+    std::optional<double> ask_to_stop_at;
 
     const std::string& name() const override { return name_; }
     const model_description& description() const override { return *md_; }
     void setup_experiment(double, std::optional<double>, std::optional<double>) override { note("setup"); }
     void enter_initialization_mode() override { note("enter_init"); }
     void exit_initialization_mode() override { note("exit_init"); }
-    void do_step(double t, double h) override {
+    step_result do_step(double t, double h) override {
         note("step");
         steps.emplace_back(t, h);
+        if (ask_to_stop_at && t >= *ask_to_stop_at)
+            return step_result::terminated;
         if (on_step)
             on_step(*this, t, h);
+        return step_result::done;
     }
     void terminate() override { note("terminate"); }
     void get(std::span<const std::size_t> idx, std::span<value> out) override {

@@ -63,6 +63,20 @@ private:
     std::string detail_;
 };
 
+/// A Real output or transferred value that became NaN or +-Inf (fixed_step_algorithm), named as
+/// `instance.variable`; function() is "fmi2GetReal", the call that returned it.
+class nonfinite_error : public fmu_error {
+public:
+    nonfinite_error(std::string instance, std::string variable, double time, double value);
+    /// `instance.variable`
+    const std::string& variable() const noexcept { return variable_; }
+    double value() const noexcept { return value_; }
+
+private:
+    std::string variable_;
+    double value_;
+};
+
 /// A run stopped by a signal (interruption.hpp) at simulation time `time`. Its message is the
 /// partial-result reason: "interrupted by SIGTERM at t=0.35".
 class interrupted_error : public error {

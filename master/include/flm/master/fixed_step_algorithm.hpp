@@ -18,6 +18,15 @@
 // fmi2EnterInitializationMode; then the sweep of step 2 is repeated until a sweep changes no input
 // (at most 10 sweeps), else error(model_error) naming the input that still changes.
 //
+// Ending early (run() returns or throws between two communication points, never inside a call):
+//  * an FMU asks to stop (fmi2DoStep returns fmi2Discard with fmi2Terminated = true, step_result::
+//    terminated): the run ends at the start t_k of that step; the samples up to t_k are complete, the
+//    observers get finished(), ended_early() names the instance and t_k, and the notice sink is told;
+//  * a Real output read for a transfer or for a sample is NaN or +-Inf: nonfinite_error naming
+//    `instance.variable` and the time, unless allow_nonfinite (then the notice sink is told once);
+//  * a signal asked to stop (interruption::requested()): interrupted_error at the last point reached;
+//  * the wall-clock timeout: fmu_error(timeout).
+//
 // Time: t_k = t0 + k/N when 1/h is (to 1e-9) an integer N, else t0 + k*h; never accumulated.
 // A stop time that is not a whole number of steps is reached with one shorter last step when every
 // FMU has canHandleVariableCommunicationStepSize, and is refused otherwise (error(bad_scenario)).
@@ -43,6 +52,14 @@ struct experiment {
     bool jacobi = false;
     /// Wall-clock limit; error(timeout) when exceeded.
     std::optional<std::chrono::duration<double>> timeout;
+    /// Record and transfer NaN and +-Inf instead of stopping with nonfinite_error.
+    bool allow_nonfinite = false;
+};
+
+/// An FMU that asked to end the simulation (step_result::terminated), and when.
+struct early_end {
+    std::string instance;
+    double time = 0.0; ///< the communication point the run ended at
 };
 
 /// A variable to record and its column header.
@@ -76,20 +93,29 @@ public:
     /// Called at every communication point before the transfer sweep (and once before the
     /// initialisation sweeps, with initializing = true).
     void set_external_inputs(std::function<void(double t, bool initializing)> f) { external_ = std::move(f); }
+    /// Receives the notices of a run (an FMU asking to stop, the first non-finite value allowed);
+    /// default: none.
+    void set_notice_sink(std::function<void(const std::string&)> f) { notice_ = std::move(f); }
 
     /// The transfer operations used at each point (for tests and --trace).
     const std::vector<transfer_op>& order() const noexcept { return order_; }
     const step_plan& plan() const noexcept { return plan_; }
+    /// Set when an FMU asked to end the simulation before the stop time.
+    const std::optional<early_end>& ended_early() const noexcept { return ended_; }
 
     /// Runs the experiment. On an error after started() the observers get failed() and the
     /// exception propagates.
     void run();
 
 private:
-    /// One transfer sweep; `track_inputs` keeps last_read_ (for the initialisation's convergence test).
-    void transfer(bool track_inputs);
+    /// One transfer sweep at time t; `track_inputs` keeps last_read_ (for the initialisation's
+    /// convergence test).
+    void transfer(double t, bool track_inputs);
     void record(double t);
+    /// Between two communication points: the timeout and a stop request.
     void check_deadline(double t);
+    /// A non-finite Real `v` of `source` at `t`: throws nonfinite_error, or tells the notice sink once.
+    void nonfinite(const variable_ref& source, double v, double t);
 
     const system_structure& sys_;
     std::vector<slave*> slaves_;
@@ -114,6 +140,9 @@ private:
     std::vector<observer*> observers_;
     std::vector<recorded_variable> recorded_;
     std::function<void(double, bool)> external_;
+    std::function<void(const std::string&)> notice_;
+    std::optional<early_end> ended_;
+    bool told_nonfinite_ = false;
     std::chrono::steady_clock::time_point began_;
 };
 

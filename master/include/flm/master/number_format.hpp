@@ -1,6 +1,7 @@
 #pragma once
 // Number formatting and parsing shared by the CSV writer, `info` and the parsers.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,6 +10,13 @@ namespace flm::master {
 
 /// Shortest decimal text that parses back to exactly `x` (std::to_chars); "nan", "inf", "-inf".
 std::string format_real(double x);
+
+/// Room that format_real_to needs: the longest shortest form is 24 characters
+/// ("-2.2250738585072014e-308").
+inline constexpr std::size_t max_real_chars = 32;
+/// Writes format_real(x) at `out`, which has at least max_real_chars bytes, and returns the end.
+/// No allocation: the CSV writer's hot path.
+char* format_real_to(char* out, double x) noexcept;
 
 /// Parses a whole string as a double (leading/trailing ASCII blanks allowed, leading '+' allowed).
 std::optional<double> parse_real(std::string_view text);

@@ -3,19 +3,30 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "flm/master/model_description.hpp"
+#include "flm/master/safe_output.hpp"
 
 namespace flm::master {
 
 /// Why a run stopped early, for the `# INCOMPLETE:` line.
 struct failure_info {
-    std::string instance; ///< instance name, or "flm-cosim" for a master-side problem
+    failure_info() = default;
+    failure_info(std::string instance_, std::string function_, double time_, std::string message_)
+        : instance(std::move(instance_)), function(std::move(function_)), time(time_),
+          message(std::move(message_)) {}
+    std::string instance; ///< instance name, "flm-cosim" for a master-side problem, empty for a signal
     std::string function; ///< fmi2 function, or the master's step that failed
     double time = 0.0;
     std::string message;
+    std::string variable; ///< `instance.variable` of a non-finite value (nonfinite_error), else empty
+    int signal = 0;       ///< the signal of an interruption (interrupted_error), else 0
+    /// `<instance> <function> at t=<time>: <message>`, or the message alone when instance is empty
+    /// ("interrupted by SIGTERM at t=0.35").
+    std::string reason() const;
 };
 
 /// Receives samples. The algorithm calls started() once after initialisation, sample() at t0 and
@@ -31,13 +42,17 @@ public:
 };
 
 /// CSV: first column `time`, then the headers; numbers in the shortest round-trip form, booleans
-/// 1/0, strings quoted. Writes to `<output>.tmp-<pid>` and renames it to `<output>` only on
-/// success. On failure the rows go to `<output>.partial.csv`, last line
-/// `# INCOMPLETE: <instance> <function> at t=<time>: <message>`; `<output>` is never created.
-/// Nothing is created at all before started(). Throws error(io_error) when it cannot write.
+/// 1/0, strings quoted. Written through output_file (safe_output.hpp): a regular target appears only
+/// on success (temporary, fsync, rename), a stream (standard output, a device, a FIFO) is written
+/// through. On failure the rows go to `<output>.partial.csv` (a stream: stay in the stream), last
+/// line `# INCOMPLETE: <failure_info::reason()>`; `<output>` is never created or changed. Nothing is
+/// created at all before started(). Rows are formatted straight into one buffer (no allocation per
+/// value) and written with one write(2) per 64 KiB. Throws error(io_error) when it cannot write.
 class csv_writer final : public observer {
 public:
+    /// Inspects `output` now (output_target): a missing folder is an error here, before any work.
     explicit csv_writer(std::filesystem::path output);
+    explicit csv_writer(output_target target);
     ~csv_writer() override;
     csv_writer(const csv_writer&) = delete;
     csv_writer& operator=(const csv_writer&) = delete;
@@ -47,16 +62,18 @@ public:
     void finished() override;
     void failed(const failure_info& why) override;
 
-    /// `<output>.partial.csv`
+    /// Where a partial result goes: `<output>.partial.csv` (links followed), or the stream itself.
     std::filesystem::path partial_path() const;
-    /// True once failed() has written the partial file.
+    /// True once failed() has kept the partial result.
     bool wrote_partial() const noexcept { return wrote_partial_; }
+    const output_target& target() const noexcept { return target_; }
 
 private:
-    void write(const std::string& text);
-    std::filesystem::path output_;
-    std::filesystem::path temp_;
-    std::FILE* file_ = nullptr;
+    void flush();
+    output_target target_;
+    std::optional<output_file> file_;
+    std::vector<char> buffer_;
+    std::size_t used_ = 0;
     bool wrote_partial_ = false;
 };
 
@@ -107,7 +124,11 @@ private:
     int last_percent_ = -1;
 };
 
-/// One CSV field: shortest round-trip reals, 1/0 booleans, quoted strings.
+/// One CSV field: shortest round-trip reals, 1/0 booleans, quoted strings (`"` doubled).
 std::string csv_field(const value& v);
+/// Room csv_field_to needs for `v`.
+std::size_t csv_field_size(const value& v) noexcept;
+/// Writes csv_field(v) at `out` (at least csv_field_size(v) bytes) and returns the end; no allocation.
+char* csv_field_to(char* out, const value& v) noexcept;
 
 } // namespace flm::master

@@ -19,6 +19,11 @@ enum class log_level { error = 0, warning = 1, info = 2, debug = 3 };
 /// Parses "error", "warning", "info", "debug"; nullopt otherwise.
 std::optional<log_level> parse_log_level(std::string_view text);
 
+/// What a step did: it was completed, or the FMU asked to end the simulation instead (fmi2DoStep
+/// returned fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) answered fmi2True), so the step was
+/// not completed and the run ends at its start. A Discard without that answer is an error.
+enum class step_result { done, terminated };
+
 /// One co-simulation instance, as the algorithm sees it. An in-process FMU implements it
 /// (fmu_slave), a mock implements it in tests, and an out-of-process proxy can implement it later.
 /// Variables are addressed by their 0-based index into description().variables.
@@ -34,7 +39,9 @@ public:
     virtual void enter_initialization_mode() = 0;
     virtual void exit_initialization_mode() = 0;
     /// Advances from `t` by `h`.
-    virtual void do_step(double t, double h) = 0;
+    [[nodiscard]] virtual step_result do_step(double t, double h) = 0;
+    /// fmi2Terminate, when the instance is in a state that allows it (Step Complete or Step Failed);
+    /// otherwise nothing.
     virtual void terminate() = 0;
 
     /// Reads the variables `indices` into `out` (same length); enumerations come back as int.

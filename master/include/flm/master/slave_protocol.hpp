@@ -23,7 +23,7 @@
 //   setup         (2)  f64 start, optional<f64> stop, optional<f64> tol  -
 //   enter_init    (3)  -                                                -
 //   exit_init     (4)  -                                                -
-//   do_step       (5)  f64 t, f64 h                                     -
+//   do_step       (5)  f64 t, f64 h                                     bool terminated (step_result)
 //   terminate     (6)  -                                                -
 //   get           (7)  u32 n, n x u64 index                             u32 n, n x value
 //   set           (8)  u32 n, n x (u64 index, value)                    -
@@ -51,7 +51,7 @@
 
 namespace flm::master::protocol {
 
-constexpr std::uint32_t version = 1;
+constexpr std::uint32_t version = 2;           // 2: the do_step reply says whether the FMU asked to stop
 constexpr std::uint32_t max_frame = 64u << 20; // 64 MiB: far above any honest get/set batch
 constexpr int slave_channel_fd = 3;
 
@@ -132,6 +132,7 @@ struct reply {
     std::string guid;            ///< instantiate
     std::uint64_t variables = 0; ///< instantiate
     std::vector<value> values;   ///< get
+    bool terminated = false;     ///< do_step: step_result::terminated
     bool operator==(const reply&) const = default;
 };
 using child_message = std::variant<log_message, trace_message, reply>;

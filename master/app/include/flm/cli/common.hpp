@@ -10,6 +10,7 @@
 
 #include "flm/cli/arguments.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
+#include "flm/master/safe_output.hpp"
 #include "flm/master/slave.hpp"
 #include "flm/master/ssp_reader.hpp"
 #include "flm/master/system.hpp"
@@ -58,8 +59,13 @@ std::vector<master::recorded_variable> choose_recorded(const master::system_stru
 /// `single_instance` is non-empty.
 void apply_sets(master::system_structure& sys, const parsed_args& args, const std::string& single_instance);
 
-/// Runs with a CSV writer at `output` and a progress bar; reports a partial result on stderr.
-void run_to_csv(master::fixed_step_algorithm& algo, const std::filesystem::path& output);
+/// The --output-file (default: default_output(input)), inspected before any FMU is loaded: a missing
+/// or unwritable folder is error(io_error) naming it, a folder or block device error(usage).
+master::output_target output_before_loading(const parsed_args& args, const std::filesystem::path& input);
+
+/// Runs with a CSV writer at `output` and a progress bar; prints the algorithm's notices and reports a
+/// partial result on stderr.
+void run_to_csv(master::fixed_step_algorithm& algo, const master::output_target& output);
 
 /// `<stem of input>_out.csv` in the current folder.
 std::filesystem::path default_output(const std::filesystem::path& input);
