@@ -14,6 +14,19 @@ if(TARGET flm-cosim AND TARGET fixture_guid_checker AND NOT FLM_SANITIZE STREQUA
   gtest_discover_tests(hostile_files_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
 endif()
 
+# What flm-cosim does to its output files (devices in a private mount namespace, FIFOs, links,
+# inputs, full file systems) and to signals (SIGINT/SIGTERM/SIGHUP, in-process and --isolate).
+if(TARGET flm-cosim AND NOT FLM_SANITIZE STREQUAL "thread")
+  foreach(t output_files_test interruption_cli_test)
+    add_executable(${t} ${t}.cpp)
+    target_link_libraries(${t} PRIVATE flm_master GTest::gtest_main flm_warnings)
+    target_compile_definitions(${t} PRIVATE FLM_COSIM="$<TARGET_FILE:flm-cosim>"
+      FLM_FIXTURE_DIR="${PROJECT_BINARY_DIR}/tests/unit/master/fixtures/out")
+    add_dependencies(${t} flm-cosim flm_master_fixtures)
+    gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
+  endforeach()
+endif()
+
 # Concurrency: the protocol suite's loader (built here too when the protocol folder is not).
 if(NOT TARGET flm_test_harness)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/protocol ${CMAKE_CURRENT_BINARY_DIR}/protocol)
