@@ -58,3 +58,5 @@ endif()
 if(FLM_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+include(flm_install)

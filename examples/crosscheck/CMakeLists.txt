@@ -5,7 +5,9 @@
 # <id>_ref.csv (flm-cosim simulate with those inputs), <id>_ref.opt and ReadMe.txt.
 # Target `crosscheck`, part of the default build: all models together take about a second.
 # The per-model settings (inputs, times, step, output grid, RelTol) are in models.cmake.
-if(NOT TARGET flm-cosim)
+# Not in sanitizer trees: the references are simulations run at build time, and the release tree
+# already makes and tests them (tests/crosscheck is skipped there too).
+if(NOT FLM_SANITIZE STREQUAL "")
   return()
 endif()
 
