@@ -4,7 +4,9 @@
 #   bash tests/run-all.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer tree (build-asan/)
 #   bash tests/run-all.sh --fuzz       clang libFuzzer tree (build-fuzz/): each fuzzer for 30 s
 #   bash tests/run-all.sh --tsan       ThreadSanitizer tree (build-tsan/): the FMUs and the concurrency test
-#   bash tests/run-all.sh --all        all four, in that order (what .ci/run does)
+#   bash tests/run-all.sh --slurm      a private single-node Slurm cluster runs examples/sweep's job array
+#                                      (tests/slurm/run.sh; reuses build/, else builds flm-cosim there)
+#   bash tests/run-all.sh --all        all five, in that order (what .ci/run does)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=release
@@ -13,14 +15,16 @@ case "${1:-}" in
   --sanitize) mode=sanitize ;;
   --fuzz) mode=fuzz ;;
   --tsan) mode=tsan ;;
+  --slurm) mode=slurm ;;
   --all)
-    for m in "" --sanitize --fuzz --tsan; do bash "$0" $m; done
+    for m in "" --sanitize --fuzz --tsan --slurm; do bash "$0" $m; done
     exit 0 ;;
-  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--all]" >&2; exit 2 ;;
+  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--slurm|--all]" >&2; exit 2 ;;
 esac
 
 case "$mode" in
   fuzz|tsan) bash "$root/.ci/install-deps.sh" main test clang ;;
+  slurm) bash "$root/.ci/install-deps.sh" main slurm ;;
   *) bash "$root/.ci/install-deps.sh" main test ;;
 esac
 jobs=$(nproc)
@@ -28,6 +32,7 @@ jobs=$(nproc)
 case "$mode" in
   fuzz) exec bash "$root/tests/fuzz/run.sh" "$root/build-fuzz" ;;
   tsan) exec bash "$root/tests/hardening/run-tsan.sh" "$root/build-tsan" ;;
+  slurm) exec bash "$root/tests/slurm/run.sh" ;;
 esac
 
 if [ "$mode" = release ]; then
