@@ -46,12 +46,6 @@ cosim=$build/bin/flm-cosim
 system=$build/examples/paper/LQR_L050_nodist.ssp
 [[ -x $cosim && -f $system ]] || fail "$cosim or $system missing after the build"
 
-# ---- the private cluster: one folder for keys, sockets, state, logs and results ----
-state=$(mktemp -d -t flm-slurm.XXXXXX)
-# munged refuses a socket folder that others cannot traverse (o+x); mktemp -d makes 0700.
-chmod 0755 "$state"
-mkdir -p "$state/munge" "$state/ctld" "$state/spool" "$state/log" "$state/work"
-chmod 0755 "$state/munge"
 pids=()   # daemons, in start order
 fg_pid="" # the command `run` waits for
 
@@ -135,12 +129,19 @@ cleanup() {
     rc=1
   fi
   rm -rf "$state"
-  [[ $rc -eq 0 ]] && say "daemons stopped, $state removed" || echo "slurm test: daemons stopped, $state removed" >&2
+  if [[ $rc -eq 0 ]]; then say "daemons stopped, $state removed"; else echo "slurm test: daemons stopped, $state removed" >&2; fi
   exit "$rc"
 }
+
+# ---- the private cluster: one folder for keys, sockets, state, logs and results ----
+state=$(mktemp -d -t flm-slurm.XXXXXX)
 trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
+# munged refuses a socket folder that others cannot traverse (o+x); mktemp -d makes 0700.
+chmod 0755 "$state"
+mkdir -p "$state/munge" "$state/ctld" "$state/spool" "$state/log" "$state/work"
+chmod 0755 "$state/munge"
 
 # Marks every process started from here on (see `ours`); SLURM_CONF points the commands at our cluster.
 export FLM_SLURM_TEST=$state
@@ -212,10 +213,12 @@ say "slurmctld on 127.0.0.1:$ctld_port, slurmd (node localhost, $cpus CPUs) on :
 slurmctld -D -f "$SLURM_CONF" >>"$state/log/slurmctld.out" 2>&1 &
 ctld_pid=$!
 pids+=("$ctld_pid slurmctld")
-wait_until 20 "slurmctld answering" eval 'scontrol ping 2>/dev/null | grep -q "is UP"'
+ctld_up() { scontrol ping 2>/dev/null | grep -q "is UP"; }
+wait_until 20 "slurmctld answering" ctld_up
 slurmd -D -N localhost -f "$SLURM_CONF" >>"$state/log/slurmd.out" 2>&1 &
 pids+=("$! slurmd")
-wait_until 30 "node localhost idle" eval '[[ $(sinfo -h -n localhost -o %T 2>/dev/null) == idle ]]'
+node_idle() { [[ $(sinfo -h -n localhost -o %T 2>/dev/null) == idle ]]; }
+wait_until 30 "node localhost idle" node_idle
 
 work=$state/work
 submit_env=(FLM_COSIM="$cosim" SYSTEM="$system" VARY="$vary" STOP_TIME="$stop_time" SET="$set_items"
@@ -226,6 +229,7 @@ job_ids() { # OUTPUT-OF-SUBMIT -> "ARRAY MERGE"
 
 # ---- 1. the job array and its merge, against the unsharded sweep ----
 say "unsharded reference sweep"
+# The example's sweep options, without --shard.
 run "$cosim" sweep "$system" --vary "$vary" --nominal plant.L=0.5 --output-interval 0.002 \
   --stop-time "$stop_time" --set "$set_items" --jobs 1 --out "$work/unsharded" >"$work/unsharded.log" 2>&1 ||
   fail "the unsharded sweep failed: $(tail -n 3 "$work/unsharded.log")"
@@ -239,8 +243,9 @@ read -r array merge <<<"$(job_ids "$out")"
 run env "${submit_env[@]}" OUT="$work/ok" WAIT_TIMEOUT=120 bash "$example" wait "$array" "$merge" ||
   fail "the job array or its merge did not complete"
 say "array + merge done in $((SECONDS - t0)) s"
+# exit_code is the wait status (exit code * 256 + signal); 0 is a clean exit.
 tasks=$(squeue -h -t all -r -j "$array" -O 'ArrayTaskID:6,State:12,exit_code:6' | sort -n)
-echo "$tasks" | sed 's/^/   task /'
+awk '{ printf "   task %s: %s, wait status %s\n", $1, $2, $3 }' <<<"$tasks"
 [[ $(awk '$2 == "COMPLETED" && $3 == 0 { n++ } END { print n + 0 }' <<<"$tasks") == "$shards" ]] ||
   fail "not every one of the $shards array tasks COMPLETED with exit code 0"
 for ((i = 1; i <= shards; i++)); do
