@@ -65,12 +65,21 @@ case ${1:-} in
           active=$(squeue -h -r -j "$array" -t PENDING,CONFIGURING,RUNNING,COMPLETING,SUSPENDED -o %i)
           if [[ -z $active ]]; then
             echo "merge job $merge will not produce a result ($state); tasks of array job $array:" >&2
-            squeue -h -t all -r -j "$array" -O 'ArrayJobID:12,ArrayTaskID:8,State:12,Reason:20,exit_code:8' |
-              sort -n -k2 | awk '{ # exit_code is the wait status: exit code * 256 + signal
-                  printf "  task %s_%s: %s, exit code %d", $1, $2, $3, int($5 / 256)
-                  if ($5 % 128) printf ", signal %d", $5 % 128
-                  if ($3 != "COMPLETED") printf " (%s)", $4
-                  printf "\n" }' >&2
+            # exit_code is the wait status: exit code * 256 + signal.
+            while read -r job task st reason status; do
+              line="  task ${job}_${task}: $st, exit code $((status / 256))"
+              ((status % 128 == 0)) || line+=", signal $((status % 128))"
+              if [[ $st != COMPLETED ]]; then
+                log=$(scontrol show job "${job}_${task}" 2>/dev/null | sed -n 's/^ *StdOut=//p')
+                line+=" ($reason)${log:+, log $log}"
+              fi
+              echo "$line" >&2
+            done < <(squeue -h -t all -r -j "$array" -O 'ArrayJobID:12,ArrayTaskID:8,State:12,Reason:20,exit_code:8' |
+              sort -n -k2)
+            if [[ $state != PENDING* ]]; then
+              log=$(scontrol show job "$merge" 2>/dev/null | sed -n 's/^ *StdOut=//p')
+              echo "  merge job $merge: ${state}${log:+, log $log}" >&2
+            fi
             if [[ $state == PENDING* ]]; then
               scancel "$merge"
               echo "cancelled merge job $merge" >&2

@@ -280,8 +280,8 @@ say "failure detected in $((SECONDS - t0)) s"
 [[ $rc -eq 1 ]] || fail "wait exited $rc with a failed shard, expected 1"
 grep -q "merge job $merge will not produce a result (PENDING DependencyNeverSatisfied)" <<<"$report" ||
   fail "wait did not report the merge job's DependencyNeverSatisfied"
-grep -q "task ${array}_3: FAILED, exit code 3 (NonZeroExitCode)$" <<<"$report" ||
-  fail "wait did not name task 3 as FAILED with exit code 3"
+grep -qxF "  task ${array}_3: FAILED, exit code 3 (NonZeroExitCode), log $work/fail_${array}_3.log" <<<"$report" ||
+  fail "wait did not name task 3 as FAILED with exit code 3 and its log"
 [[ $(grep -c ": COMPLETED, exit code 0$" <<<"$report") == $((shards - 1)) ]] ||
   fail "wait did not report the other $((shards - 1)) tasks as COMPLETED"
 grep -q "cancelled merge job $merge" <<<"$report" || fail "wait did not cancel the merge job"
