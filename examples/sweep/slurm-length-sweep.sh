@@ -76,13 +76,12 @@ case ${1:-} in
               echo "$line" >&2
             done < <(squeue -h -t all -r -j "$array" -O 'ArrayJobID:12,ArrayTaskID:8,State:12,Reason:20,exit_code:8' |
               sort -n -k2)
-            if [[ $state != PENDING* ]]; then
-              log=$(scontrol show job "$merge" 2>/dev/null | sed -n 's/^ *StdOut=//p')
-              echo "  merge job $merge: ${state}${log:+, log $log}" >&2
-            fi
             if [[ $state == PENDING* ]]; then
               scancel "$merge"
               echo "cancelled merge job $merge" >&2
+            else
+              log=$(scontrol show job "$merge" 2>/dev/null | sed -n 's/^ *StdOut=//p')
+              echo "  merge job $merge: ${state}${log:+, log $log}" >&2
             fi
             exit 1
           fi ;;
