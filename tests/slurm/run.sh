@@ -42,6 +42,7 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
 fi
 say "building flm-cosim and the paper's systems in $build"
 cmake --build "$build" -j"$(nproc)" --target flm-cosim flm_paper_ssp
+say "build ready after $SECONDS s"
 cosim=$build/bin/flm-cosim
 system=$build/examples/paper/LQR_L050_nodist.ssp
 [[ -x $cosim && -f $system ]] || fail "$cosim or $system missing after the build"
@@ -291,3 +292,4 @@ grep -q "no-such-system.ssp: no such file" "$work/fail_${array}_3.log" ||
   fail "task 3's log does not name the missing system file"
 [[ ! -e $work/fail/merged ]] || fail "a merged result exists although a shard failed"
 say "task 3 failed with exit 3 and was reported; the merge job was cancelled; nothing merged"
+say "passed after $SECONDS s (build included)"
