@@ -141,8 +141,11 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 # munged refuses a socket folder that others cannot traverse (o+x); mktemp -d makes 0700.
 chmod 0755 "$state"
-mkdir -p "$state/munge" "$state/ctld" "$state/spool" "$state/log" "$state/work"
+mkdir -p "$state/munge" "$state/ctld" "$state/spool" "$state/log" "$state/work" "$state/tmp"
 chmod 0755 "$state/munge"
+# Temporary files of everything below (flm-cosim's FMU extraction folders, also those of a sweep
+# killed by scancel, which it does not remove) go with the state folder.
+export TMPDIR=$state/tmp
 
 # Marks every process started from here on (see `ours`); SLURM_CONF points the commands at our cluster.
 export FLM_SLURM_TEST=$state
