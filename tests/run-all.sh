@@ -6,9 +6,11 @@
 #   bash tests/run-all.sh --tsan       ThreadSanitizer tree (build-tsan/): the FMUs and the concurrency test
 #   bash tests/run-all.sh --slurm      a private single-node Slurm cluster runs examples/sweep's job array
 #                                      (tests/slurm/run.sh; reuses build/, else builds flm-cosim there)
-#   bash tests/run-all.sh --all        all five, in that order (what .ci/run does)
+#   bash tests/run-all.sh --all        every stage, in that order (what .ci/run does; --stages lists them)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# Every stage, in the order --all and .ci/run run them (`--stages` prints the list).
+all_stages="release --sanitize --fuzz --tsan --slurm"
 mode=release
 case "${1:-}" in
   "") ;;
@@ -16,10 +18,13 @@ case "${1:-}" in
   --fuzz) mode=fuzz ;;
   --tsan) mode=tsan ;;
   --slurm) mode=slurm ;;
+  --stages) echo "$all_stages"; exit 0 ;;
   --all)
-    for m in "" --sanitize --fuzz --tsan --slurm; do bash "$0" $m; done
+    for m in $all_stages; do
+      if [ "$m" = release ]; then bash "$0"; else bash "$0" "$m"; fi
+    done
     exit 0 ;;
-  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--slurm|--all]" >&2; exit 2 ;;
+  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--slurm|--all|--stages]" >&2; exit 2 ;;
 esac
 
 case "$mode" in
