@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "flm/bench/csv_rows.hpp"
+#include "flm/bench/dahlquist_yardstick.hpp"
 #include "flm/bench/long_run.hpp"
 #include "flm/bench/machine.hpp"
 #include "flm/bench/null_loop.hpp"
@@ -32,6 +34,8 @@ namespace {
 constexpr double overhead_target_ns = 100.0;  // target: at most 0.1 us per step
 constexpr double paper_target_s = 2.0;        // target: paper suite with --jobs 2 under 2 s
 constexpr long long memory_growth_kib = 4096; // "constant": less than 4 MiB more for 10x the steps
+constexpr double csv_row_target_ns = 100.0;   // target: a row of time + one Real in at most 100 ns
+constexpr double yardstick_target = 0.7;      // target: simulate at most 0.7x the plain C loop
 
 fs::path self_exe() {
     std::error_code ec;
@@ -161,6 +165,11 @@ int run_bench(const std::vector<std::string>& argv) {
     const std::vector<option_spec> specs = {
         {"null-fmu", "FILE",
          "the null FMU (default: the build's tests/unit/master/fixtures/out/null_fmu.fmu)"},
+        {"dahlquist-fmu", "FILE",
+         "the dahlquist fixture FMU of the yardstick (default: beside the null FMU)"},
+        {"c-loop", "FILE", "the yardstick's plain C loop (default: flm-dahlquist-loop beside flm-cosim)"},
+        {"csv-rows", "N", "rows of time + one Real written by the CSV writer alone (default 1000000)"},
+        {"yardstick-steps", "N", "steps of the simulate / C loop yardstick (default 100000)"},
         {"steps", "N", "steps of each overhead run (default 1000000)"},
         {"repeat", "R", "overhead runs per figure; the median is reported (default 5)"},
         {"long-steps", "N", "steps of the long run; the short run has N/10 (default 10000000)"},
@@ -180,7 +189,11 @@ int run_bench(const std::vector<std::string>& argv) {
             "Measures the master's overhead per step (two null-FMU instances, 4 reals each way, recording\n"
             "every 20th step in memory; then to CSV), the peak memory of a long run (recording every\n"
             "1000th step to CSV) against one ten times shorter, and the wall time of `flm-cosim paper\n"
-            "--no-figures` with --jobs 1 and 2. Prints a table with each target and whether it is met.\n"
+            "--no-figures` with --jobs 1 and 2, the CSV writer alone on rows of time + 1 Real, and\n"
+            "`flm-cosim simulate` of the dahlquist fixture (every step to CSV) against a plain C loop over "
+            "the\n"
+            "same binary printing each row with printf. Prints a table with each target and whether it is "
+            "met.\n"
             "Exit 0 when every measurement ran, whether or not the targets are met.",
             specs);
         return 0;
@@ -191,6 +204,8 @@ int run_bench(const std::vector<std::string>& argv) {
     const long long steps = whole_number(args, "steps", 1'000'000, 1);
     const int repeat = static_cast<int>(whole_number(args, "repeat", 5, 1));
     const long long long_steps = whole_number(args, "long-steps", 10'000'000, 10);
+    const long long csv_rows = whole_number(args, "csv-rows", 1'000'000, 1);
+    const long long yardstick_steps = whole_number(args, "yardstick-steps", 100'000, 1);
     std::vector<unsigned> paper_jobs = {1, 2};
     if (auto j = args.text("paper-jobs")) {
         paper_jobs.clear();
@@ -212,6 +227,10 @@ int run_bench(const std::vector<std::string>& argv) {
                                            ": no such FMU file (the null FMU is built with the tests: cmake "
                                            "--build build --target flm_master_fixtures; or give --null-fmu)");
     scratch_dir scratch(args.text("out"));
+    const fs::path dahlquist_fmu =
+        args.text("dahlquist-fmu").value_or((null_fmu.parent_path() / "dahlquist.fmu").string());
+    const fs::path c_loop =
+        args.text("c-loop").value_or((self_exe().parent_path() / "flm-dahlquist-loop").string());
 
     std::printf("flm-cosim bench on %s\n", bench::machine_description().c_str());
     std::printf("null FMU: %s\n\n", null_fmu.string().c_str());
@@ -252,6 +271,48 @@ int run_bench(const std::vector<std::string>& argv) {
     rows.push_back(overhead_row(loop, csv_all, repeat, "CSV streaming every step", std::nullopt));
     fs::remove(csv.csv_file, ec);
 
+    // The CSV writer alone, on the most common row (time and one Real), beside the formatting floor
+    // for the same rows; run in turns, so that both see the same load.
+    {
+        std::vector<double> cpu, wall, floor_cpu;
+        for (int i = 0; i < repeat; ++i) {
+            const fs::path file = scratch.path() / "rows.csv";
+            floor_cpu.push_back(bench::measure_format_floor(file, csv_rows).cpu_ns_per_row);
+            fs::remove(file, ec);
+            const auto r = bench::measure_csv_rows(file, csv_rows);
+            cpu.push_back(r.cpu_ns_per_row);
+            wall.push_back(r.wall_ns_per_row);
+            fs::remove(file, ec);
+        }
+        const double m = median(cpu), floor_m = median(floor_cpu);
+        rows.push_back(
+            {"CSV writer alone, rows of time + 1 Real (" + std::to_string(csv_rows) + " rows)",
+             fmt("%.1f ns/row", m) + fmt(" (wall min %.1f)", *std::min_element(wall.begin(), wall.end())),
+             fmt("<= %.0f ns/row", csv_row_target_ns), m <= csv_row_target_ns ? "met" : "not met"});
+        rows.push_back({"the same rows: 2 std::to_chars + write(2) per 64 KiB, nothing else (the floor)",
+                        fmt("%.1f ns/row", floor_m) + fmt(" (writer / floor %.2f)", m / floor_m), "-", "-"});
+    }
+    // The whole process against a plain C loop over the same binary.
+    if (fs::is_regular_file(dahlquist_fmu, ec) && fs::is_regular_file(c_loop, ec)) {
+        const auto y = bench::measure_dahlquist_yardstick(self_exe(), c_loop, dahlquist_fmu, scratch.path(),
+                                                          yardstick_steps, repeat);
+        rows.push_back({"simulate dahlquist, " + std::to_string(y.steps) +
+                            " steps to CSV, / C loop with printf (whole processes, CPU)",
+                        fmt("%.2fx", y.cpu_ratio()) + fmt(" (%.1f ms", 1e3 * y.simulate_cpu_seconds) +
+                            fmt(" / %.1f ms)", 1e3 * y.loop_cpu_seconds),
+                        fmt("<= %.1fx", yardstick_target),
+                        y.cpu_ratio() <= yardstick_target ? "met" : "not met"});
+        rows.push_back({"the same, wall time",
+                        fmt("%.2fx", y.wall_ratio()) + fmt(" (%.1f ms", 1e3 * y.simulate_seconds) +
+                            fmt(" / %.1f ms)", 1e3 * y.loop_seconds),
+                        "-", "-"});
+    } else {
+        rows.push_back({"simulate dahlquist / C loop",
+                        "not measured: " + dahlquist_fmu.string() + " or " + c_loop.string() +
+                            " missing (built with the tests)",
+                        "-", "-"});
+    }
+
     bool paper_failed = false;
     if (!args.flag("no-paper")) {
         for (unsigned jobs : paper_jobs) {
@@ -279,7 +340,12 @@ int run_bench(const std::vector<std::string>& argv) {
     }
     print_table(rows);
     std::printf(
-        "\nns/step: median CPU time of this thread per step over %d runs (wall-clock minimum beside it).\n"
+        "\nns/step: median CPU time of this thread per step over %d runs (wall-clock minimum beside it); the "
+        "CSV\n"
+        "streaming rows record 2 null instances x 4 Reals (time + 8 Reals a row).\n"
+        "ns/row: the CSV writer's sample() calls alone, median CPU time per row; the last flush, fsync and\n"
+        "rename are not in it. simulate / C loop: medians of the whole processes (start-up, extraction and\n"
+        "XML included for flm-cosim), the C loop printing every row with printf(\"%%.16g\").\n"
         "paper: wall time of the child process, its CPU time (all threads) beside it; the target is on wall "
         "time.\n"
         "FMU steps (plant, controllers): the Google Benchmark programs of tests/bench "
