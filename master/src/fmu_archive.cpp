@@ -215,7 +215,7 @@ extracted_archive::extracted_archive(const fs::path& zip_path, const std::string
             target /= e.parts[k];
             if (::mkdir(target.c_str(), 0700) != 0 && errno != EEXIST)
                 cannot_extract(zip_path, dir_.path(), e.name, errno);
-            struct stat sb;
+            struct stat sb {};
             if (::lstat(target.c_str(), &sb) != 0 || !S_ISDIR(sb.st_mode))
                 refuse(zip_path, e.name, "a file is in the way of a folder");
         }

@@ -149,6 +149,7 @@ private:
         args.push_back("--parent-pid");
         args.push_back(std::to_string(::getpid()));
         std::vector<char*> argv;
+        argv.reserve(args.size() + 1);
         for (auto& a : args)
             argv.push_back(a.data());
         argv.push_back(nullptr);
@@ -168,6 +169,7 @@ private:
                 env_text.emplace_back(*e);
         env_text.push_back("TMPDIR=" + child_tmp_->path().string());
         std::vector<char*> envp;
+        envp.reserve(env_text.size() + 1);
         for (auto& e : env_text)
             envp.push_back(e.data());
         envp.push_back(nullptr);
