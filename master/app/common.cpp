@@ -18,8 +18,7 @@ std::vector<option_spec> common_options() {
         {"stop-time", "T", "stop time"},
         {"step-size", "H", "communication step size"},
         {"output-file", "FILE",
-         "result CSV (default: <name>_out.csv in the current folder; - for standard output; devices and "
-         "FIFOs "
+         "result CSV (default: <name>_out.csv in the current folder; - is standard output; devices and FIFOs "
          "are written through, symlinks followed)"},
         {"output-interval", "DT", "record every DT (a whole multiple of the step size; default: every step)"},
         {"output-variables", "A,B,...", "columns to record (default: every output)"},

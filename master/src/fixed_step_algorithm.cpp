@@ -143,8 +143,8 @@ void fixed_step_algorithm::transfer(double t, bool track_inputs) {
         }
         for (std::size_t m = 0; m < b.slots.size(); ++m) {
             const value& v = read_[b.slots[m]];
-            if (const auto* d =
-                    std::get_if<double>(&v)) { // the common case, without the variant's visitation
+            // The common case, without the variant's visitation; a NaN or Inf is not passed on.
+            if (const auto* d = std::get_if<double>(&v)) {
                 if (!std::isfinite(*d)) [[unlikely]]
                     nonfinite(sys_.connections()[b.connections[m]].source, *d, t);
                 b.values[m] = *d;
