@@ -1,6 +1,15 @@
-cmake_minimum_required(VERSION 3.25)
+# 3.18 is enough for the FMU-only configure (FLM_FMU_BINARIES_ONLY), which the old-glibc root of the
+# distribution build runs with Debian bullseye's CMake; the whole tree needs 3.25.
+cmake_minimum_required(VERSION 3.18...3.25)
 project(flm-fmu VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Flexible-link manipulator study as FMI 2.0 co-simulation FMUs and a C++ master")
+# Only the FMU binaries, for the trees of the distribution build (win64 cross tree, old-glibc root):
+# no libxml2, libzip or GoogleTest, no modelDescription.xml, master, tests or examples. The XML and
+# the documentation of each FMU come from the host tree (examples/build-dist.sh puts them together).
+option(FLM_FMU_BINARIES_ONLY "Build only the FMU binaries (distribution trees)" OFF)
+if(NOT FLM_FMU_BINARIES_ONLY AND CMAKE_VERSION VERSION_LESS 3.25)
+  message(FATAL_ERROR "flm-fmu needs CMake 3.25 or newer (3.18 with -DFLM_FMU_BINARIES_ONLY=ON)")
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +37,13 @@ include(flm_compile_options)
 # Debian 12 packages only; nothing is downloaded at configure time.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
+if(FLM_FMU_BINARIES_ONLY)
+  set(FLM_FMU_OUTPUT_DIR "${PROJECT_BINARY_DIR}/fmus")
+  add_subdirectory(modelDescription)
+  add_subdirectory(fmu_plant)
+  add_subdirectory(fmu_controllers)
+  return()
+endif()
 find_package(LibXml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)

@@ -8,7 +8,7 @@ target_include_directories(flm_fmi2_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 
 add_library(flm_fmu_core STATIC
   src/variable.cpp src/rules.cpp src/variable_table.cpp src/model.cpp src/state_io.cpp
-  src/number_format.cpp src/units.cpp src/guid.cpp src/instance.cpp)
+  src/number_format.cpp src/units.cpp src/guid.cpp src/instance.cpp src/file_uri.cpp)
 target_include_directories(flm_fmu_core PUBLIC include PRIVATE src)
 target_link_libraries(flm_fmu_core PUBLIC flm_fmi2_headers PRIVATE flm_warnings)
 
@@ -18,12 +18,19 @@ target_link_libraries(flm_fmu_entry PRIVATE flm_fmu_core flm_warnings)
 
 set_target_properties(flm_fmu_core flm_fmu_entry PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-add_library(flm_fmu_xml STATIC xml/model_description_writer.cpp xml/documentation_writer.cpp)
-target_include_directories(flm_fmu_xml PUBLIC xml)
-target_link_libraries(flm_fmu_xml PUBLIC flm_fmu_core LibXml2::LibXml2 PRIVATE flm_warnings)
+# The host side: the XML writer, the describe tool's main (compiled once, linked with each model by
+# flm_add_fmu) and the XSD check. The distribution trees build only the binaries (FLM_FMU_BINARIES_ONLY).
+if(NOT FLM_FMU_BINARIES_ONLY)
+  add_library(flm_fmu_xml STATIC xml/model_description_writer.cpp xml/documentation_writer.cpp)
+  target_include_directories(flm_fmu_xml PUBLIC xml)
+  target_link_libraries(flm_fmu_xml PUBLIC flm_fmu_core LibXml2::LibXml2 PRIVATE flm_warnings)
 
-add_executable(flm_xsd_validate tools/flm_xsd_validate.cpp)
-target_link_libraries(flm_xsd_validate PRIVATE LibXml2::LibXml2 flm_warnings)
+  add_library(flm_describe_main OBJECT tools/flm_describe.cpp)
+  target_link_libraries(flm_describe_main PRIVATE flm_fmu_xml flm_warnings)
+
+  add_executable(flm_xsd_validate tools/flm_xsd_validate.cpp)
+  target_link_libraries(flm_xsd_validate PRIVATE LibXml2::LibXml2 flm_warnings)
+endif()
 
 include(cmake/flm_add_fmu.cmake)
 add_subdirectory(test_lag)

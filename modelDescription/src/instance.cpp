@@ -1,12 +1,12 @@
 #include "instance.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <new>
 #include <string>
 
+#include "flm/fmu/file_uri.hpp"
 #include "flm/fmu/guid.hpp"
 #include "flm/fmu/number_format.hpp"
 
@@ -21,33 +21,6 @@ constexpr std::uint32_t state_format_version = 1;
 // relative one. Ours: 1e-9 max(1, |t|), and within it the master's value is taken.
 bool close_to(double a, double b) {
     return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b));
-}
-
-std::string decode_file_uri(const char* uri) {
-    if (uri == nullptr || *uri == '\0')
-        return {};
-    std::string s(uri);
-    std::string path;
-    if (s.rfind("file:///", 0) == 0) {
-        path = s.substr(7);
-    } else if (s.rfind("file://localhost/", 0) == 0) {
-        path = s.substr(16);
-    } else if (s.rfind("file:/", 0) == 0) {
-        path = s.substr(5);
-    } else {
-        return {}; // not a local file URI: the models here need no resources
-    }
-    std::string out;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        if (path[i] == '%' && i + 2 < path.size() && std::isxdigit(static_cast<unsigned char>(path[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(path[i + 2]))) {
-            out += static_cast<char>(std::stoi(path.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            out += path[i];
-        }
-    }
-    return out;
 }
 
 std::string vr_text(fmi2ValueReference vr) {
@@ -112,7 +85,7 @@ instance* instance::create(fmi2String name, fmi2Type type, fmi2String guid, fmi2
             return nullptr;
         }
         auto self = std::unique_ptr<instance>(
-            new instance(name, *functions, std::move(info), decode_file_uri(resource_location)));
+            new instance(name, *functions, std::move(info), local_path_of_file_uri(resource_location)));
         // loggingOn sets every category; fmi2SetDebugLogging then changes them one by one.
         self->enabled_.assign(self->categories_.size(), logging_on != fmi2False);
         self->make_model();

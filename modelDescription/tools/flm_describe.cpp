@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         }
         flm::fmu::model_context ctx; // no logger: the build's model must construct silently
         const auto m = flm::fmu::create_model(ctx);
-        const flm::fmu::generation_info gen{version, "flm-fmu " + version};
+        const flm::fmu::generation_info gen = flm::fmu::flm_generation_info(version);
         write_file(xml_path, flm::fmu::write_model_description(info, m->variables(), gen));
         if (!html_path.empty())
             write_file(html_path, flm::fmu::write_documentation(info, m->variables(), gen));

@@ -72,6 +72,12 @@ std::string index_list(const variable_table& table, const std::vector<std::strin
 
 } // namespace
 
+generation_info flm_generation_info(const std::string& version) {
+    return {version, "flm-fmu " + version, "Copyright (c) 2025, the flm-fmu authors",
+            "BSD-2-Clause (documentation/licenses/LICENSE.txt); notices of the libraries linked into the "
+            "binaries in documentation/licenses/"};
+}
+
 bool is_initial_unknown(const variable_spec& s) {
     if (s.causality == causality::calculated_parameter)
         return true;
@@ -96,6 +102,10 @@ std::string write_model_description(const model_info& info, const variable_table
     o.attr("description", info.description);
     o.attr("author", std::string("flm-fmu"));
     o.attr("version", gen.version);
+    if (!gen.copyright.empty())
+        o.attr("copyright", gen.copyright);
+    if (!gen.license.empty())
+        o.attr("license", gen.license);
     o.attr("generationTool", gen.generation_tool);
     o.attr("variableNamingConvention", std::string("structured"));
     o.attr("numberOfEventIndicators", std::string("0"));

@@ -10,7 +10,12 @@ namespace flm::fmu {
 struct generation_info {
     std::string version;         ///< project version, e.g. "0.1.0"
     std::string generation_tool; ///< e.g. "flm-fmu 0.1.0"
+    std::string copyright;       ///< the copyright attribute (FMI 2.0 section 2.2.1)
+    std::string license;         ///< the license attribute: the licence and where its texts are
 };
+
+/// What every flm-fmu FMU says of its copyright and licence (LICENSE at the repository root).
+[[nodiscard]] generation_info flm_generation_info(const std::string& version);
 
 /// The whole document as UTF-8 text. No timestamps: two builds give identical bytes.
 /// @throws declaration_error for an invalid table, std::runtime_error if libxml2 fails.

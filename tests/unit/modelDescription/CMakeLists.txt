@@ -3,7 +3,7 @@
 set(md_schema "${FLM_SHARED_DIR}/fmi2-schema/fmi2ModelDescription.xsd")
 set(md_test_lag_so "${PROJECT_BINARY_DIR}/fmu_staging/flm_test_lag/binaries/linux64/flm_test_lag.so")
 
-foreach(name rules guid state_io)
+foreach(name rules guid state_io number_format file_uri)
   add_executable(md_${name}_test ${name}_test.cpp)
   target_link_libraries(md_${name}_test PRIVATE flm_fmu_core GTest::gtest_main flm_warnings)
   gtest_discover_tests(md_${name}_test PROPERTIES LABELS unit)

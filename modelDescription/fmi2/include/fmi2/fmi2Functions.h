@@ -10,10 +10,14 @@
 extern "C" {
 #endif
 
+/* What marks a function as exported from the FMU's binary: the DLL export table on Windows, default
+ * visibility elsewhere (the binaries hide everything else). An importer may define it first. */
+#ifndef FMI2_Export
 #if defined(_WIN32)
 #define FMI2_Export __declspec(dllexport)
 #else
 #define FMI2_Export __attribute__((visibility("default")))
+#endif
 #endif
 
 FMI2_Export fmi2GetTypesPlatformTYPE fmi2GetTypesPlatform;
