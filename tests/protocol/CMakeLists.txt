@@ -10,7 +10,7 @@ set(list_file ${CMAKE_CURRENT_BINARY_DIR}/protocol_fmus.txt)
 file(GENERATE OUTPUT ${list_file} CONTENT "${list_content}")
 
 # The test-side loader, shared by the suite and the model-specific behaviour tests.
-add_library(flm_test_harness STATIC fmu_harness.cpp)
+add_library(flm_test_harness STATIC fmu_harness.cpp fmu_loader_posix.cpp)
 target_include_directories(flm_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flm_test_harness PUBLIC flm_fmi2_headers GTest::gtest LibXml2::LibXml2 PkgConfig::LIBZIP
                       Threads::Threads ${CMAKE_DL_LIBS} PRIVATE flm_warnings)

@@ -1,25 +1,24 @@
 #include "fmu_harness.hpp"
 
+// The portable part of the harness: the FMU list, the log sink, the function table and the
+// flat description. The loaders: fmu_loader_posix.cpp (unzip, libxml2, dlopen) and
+// fmu_loader_win32.cpp (an unpacked folder, LoadLibrary).
+
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <dlfcn.h>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
-
-#include <libxml/parser.h>
-#include <libxml/tree.h>
-#include <zip.h>
+#include <type_traits>
 
 namespace flm::protocol {
-namespace fs = std::filesystem;
 
 std::vector<fmu_under_test> built_fmus() {
     std::vector<fmu_under_test> out;
-    std::ifstream f(FLM_PROTOCOL_FMU_LIST);
+    const char* list = std::getenv("FLM_PROTOCOL_FMU_LIST");
+    std::ifstream f(list != nullptr && *list != '\0' ? list : FLM_PROTOCOL_FMU_LIST);
+    if (!f)
+        throw std::runtime_error(std::string("cannot read the FMU list ") + (list ? list : FLM_PROTOCOL_FMU_LIST));
     std::string line;
     while (std::getline(f, line)) {
         if (line.empty())
@@ -49,170 +48,6 @@ const scalar* description::find(const std::string& name) const {
 bool description::capability(const std::string& flag) const {
     const auto it = cosim.find(flag);
     return it != cosim.end() && it->second == "true";
-}
-
-namespace {
-
-std::string attr(xmlNode* n, const char* name) {
-    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-    if (v == nullptr)
-        return {};
-    std::string s(reinterpret_cast<char*>(v));
-    xmlFree(v);
-    return s;
-}
-
-bool has_attr(xmlNode* n, const char* name) {
-    return xmlHasProp(n, reinterpret_cast<const xmlChar*>(name)) != nullptr;
-}
-
-bool is(xmlNode* n, const char* name) {
-    return n->type == XML_ELEMENT_NODE && std::strcmp(reinterpret_cast<const char*>(n->name), name) == 0;
-}
-
-description read_description(const std::string& path) {
-    xmlDoc* doc = xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET);
-    if (doc == nullptr)
-        throw std::runtime_error("cannot parse " + path);
-    description md;
-    xmlNode* root = xmlDocGetRootElement(doc);
-    md.guid = attr(root, "guid");
-    for (xmlNode* n = root->children; n; n = n->next) {
-        if (is(n, "CoSimulation")) {
-            for (xmlAttr* a = n->properties; a; a = a->next) {
-                md.cosim[reinterpret_cast<const char*>(a->name)] =
-                    attr(n, reinterpret_cast<const char*>(a->name));
-            }
-            md.model_identifier = md.cosim["modelIdentifier"];
-        } else if (is(n, "DefaultExperiment")) {
-            if (has_attr(n, "stepSize"))
-                md.default_step = parse_double(attr(n, "stepSize"));
-            if (has_attr(n, "stopTime"))
-                md.default_stop = parse_double(attr(n, "stopTime"));
-        } else if (is(n, "ModelVariables")) {
-            for (xmlNode* v = n->children; v; v = v->next) {
-                if (!is(v, "ScalarVariable"))
-                    continue;
-                scalar s;
-                s.name = attr(v, "name");
-                s.vr = static_cast<fmi2ValueReference>(std::stoul(attr(v, "valueReference")));
-                s.causality = has_attr(v, "causality") ? attr(v, "causality") : "local";
-                s.variability = has_attr(v, "variability") ? attr(v, "variability") : "continuous";
-                s.initial = attr(v, "initial");
-                for (xmlNode* t = v->children; t; t = t->next) {
-                    if (t->type != XML_ELEMENT_NODE)
-                        continue;
-                    s.type = reinterpret_cast<const char*>(t->name);
-                    if (has_attr(t, "start"))
-                        s.start = attr(t, "start");
-                }
-                md.variables.push_back(s);
-            }
-        }
-    }
-    xmlFreeDoc(doc);
-    return md;
-}
-
-void extract(const std::string& fmu, const std::string& dir) {
-    int err = 0;
-    zip_t* z = zip_open(fmu.c_str(), ZIP_RDONLY, &err);
-    if (z == nullptr)
-        throw std::runtime_error("cannot open " + fmu + " as a zip archive");
-    const zip_int64_t n = zip_get_num_entries(z, 0);
-    for (zip_int64_t i = 0; i < n; ++i) {
-        const char* name = zip_get_name(z, static_cast<zip_uint64_t>(i), 0);
-        const std::string entry = name ? name : "";
-        if (entry.empty() || entry.front() == '/' || entry.find("..") != std::string::npos) {
-            zip_close(z);
-            throw std::runtime_error(fmu + ": unsafe entry name '" + entry + "'");
-        }
-        const fs::path out = fs::path(dir) / entry;
-        if (entry.back() == '/') {
-            fs::create_directories(out);
-            continue;
-        }
-        fs::create_directories(out.parent_path());
-        zip_file_t* zf = zip_fopen_index(z, static_cast<zip_uint64_t>(i), 0);
-        if (zf == nullptr) {
-            zip_close(z);
-            throw std::runtime_error(fmu + ": cannot read entry " + entry);
-        }
-        std::ofstream o(out, std::ios::binary);
-        char buf[65536];
-        zip_int64_t got = 0;
-        while ((got = zip_fread(zf, buf, sizeof buf)) > 0)
-            o.write(buf, got);
-        zip_fclose(zf);
-    }
-    zip_close(z);
-}
-
-template <class T> void sym(void* h, const char* name, T*& out) {
-    out = reinterpret_cast<T*>(dlsym(h, name));
-    if (out == nullptr)
-        throw std::runtime_error(std::string("missing symbol ") + name);
-}
-
-} // namespace
-
-loaded_fmu::loaded_fmu(const fmu_under_test& f) {
-    char tmpl[] = "/tmp/flm-protocol-XXXXXX";
-    if (mkdtemp(tmpl) == nullptr)
-        throw std::runtime_error("mkdtemp failed");
-    dir_ = tmpl;
-    extract(f.fmu_path, dir_);
-    md_ = read_description(dir_ + "/modelDescription.xml");
-    const std::string so = dir_ + "/binaries/linux64/" + md_.model_identifier + ".so";
-    int flags = RTLD_NOW | RTLD_LOCAL;
-#ifdef FLM_PROTOCOL_NODELETE
-    flags |= RTLD_NODELETE; // leak reports keep their symbols after dlclose
-#endif
-    handle_ = dlopen(so.c_str(), flags);
-    if (handle_ == nullptr)
-        throw std::runtime_error(std::string("dlopen failed: ") + dlerror());
-    void* h = handle_;
-    sym(h, "fmi2GetTypesPlatform", api_.GetTypesPlatform);
-    sym(h, "fmi2GetVersion", api_.GetVersion);
-    sym(h, "fmi2SetDebugLogging", api_.SetDebugLogging);
-    sym(h, "fmi2Instantiate", api_.Instantiate);
-    sym(h, "fmi2FreeInstance", api_.FreeInstance);
-    sym(h, "fmi2SetupExperiment", api_.SetupExperiment);
-    sym(h, "fmi2EnterInitializationMode", api_.EnterInitializationMode);
-    sym(h, "fmi2ExitInitializationMode", api_.ExitInitializationMode);
-    sym(h, "fmi2Terminate", api_.Terminate);
-    sym(h, "fmi2Reset", api_.Reset);
-    sym(h, "fmi2GetReal", api_.GetReal);
-    sym(h, "fmi2GetInteger", api_.GetInteger);
-    sym(h, "fmi2GetBoolean", api_.GetBoolean);
-    sym(h, "fmi2GetString", api_.GetString);
-    sym(h, "fmi2SetReal", api_.SetReal);
-    sym(h, "fmi2SetInteger", api_.SetInteger);
-    sym(h, "fmi2SetBoolean", api_.SetBoolean);
-    sym(h, "fmi2SetString", api_.SetString);
-    sym(h, "fmi2GetFMUstate", api_.GetFMUstate);
-    sym(h, "fmi2SetFMUstate", api_.SetFMUstate);
-    sym(h, "fmi2FreeFMUstate", api_.FreeFMUstate);
-    sym(h, "fmi2SerializedFMUstateSize", api_.SerializedFMUstateSize);
-    sym(h, "fmi2SerializeFMUstate", api_.SerializeFMUstate);
-    sym(h, "fmi2DeSerializeFMUstate", api_.DeSerializeFMUstate);
-    sym(h, "fmi2GetDirectionalDerivative", api_.GetDirectionalDerivative);
-    sym(h, "fmi2SetRealInputDerivatives", api_.SetRealInputDerivatives);
-    sym(h, "fmi2GetRealOutputDerivatives", api_.GetRealOutputDerivatives);
-    sym(h, "fmi2DoStep", api_.DoStep);
-    sym(h, "fmi2CancelStep", api_.CancelStep);
-    sym(h, "fmi2GetStatus", api_.GetStatus);
-    sym(h, "fmi2GetRealStatus", api_.GetRealStatus);
-    sym(h, "fmi2GetIntegerStatus", api_.GetIntegerStatus);
-    sym(h, "fmi2GetBooleanStatus", api_.GetBooleanStatus);
-    sym(h, "fmi2GetStringStatus", api_.GetStringStatus);
-}
-
-loaded_fmu::~loaded_fmu() {
-    if (handle_)
-        dlclose(handle_);
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
 }
 
 loaded_fmu& load(const fmu_under_test& f) {
@@ -265,6 +100,114 @@ fmi2CallbackFunctions callbacks(log_sink* sink) {
 
 double parse_double(const std::string& s) {
     return std::strtod(s.c_str(), nullptr);
+}
+
+} // namespace flm::protocol
+
+namespace flm::protocol {
+
+void bind_api(api& fmi, const std::function<void*(const char*)>& lookup) {
+    auto sym = [&lookup](const char* name, auto*& out) {
+        void* p = lookup(name);
+        if (p == nullptr)
+            throw std::runtime_error(std::string("missing symbol ") + name);
+        out = reinterpret_cast<std::remove_reference_t<decltype(out)>>(p);
+    };
+    sym("fmi2GetTypesPlatform", fmi.GetTypesPlatform);
+    sym("fmi2GetVersion", fmi.GetVersion);
+    sym("fmi2SetDebugLogging", fmi.SetDebugLogging);
+    sym("fmi2Instantiate", fmi.Instantiate);
+    sym("fmi2FreeInstance", fmi.FreeInstance);
+    sym("fmi2SetupExperiment", fmi.SetupExperiment);
+    sym("fmi2EnterInitializationMode", fmi.EnterInitializationMode);
+    sym("fmi2ExitInitializationMode", fmi.ExitInitializationMode);
+    sym("fmi2Terminate", fmi.Terminate);
+    sym("fmi2Reset", fmi.Reset);
+    sym("fmi2GetReal", fmi.GetReal);
+    sym("fmi2GetInteger", fmi.GetInteger);
+    sym("fmi2GetBoolean", fmi.GetBoolean);
+    sym("fmi2GetString", fmi.GetString);
+    sym("fmi2SetReal", fmi.SetReal);
+    sym("fmi2SetInteger", fmi.SetInteger);
+    sym("fmi2SetBoolean", fmi.SetBoolean);
+    sym("fmi2SetString", fmi.SetString);
+    sym("fmi2GetFMUstate", fmi.GetFMUstate);
+    sym("fmi2SetFMUstate", fmi.SetFMUstate);
+    sym("fmi2FreeFMUstate", fmi.FreeFMUstate);
+    sym("fmi2SerializedFMUstateSize", fmi.SerializedFMUstateSize);
+    sym("fmi2SerializeFMUstate", fmi.SerializeFMUstate);
+    sym("fmi2DeSerializeFMUstate", fmi.DeSerializeFMUstate);
+    sym("fmi2GetDirectionalDerivative", fmi.GetDirectionalDerivative);
+    sym("fmi2SetRealInputDerivatives", fmi.SetRealInputDerivatives);
+    sym("fmi2GetRealOutputDerivatives", fmi.GetRealOutputDerivatives);
+    sym("fmi2DoStep", fmi.DoStep);
+    sym("fmi2CancelStep", fmi.CancelStep);
+    sym("fmi2GetStatus", fmi.GetStatus);
+    sym("fmi2GetRealStatus", fmi.GetRealStatus);
+    sym("fmi2GetIntegerStatus", fmi.GetIntegerStatus);
+    sym("fmi2GetBooleanStatus", fmi.GetBooleanStatus);
+    sym("fmi2GetStringStatus", fmi.GetStringStatus);
+}
+
+// One record per line, fields separated by one space; a start value, the only field that may hold
+// spaces, comes last. Numbers in %.17g, which reads back to the same double.
+void write_flat_description(const description& md, std::ostream& out) {
+    char num[40];
+    out << "guid " << md.guid << "\nmodel_identifier " << md.model_identifier << "\n";
+    std::snprintf(num, sizeof num, "%.17g", md.default_step);
+    out << "default_step " << num << "\n";
+    std::snprintf(num, sizeof num, "%.17g", md.default_stop);
+    out << "default_stop " << num << "\n";
+    for (const auto& [name, value] : md.cosim)
+        out << "cosim " << name << " " << value << "\n";
+    for (const auto& v : md.variables) {
+        out << "var " << v.vr << " " << v.type << " " << v.causality << " " << v.variability << " "
+            << (v.initial.empty() ? "-" : v.initial) << " " << v.name;
+        if (v.start)
+            out << " " << *v.start;
+        out << "\n";
+    }
+}
+
+description read_flat_description(std::istream& in) {
+    description md;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        std::string key;
+        ls >> key;
+        if (key == "guid") {
+            ls >> md.guid;
+        } else if (key == "model_identifier") {
+            ls >> md.model_identifier;
+        } else if (key == "default_step") {
+            ls >> key;
+            md.default_step = parse_double(key);
+        } else if (key == "default_stop") {
+            ls >> key;
+            md.default_stop = parse_double(key);
+        } else if (key == "cosim") {
+            std::string name, value;
+            ls >> name >> value;
+            md.cosim[name] = value;
+        } else if (key == "var") {
+            scalar s;
+            ls >> s.vr >> s.type >> s.causality >> s.variability >> s.initial >> s.name;
+            if (s.initial == "-")
+                s.initial.clear();
+            if (ls.get() == ' ') {
+                std::string start;
+                std::getline(ls, start);
+                s.start = start;
+            }
+            md.variables.push_back(s);
+        } else if (!key.empty()) {
+            throw std::runtime_error("flat description: unknown line '" + line + "'");
+        }
+        if (ls.fail() && !ls.eof())
+            throw std::runtime_error("flat description: bad line '" + line + "'");
+    }
+    return md;
 }
 
 } // namespace flm::protocol

@@ -1,8 +1,13 @@
 #pragma once
 // Test-side loading of a real .fmu artifact, independent of the framework and the master:
 // its own unzip (libzip), its own dlopen/dlsym table and its own XML reading (libxml2).
+// The same suites also build for Windows (tests/dist, run under wine): there an FMU is a folder
+// unpacked on the host, with the description in flat_description.txt (write_flat_description)
+// and the DLL loaded with LoadLibrary (fmu_loader_win32.cpp; fmu_loader_posix.cpp here).
 
 #include <cstdarg>
+#include <functional>
+#include <istream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,7 +31,8 @@ inline void PrintTo(const fmu_under_test& f, std::ostream* os) {
     *os << f.id;
 }
 
-/// The FMU list that CMake writes for this build (one per flm_add_fmu).
+/// The FMU list that CMake writes for this build (one per flm_add_fmu), or the file named by the
+/// environment variable FLM_PROTOCOL_FMU_LIST (the distribution tests: other FMUs, same suites).
 std::vector<fmu_under_test> built_fmus();
 
 struct scalar {
@@ -98,7 +104,8 @@ public:
     const api& fmi() const { return api_; }
     const description& md() const { return md_; }
     const std::string& dir() const { return dir_; }
-    std::string resource_uri() const { return "file://" + dir_ + "/resources"; }
+    /// file:///tmp/x/resources, or file:///Z:/x/resources for a Windows path.
+    std::string resource_uri() const { return (dir_.front() == '/' ? "file://" : "file:///") + dir_ + "/resources"; }
 
 private:
     std::string dir_;
@@ -134,5 +141,20 @@ fmi2CallbackFunctions callbacks(log_sink* sink);
 
 /// Parses a start attribute as a double (std::strtod), for Real comparisons.
 double parse_double(const std::string& s);
+
+/// Fills every entry of `fmi` with lookup(name), which returns NULL for a missing function.
+/// @throws std::runtime_error naming the first missing function.
+void bind_api(api& fmi, const std::function<void*(const char*)>& lookup);
+
+/// The description as plain lines (what the Windows build of the suites reads instead of the XML).
+void write_flat_description(const description& md, std::ostream& out);
+/// @throws std::runtime_error for a line it does not understand.
+description read_flat_description(std::istream& in);
+
+#ifndef _WIN32
+/// Host side only (libzip, libxml2): unpacks an .fmu into `dir`, reads a modelDescription.xml.
+void extract(const std::string& fmu, const std::string& dir);
+description read_description(const std::string& path);
+#endif
 
 } // namespace flm::protocol

@@ -2,20 +2,23 @@
 // on the real unzipped artifact.
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
+#ifndef _WIN32 // the Windows build (tests/dist, under wine) has no libxml2 and no POSIX descriptors
+#include <fcntl.h>
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
+#include <unistd.h>
+#endif
 
 #include "call_sequence_table.hpp"
 #include "fmu_harness.hpp"
@@ -369,13 +372,16 @@ std::set<fmu_state> expected_ok(const std::string& fn, const description& md) {
 }
 
 TEST_P(protocol, call_sequence_table) {
-    int cases = 0;
-    for (const auto& [fn, body] : calls()) {
+    int cases = 0, rows_run = 0;
+    const auto table = calls();
+    for (const auto& [fn, body] : table) {
         const auto ok_states = expected_ok(fn, md());
+        bool whole_row = true;
         for (const fmu_state s : all_tested) {
             SCOPED_TRACE(fn + " in " + name_of(s));
             if ((fn == "fmi2SetReal" || fn == "fmi2SetRealInputDerivatives") && settable_real() == nullptr &&
                 ok_states.count(s) != 0) {
+                whole_row = false;
                 continue; // nothing settable in every state: the case does not apply
             }
             log_sink sink;
@@ -394,8 +400,11 @@ TEST_P(protocol, call_sequence_table) {
             f().FreeInstance(c);
             ++cases;
         }
+        rows_run += whole_row ? 1 : 0;
     }
     RecordProperty("cases", cases);
+    std::printf("call-sequence table of %s: %d / %zu rows run whole, %d / %zu cases\n", GetParam().id.c_str(),
+                rows_run, table.size(), cases, table.size() * all_tested.size());
     EXPECT_GE(cases, 140);
 }
 
@@ -823,6 +832,7 @@ TEST_P(protocol, debug_logging_categories) {
     f().FreeInstance(c);
 }
 
+#ifndef _WIN32
 TEST_P(protocol, nothing_is_written_to_stdout_or_stderr) {
     std::fflush(stdout);
     std::fflush(stderr);
@@ -879,6 +889,8 @@ TEST_P(protocol, model_description_is_valid_against_the_xsd) {
     xmlSchemaFree(s);
     xmlSchemaFreeParserCtxt(pctx);
 }
+
+#endif // _WIN32
 
 std::string test_name(const ::testing::TestParamInfo<fmu_under_test>& info) {
     return info.param.id;
