@@ -60,3 +60,55 @@ if(NOT WIN32)
   set_target_properties(flm_fmu_driver PROPERTIES C_STANDARD 99)
   target_link_libraries(flm_fmu_driver PRIVATE flm_dist_fmi2_headers flm_warnings ${CMAKE_DL_LIBS})
 endif()
+
+# ---- the stage's tests (linux64 tree only; the win64 programs come from FLM_DIST_WIN64_TESTS) ----
+if(WIN32)
+  return()
+endif()
+enable_testing()
+set(FLM_DIST_DIR "${root}/build-dist" CACHE PATH "The distribution build (examples/build-dist.sh)")
+set(FLM_HOST_BUILD "${root}/build" CACHE PATH "The host tree whose build/fmus the distribution packs")
+set(FLM_DIST_WIN64_TESTS "${FLM_DIST_DIR}/tests-win64" CACHE PATH "This project built for win64")
+set(FLM_DIST_GLIBC_FLOOR "2.17" CACHE STRING "Highest GLIBC_x.y a linux64 binary may need")
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(fmus ${FLM_DIST_DIR}/fmus)
+set(out ${CMAKE_BINARY_DIR}/run)
+set(wine_prefix ${CMAKE_BINARY_DIR}/wineprefix)
+
+function(dist_test name)
+  cmake_parse_arguments(T "" "SETUP;REQUIRES" "COMMAND;ENV" ${ARGN})
+  add_test(NAME ${name} COMMAND ${T_COMMAND})
+  set_tests_properties(${name} PROPERTIES LABELS dist SKIP_RETURN_CODE 77 TIMEOUT 1200)
+  if(T_ENV)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${T_ENV}")
+  endif()
+  if(T_SETUP)
+    set_tests_properties(${name} PROPERTIES FIXTURES_SETUP ${T_SETUP})
+  endif()
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "dist_unpacked;${T_REQUIRES}")
+endfunction()
+
+add_test(NAME dist.unpack COMMAND bash ${here}/prepare.sh $<TARGET_FILE:flm_unpack_fmu> ${FLM_DIST_DIR}
+         ${FLM_HOST_BUILD} ${out})
+set_tests_properties(dist.unpack PROPERTIES LABELS dist FIXTURES_SETUP dist_unpacked)
+
+dist_test(dist.win64_pe_tables COMMAND bash -c "bash ${here}/check_pe.sh ${fmus}/*.fmu")
+dist_test(dist.linux64_glibc_floor COMMAND bash -c "bash ${here}/check_glibc.sh ${FLM_DIST_GLIBC_FLOOR} ${fmus}/*.fmu")
+dist_test(dist.licenses COMMAND bash -c "bash ${here}/check_licenses.sh ${root} ${fmus}/*.fmu")
+dist_test(dist.old_glibc_root COMMAND bash ${here}/run_in_old_root.sh ${FLM_DIST_DIR}/bullseye-root ${out}/unpacked
+          ${FLM_HOST_BUILD} $<TARGET_FILE:flm_fmu_driver>)
+
+# The same suites on both platforms: win64 under wine first (its closed loops are compared after).
+set(win_env "FLM_PROTOCOL_FMU_LIST=Z:${out}/fmus-win64.txt;FLM_DIST_RESULTS=Z:${out}/results/win64")
+set(linux_env "FLM_PROTOCOL_FMU_LIST=${out}/fmus-linux64.txt")
+foreach(suite protocol state_replay)
+  dist_test(win64.${suite} COMMAND bash ${here}/wine_run.sh ${wine_prefix}
+            ${FLM_DIST_WIN64_TESTS}/dist_${suite}_test.exe ENV ${win_env})
+  dist_test(linux64.${suite} COMMAND dist_${suite}_test ENV ${linux_env})
+endforeach()
+dist_test(win64.closed_loops COMMAND bash ${here}/wine_run.sh ${wine_prefix}
+          ${FLM_DIST_WIN64_TESTS}/dist_closed_loop_test.exe ENV ${win_env} SETUP win64_results)
+dist_test(linux64.closed_loops_vs_win64 COMMAND dist_closed_loop_test REQUIRES win64_results
+          ENV "${linux_env};FLM_DIST_RESULTS=${out}/results/linux64;FLM_DIST_COMPARE_WITH=${out}/results/win64")
+# wine runs one test program at a time in its prefix: no two wine tests side by side.
+set_tests_properties(win64.protocol win64.state_replay win64.closed_loops PROPERTIES RESOURCE_LOCK wine)

@@ -52,11 +52,11 @@ static void* symbol(void* lib, const char* name) {
     }
     return p;
 }
-#define BIND(lib, type, var, name)                                                                        \
-    type* var;                                                                                            \
-    do {                                                                                                  \
-        void* p_ = symbol(lib, name);                                                                     \
-        memcpy(&var, &p_, sizeof var);                                                                    \
+#define BIND(lib, type, var, name)                                                                           \
+    type* var;                                                                                               \
+    do {                                                                                                     \
+        void* p_ = symbol(lib, name);                                                                        \
+        memcpy(&var, &p_, sizeof var);                                                                       \
     } while (0)
 
 int main(int argc, char** argv) {

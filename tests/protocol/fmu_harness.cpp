@@ -18,7 +18,8 @@ std::vector<fmu_under_test> built_fmus() {
     const char* list = std::getenv("FLM_PROTOCOL_FMU_LIST");
     std::ifstream f(list != nullptr && *list != '\0' ? list : FLM_PROTOCOL_FMU_LIST);
     if (!f)
-        throw std::runtime_error(std::string("cannot read the FMU list ") + (list ? list : FLM_PROTOCOL_FMU_LIST));
+        throw std::runtime_error(std::string("cannot read the FMU list ") +
+                                 (list ? list : FLM_PROTOCOL_FMU_LIST));
     std::string line;
     while (std::getline(f, line)) {
         if (line.empty())

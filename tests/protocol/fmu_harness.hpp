@@ -105,7 +105,9 @@ public:
     const description& md() const { return md_; }
     const std::string& dir() const { return dir_; }
     /// file:///tmp/x/resources, or file:///Z:/x/resources for a Windows path.
-    std::string resource_uri() const { return (dir_.front() == '/' ? "file://" : "file:///") + dir_ + "/resources"; }
+    std::string resource_uri() const {
+        return (dir_.front() == '/' ? "file://" : "file:///") + dir_ + "/resources";
+    }
 
 private:
     std::string dir_;

@@ -4,7 +4,6 @@
 
 #include <fstream>
 #include <stdexcept>
-
 #include <windows.h>
 
 #include "fmu_harness.hpp"
@@ -19,7 +18,8 @@ loaded_fmu::loaded_fmu(const fmu_under_test& f) : dir_(f.fmu_path) {
     const std::string dll = dir_ + "/binaries/win64/" + md_.model_identifier + ".dll";
     HMODULE h = LoadLibraryA(dll.c_str());
     if (h == nullptr)
-        throw std::runtime_error("LoadLibrary failed for " + dll + " (error " + std::to_string(GetLastError()) + ")");
+        throw std::runtime_error("LoadLibrary failed for " + dll + " (error " +
+                                 std::to_string(GetLastError()) + ")");
     handle_ = reinterpret_cast<void*>(h);
     bind_api(api_, [h](const char* name) { return reinterpret_cast<void*>(GetProcAddress(h, name)); });
 }

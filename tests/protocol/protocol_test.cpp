@@ -15,9 +15,10 @@
 #include <gtest/gtest.h>
 #ifndef _WIN32 // the Windows build (tests/dist, under wine) has no libxml2 and no POSIX descriptors
 #include <fcntl.h>
+#include <unistd.h>
+
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
-#include <unistd.h>
 #endif
 
 #include "call_sequence_table.hpp"

@@ -169,6 +169,23 @@ TEST(XmlWriter, StartValuesRoundTripExactly) {
     }
 }
 
+TEST(XmlWriter, CopyrightAndLicenseAttributesOfEveryFlmFmu) {
+    open_model m;
+    const auto doc = flm_test::parse_xml(flm::fmu::write_model_description(
+        flm_test::small_info(), m.variables(), flm::fmu::flm_generation_info("9.8.7")));
+    ASSERT_TRUE(doc);
+    const auto copyright = attr(root_of(doc), "copyright");
+    const auto license = attr(root_of(doc), "license");
+    ASSERT_TRUE(copyright && license);
+    EXPECT_NE(copyright->find("the flm-fmu authors"), std::string::npos) << *copyright;
+    EXPECT_EQ(license->rfind("BSD-2-Clause", 0), 0U) << *license;
+    EXPECT_EQ(attr(root_of(doc), "version"), std::optional<std::string>("9.8.7"));
+    EXPECT_EQ(attr(root_of(doc), "generationTool"), std::optional<std::string>("flm-fmu 9.8.7"));
+    // Without them (a plain generation_info) the attributes are left out, not written empty.
+    const auto bare = flm_test::parse_xml(write(m));
+    EXPECT_FALSE(attr(root_of(bare), "copyright"));
+}
+
 TEST(XmlWriter, MinMaxAndExperimentRoundTripExactly) {
     open_model m;
     m.r[0] = 0.5;
