@@ -1,9 +1,18 @@
 // The paper's closed loops, reference (flm_step, 1 rad at t = 0) -> controller -> plant (L) with the
 // plant's measurements fed back, for every controller FMU at L = 0.50, 0.75 and 1.00 m, 0.1 ms
-// communication step, 0 to 5 s. Built for linux64 and for win64 from this one source (tests/dist):
-// each run writes theta, alpha and V_m after every step as raw doubles into $FLM_DIST_RESULTS, and
-// with $FLM_DIST_COMPARE_WITH set the linux64 run compares its trajectories with the win64 ones.
-// The coupling is a plain Jacobi loop of our own, the same on both platforms (not the master's).
+// communication step, 0 to 5 s, with each of the plant's solvers. Built for linux64 and for win64
+// from this one source (tests/dist): each run writes theta, alpha and V_m after every step as raw
+// doubles into $FLM_DIST_RESULTS, and with $FLM_DIST_COMPARE_WITH set the linux64 run compares its
+// trajectories with the win64 ones. The coupling is a plain Jacobi loop of our own, the same on both
+// platforms (not the master's).
+//
+// Bounds on the difference between the platforms:
+//   exact_hold  1e-13 rad: the same arithmetic (matrix exponential, products) on both; only the
+//               C library's last bits in the designs' exp/log may differ.
+//   cvode       1e-11 rad, the plant's CVODE relative tolerance times the 1 rad reference: CVODE's
+//               step-size control calls pow(), whose last bit differs between glibc and mingw-w64's
+//               libm, so the two platforms take different (equally valid) internal steps and agree
+//               only to the accuracy the integrator is asked for, not to 1e-13 (docs/platforms.md).
 
 #include <algorithm>
 #include <cmath>
@@ -21,16 +30,19 @@ namespace flm::protocol {
 namespace {
 
 constexpr double step = 1e-4, stop_time = 5.0;
-constexpr int steps = 50000;                   // stop_time / step
-constexpr double max_angle_difference = 1e-13; // rad, between the win64 and linux64 trajectories
+constexpr int steps = 50000; // stop_time / step
 
 struct scenario {
     const char* controller;
-    const char* label; // paper name
-    double L;          // m
+    const char* label;  // paper name
+    double L;           // m
+    const char* solver; // the plant's
     std::string name() const {
-        return std::string(controller) + "_L" + std::to_string(static_cast<int>(std::lround(L * 100)));
+        return std::string(controller) + "_L" + std::to_string(static_cast<int>(std::lround(L * 100))) + "_" +
+               solver;
     }
+    /// rad, between the win64 and linux64 trajectories (see the top of the file).
+    double max_angle_difference() const { return std::string(solver) == "cvode" ? 1e-11 : 1e-13; }
 };
 
 std::vector<scenario> scenarios() {
@@ -38,8 +50,10 @@ std::vector<scenario> scenarios() {
     for (const auto& [id, label] :
          {std::pair{"flm_lqr", "LQR"}, std::pair{"flm_pd", "PD"}, std::pair{"flm_pd_hinf", "PD-Hinf"},
           std::pair{"flm_hinf_designed", "Hinf-designed"}}) {
-        for (const double L : {0.50, 0.75, 1.00})
-            out.push_back({id, label, L});
+        for (const double L : {0.50, 0.75, 1.00}) {
+            for (const char* solver : {"cvode", "exact_hold"})
+                out.push_back({id, label, L, solver});
+        }
     }
     return out;
 }
@@ -71,6 +85,7 @@ std::vector<double> run_loop(const scenario& sc) {
     EXPECT_EQ(reference.s.set("r_final", 1.0), fmi2OK);
     EXPECT_EQ(reference.s.set("t_step", 0.0), fmi2OK);
     EXPECT_EQ(plant.s.set("L", sc.L), fmi2OK);
+    EXPECT_EQ(plant.s.set_string("solver", sc.solver), fmi2OK);
 
     const auto controller_inputs = controller.with("input");
     auto exchange = [&] {
@@ -143,11 +158,11 @@ TEST_P(closed_loop, runs_and_matches_the_other_platform) {
         double& worst = i % 3 == 0 ? d_theta : i % 3 == 1 ? d_alpha : d_v;
         worst = std::max(worst, d);
     }
-    std::printf("closed loop %-13s L = %.2f m: %zu of %zu values differ; max |d theta| = %.3g rad, "
+    std::printf("closed loop %-13s L = %.2f m %-10s: %6zu of %zu values differ; max |d theta| = %.3g rad, "
                 "|d alpha| = %.3g rad, |d V_m| = %.3g V\n",
-                sc.label, sc.L, differing, trace.size(), d_theta, d_alpha, d_v);
-    EXPECT_LT(d_theta, max_angle_difference) << sc.name();
-    EXPECT_LT(d_alpha, max_angle_difference) << sc.name();
+                sc.label, sc.L, sc.solver, differing, trace.size(), d_theta, d_alpha, d_v);
+    EXPECT_LT(d_theta, sc.max_angle_difference()) << sc.name();
+    EXPECT_LT(d_alpha, sc.max_angle_difference()) << sc.name();
 }
 
 std::string scenario_name(const ::testing::TestParamInfo<scenario>& info) {

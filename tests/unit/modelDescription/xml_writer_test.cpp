@@ -35,7 +35,7 @@ using flm_test::child;
 using flm_test::children;
 using flm_test::open_model;
 
-const flm::fmu::generation_info gen{"0.1.0", "flm-fmu 0.1.0"};
+const flm::fmu::generation_info gen{"0.1.0", "flm-fmu 0.1.0", "", ""}; // no copyright or licence attributes
 
 std::string write(const open_model& m, const flm::fmu::model_info& info = flm_test::small_info()) {
     return flm::fmu::write_model_description(info, m.variables(), gen);
