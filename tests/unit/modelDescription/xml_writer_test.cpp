@@ -35,7 +35,7 @@ using flm_test::child;
 using flm_test::children;
 using flm_test::open_model;
 
-const flm::fmu::generation_info gen{"0.1.0", "flm-fmu 0.1.0"};
+const flm::fmu::generation_info gen{"0.1.0", "flm-fmu 0.1.0", "", ""}; // no copyright or licence attributes
 
 std::string write(const open_model& m, const flm::fmu::model_info& info = flm_test::small_info()) {
     return flm::fmu::write_model_description(info, m.variables(), gen);
@@ -167,6 +167,23 @@ TEST(XmlWriter, StartValuesRoundTripExactly) {
         const double back = std::strtod(start->c_str(), nullptr);
         EXPECT_TRUE(same_bits(back, values[k])) << "value " << values[k] << " written as '" << *start << "'";
     }
+}
+
+TEST(XmlWriter, CopyrightAndLicenseAttributesOfEveryFlmFmu) {
+    open_model m;
+    const auto doc = flm_test::parse_xml(flm::fmu::write_model_description(
+        flm_test::small_info(), m.variables(), flm::fmu::flm_generation_info("9.8.7")));
+    ASSERT_TRUE(doc);
+    const auto copyright = attr(root_of(doc), "copyright");
+    const auto license = attr(root_of(doc), "license");
+    ASSERT_TRUE(copyright && license);
+    EXPECT_NE(copyright->find("the flm-fmu authors"), std::string::npos) << *copyright;
+    EXPECT_EQ(license->rfind("BSD-2-Clause", 0), 0U) << *license;
+    EXPECT_EQ(attr(root_of(doc), "version"), std::optional<std::string>("9.8.7"));
+    EXPECT_EQ(attr(root_of(doc), "generationTool"), std::optional<std::string>("flm-fmu 9.8.7"));
+    // Without them (a plain generation_info) the attributes are left out, not written empty.
+    const auto bare = flm_test::parse_xml(write(m));
+    EXPECT_FALSE(attr(root_of(bare), "copyright"));
 }
 
 TEST(XmlWriter, MinMaxAndExperimentRoundTripExactly) {
