@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fcntl.h>
 #include <iostream>
 #include <spawn.h>
@@ -239,8 +240,17 @@ TEST_F(isolation_cli, simulate_isolate_reports_a_segv) {
 
 TEST_F(isolation_cli, in_process_a_segv_is_the_masters_own_crash) {
     // What --isolate is for: without it the FMU's crash kills flm-cosim, and no partial result is left.
+    // Nor can its extracted FMUs be removed: they go to a TMPDIR inside this test's folder.
+    const char* tmpdir = std::getenv("TMPDIR");
+    const std::string saved = tmpdir != nullptr ? tmpdir : "";
+    fs::create_directory(path("tmp"));
+    ::setenv("TMPDIR", path("tmp").c_str(), 1);
     const auto r =
         run({"run", "fault_system.ssd", "--output-file", "out.csv", "--set", "faulty.segv_at_step=4"});
+    if (tmpdir != nullptr)
+        ::setenv("TMPDIR", saved.c_str(), 1);
+    else
+        ::unsetenv("TMPDIR");
     EXPECT_EQ(r.signal, SIGSEGV) << "exit " << r.code << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("out.csv.partial.csv")));
 }
