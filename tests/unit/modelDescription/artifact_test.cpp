@@ -111,7 +111,7 @@ std::string start_text(const flm::fmu::binding& b) {
     }
 }
 
-TEST(Artifact, ZipHoldsExactlyTheThreeEntries) {
+TEST(Artifact, ZipHoldsExactlyTheFourEntries) {
     ASSERT_TRUE(fs::exists(fmu_path)) << fmu_path << " not built";
     const auto z = open_fmu();
     ASSERT_TRUE(z) << "libzip cannot open " << fmu_path;
@@ -120,8 +120,9 @@ TEST(Artifact, ZipHoldsExactlyTheThreeEntries) {
     for (zip_int64_t i = 0; i < n; ++i)
         names.insert(zip_get_name(z.get(), static_cast<zip_uint64_t>(i), 0));
     EXPECT_EQ(names, (std::set<std::string>{"modelDescription.xml", "binaries/linux64/flm_test_lag.so",
-                                            "documentation/index.html"}));
-    EXPECT_EQ(n, 3);
+                                            "documentation/index.html",
+                                            "documentation/licenses/LICENSE.txt"}));
+    EXPECT_EQ(n, 4);
 }
 
 TEST(Artifact, ZippedBinaryIsTheStagedBinary) {
