@@ -56,5 +56,8 @@ else
 fi
 echo "== build ($mode)"
 cmake --build "$build" -j"$jobs"
+if [ "$mode" = release ]; then
+  bash "$root/tests/tidy.sh" "$build"
+fi
 echo "== tests ($mode)"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 900
