@@ -2,7 +2,7 @@
 # The distribution build: every FMU of build/fmus/ with binaries for linux64 (built in a Debian
 # bullseye root for an old glibc floor) and win64 (cross-built with Debian's mingw-w64), one
 # modelDescription.xml made by the host build, and the licence notices.
-#   bash examples/build-dist.sh          -> build-dist/fmus/<id>.fmu
+#   bash examples/build-dist.sh          -> build-dist/fmus/<id>.fmu, build-dist/flm-fmu_<version>_amd64.deb
 # Needs the Debian packages of `.ci/install-deps.sh main dist` (run it first, as root) and root
 # rights (debootstrap, chroot). Nothing is downloaded but Debian packages: the bullseye root, the
 # SUNDIALS source package (built for win64 and in the root) and bookworm's Eigen headers for the
@@ -149,8 +149,18 @@ for id in "${ids[@]}"; do
   (cd "$pack" && touch -d "$fmu_time" "${entries[@]}" && TZ=UTC zip -X -D -q "$dist/fmus/$id.fmu" "${entries[@]}")
 done
 rm -rf "$dist/pack"
+
+# ---- the Debian package: flm-cosim, these FMUs, the paper's systems, docs and licences ----
+phase "Debian package (cpack) into build-dist/"
+(cd "$root" && cmake -S . -B "$host" -DFLM_INSTALL_FMU_DIR="$dist/fmus" >/dev/null)
+nice -n 10 cmake --build "$host" -j"$jobs" --target flm-cosim flm_paper_ssp
+rm -f "$dist"/flm-fmu_*.deb
+(cd "$host" && cpack -G DEB >"$dist/cpack.log" 2>&1) || { tail -20 "$dist/cpack.log" >&2; fail "cpack failed (build-dist/cpack.log)"; }
+deb=$(ls "$dist"/flm-fmu_*_amd64.deb 2>/dev/null | head -1)
+[ -n "$deb" ] || fail "cpack made no flm-fmu_<version>_amd64.deb in build-dist/"
 phase "done"
 for id in "${ids[@]}"; do
   printf '   %-22s %8d bytes: %s\n' "$id.fmu" "$(stat -c %s "$dist/fmus/$id.fmu")" \
     "$(unzip -Z1 "$dist/fmus/$id.fmu" | grep '^binaries/' | tr '\n' ' ')"
 done
+printf '   %-22s %8d bytes\n' "$(basename "$deb")" "$(stat -c %s "$deb")"

@@ -4,13 +4,15 @@
 #   bash tests/run-all.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer tree (build-asan/)
 #   bash tests/run-all.sh --fuzz       clang libFuzzer tree (build-fuzz/): each fuzzer for 30 s
 #   bash tests/run-all.sh --tsan       ThreadSanitizer tree (build-tsan/): the FMUs and the concurrency test
+#   bash tests/run-all.sh --dist       the distribution build (examples/build-dist.sh: linux64 from an old-glibc
+#                                      root + win64 with mingw-w64) and its tests under wine and in that root
 #   bash tests/run-all.sh --slurm      a private single-node Slurm cluster runs examples/sweep's job array
 #                                      (tests/slurm/run.sh; reuses build/, else builds flm-cosim there)
 #   bash tests/run-all.sh --all        every stage, in that order (what .ci/run does; --stages lists them)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # Every stage, in the order --all and .ci/run run them (`--stages` prints the list).
-all_stages="release --sanitize --fuzz --tsan --slurm"
+all_stages="release --sanitize --fuzz --tsan --dist --slurm"
 mode=release
 case "${1:-}" in
   "") ;;
@@ -18,13 +20,14 @@ case "${1:-}" in
   --fuzz) mode=fuzz ;;
   --tsan) mode=tsan ;;
   --slurm) mode=slurm ;;
+  --dist) mode=dist ;;
   --stages) echo "$all_stages"; exit 0 ;;
   --all)
     for m in $all_stages; do
       if [ "$m" = release ]; then bash "$0"; else bash "$0" "$m"; fi
     done
     exit 0 ;;
-  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--slurm|--all|--stages]" >&2; exit 2 ;;
+  *) echo "usage: bash tests/run-all.sh [--sanitize|--fuzz|--tsan|--dist|--slurm|--all|--stages]" >&2; exit 2 ;;
 esac
 
 case "$mode" in
@@ -38,6 +41,7 @@ case "$mode" in
   fuzz) exec bash "$root/tests/fuzz/run.sh" "$root/build-fuzz" ;;
   tsan) exec bash "$root/tests/hardening/run-tsan.sh" "$root/build-tsan" ;;
   slurm) exec bash "$root/tests/slurm/run.sh" ;;
+  dist) exec bash "$root/tests/dist/run.sh" ;;
 esac
 
 if [ "$mode" = release ]; then

@@ -38,6 +38,9 @@ echo "== dist tests"
 status=0
 ctest --test-dir "$dist/tests-linux64" -L dist --output-on-failure -j"$jobs" || status=$?
 mark "ctest -L dist"
+echo "== the Debian package"
+bash "$root/tests/package/deb_test.sh" || status=1
+mark "Debian package test"
 echo "== dist stage phases"
 printf '   %s\n' "${times[@]}"
 exit $status
