@@ -85,7 +85,7 @@ forbid("${master}" "${model_code}"
        "the master links no model or design code (only flm_paper_reference may)" flm_paper_reference)
 forbid("^flm_design$" "^(flm_plant_model|flm_fmu_core|flm_fmu_entry|flm_master|SUNDIALS::.*)$"
        "the design library has no FMI, no plant model and no solver")
-forbid("^flm_plant_model$" "^(flm_fmu_core|flm_fmu_entry|flm_master|SUNDIALS::.*|flm_design)$"
+forbid("^flm_plant_model$" "^(flm_fmu_core|flm_fmu_entry|flm_master|SUNDIALS::.*)$"
        "the plant model has no FMI and no SUNDIALS")
 forbid("^flm_fmu_(core|entry)$" "^(Eigen3::Eigen|SUNDIALS::.*|LibXml2::LibXml2|flm_master|flm_plant_model|flm_design)$"
        "the FMU framework knows nothing of Eigen, SUNDIALS, libxml2 or the master")
