@@ -1,2 +1,3 @@
 add_subdirectory(design)
+add_subdirectory(paper_designs)
 include(fmus.cmake)

@@ -1,7 +1,7 @@
 # The controller FMUs (build/fmus/<id>.fmu) and their shared code.
 add_library(flm_controller_common STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/controller_model.cpp)
 target_include_directories(flm_controller_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(flm_controller_common PUBLIC flm_fmu_core flm_design PRIVATE flm_warnings)
+target_link_libraries(flm_controller_common PUBLIC flm_fmu_core flm_paper_designs PRIVATE flm_table1_variables flm_warnings)
 set_target_properties(flm_controller_common PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 set(dir ${CMAKE_CURRENT_SOURCE_DIR}/src)

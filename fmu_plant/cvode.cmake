@@ -8,7 +8,3 @@ target_link_libraries(flm_cvode
   PUBLIC flm_plant_model
   PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunmatrixdense_static
           SUNDIALS::sunlinsoldense_static SUNDIALS::sunnonlinsolfixedpoint_static flm_warnings)
-
-# Exact zero-order-hold discretisation: pure Eigen, no SUNDIALS, so it belongs to the model library.
-target_sources(flm_plant_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/zoh.cpp
-                                       ${CMAKE_CURRENT_SOURCE_DIR}/src/exact_hold.cpp)

@@ -3,8 +3,9 @@
 //   tip = theta + alpha                                                     (Eq. 2)
 // advanced over each communication step with the inputs held, plus the paper's disturbance
 // (Sec. 7.2): the hub angle jumps by disturbance_angle at disturbance_time. Two solvers:
-//   solver = "cvode"       SUNDIALS CVODE (BDF), restarted at every step because the held input jumps;
-//   solver = "exact_hold"  x(t + h) = Phi(h) x + Gamma(h) u, exact for this linear plant and ~100x faster.
+//   solver = "exact_hold"  (default) x(t + h) = Phi(h) x + Gamma(h) u, exact for this linear plant;
+//   solver = "cvode"       SUNDIALS CVODE (Adams), restarted at every step because the held input jumps:
+//                          the independent check of the first. fmu_plant/README.md says why and how well.
 
 #include <algorithm>
 #include <cmath>
@@ -14,47 +15,48 @@
 #include <string>
 
 #include "flm/fmu/model.hpp"
+#include "flm/plant/admitted_ranges.hpp"
 #include "flm/plant/cvode_integrator.hpp"
 #include "flm/plant/exact_hold.hpp"
 #include "flm/plant/state_space.hpp"
+#include "flm/plant/table1_variables.hpp"
 
 namespace {
 
 using flm::plant::cvode_integrator;
 using flm::plant::exact_hold_stepper;
 
+namespace admitted = flm::plant::admitted;
+
 class flexible_link_plant final : public flm::fmu::model {
 public:
     explicit flexible_link_plant(flm::fmu::model_context ctx) : model(std::move(ctx)) {
-        parameter("B_eq", &p_.B_eq).unit("N.m.s/rad").min(0).describe("High-gear viscous damping (Table 1)");
-        parameter("J_eq", &p_.J_eq)
-            .unit("kg.m2")
-            .min(0)
-            .describe("Equivalent high-gear inertia without load");
-        parameter("eta_m", &p_.eta_m).min(0).max(1).describe("Motor efficiency");
-        parameter("eta_g", &p_.eta_g).min(0).max(1).describe("Gearbox efficiency");
-        parameter("K_m", &p_.K_m).unit("V.s/rad").min(0).describe("Back-emf constant");
-        parameter("K_g", &p_.K_g).min(0).describe("High-gear ratio (Table 1's \"14:5\" read as 14 x 5 = 70)");
-        parameter("K_t", &p_.K_t)
-            .unit("N.m/A")
-            .min(0)
-            .describe("Motor torque constant (0.00768 reproduces Eq. 3's B; Table 1 prints 0.00767)");
-        parameter("R_m", &p_.R_m).unit("Ohm").min(0).describe("Armature resistance");
-        parameter("M", &p_.M).unit("kg/m").min(0).describe("Link mass per unit length");
-        parameter("K_s", &p_.K_s).unit("N.m/rad").min(0).describe("Link stiffness");
-        parameter("L", &p_.L)
-            .unit("m")
-            .display_unit("cm")
-            .min(0)
-            .describe("Link length (0.50, 0.75 or 1.00 in the paper)");
-        parameter("theta_0", &theta_0_).unit("rad").display_unit("deg").describe("Initial hub angle");
-        parameter("alpha_0", &alpha_0_).unit("rad").display_unit("deg").describe("Initial link deflection");
-        parameter("theta_dot_0", &theta_dot_0_).unit("rad/s").describe("Initial hub velocity");
-        parameter("alpha_dot_0", &alpha_dot_0_).unit("rad/s").describe("Initial deflection velocity");
+        flm::plant::declare_table1(variables(), p_);
+        parameter("theta_0", &theta_0_)
+            .unit("rad")
+            .display_unit("deg")
+            .min(-admitted::angle)
+            .max(admitted::angle)
+            .describe("Initial hub angle");
+        parameter("alpha_0", &alpha_0_)
+            .unit("rad")
+            .display_unit("deg")
+            .min(-admitted::deflection)
+            .max(admitted::deflection)
+            .describe("Initial link deflection");
+        parameter("theta_dot_0", &theta_dot_0_)
+            .unit("rad/s")
+            .min(-admitted::rate)
+            .max(admitted::rate)
+            .describe("Initial hub velocity");
+        parameter("alpha_dot_0", &alpha_dot_0_)
+            .unit("rad/s")
+            .min(-admitted::rate)
+            .max(admitted::rate)
+            .describe("Initial deflection velocity");
         parameter("solver", &solver_)
-            .describe(
-                "\"cvode\": SUNDIALS CVODE, tolerances rtol/atol; \"exact_hold\": exact solution with the "
-                "inputs held over each step (matrix exponential; rtol/atol unused)");
+            .describe("\"exact_hold\" (default): exact solution with the inputs held over each step (matrix "
+                      "exponential; rtol/atol unused); \"cvode\": SUNDIALS CVODE, tolerances rtol/atol");
         parameter("rtol", &rtol_)
             .min(0)
             .describe("CVODE relative tolerance (fmi2SetupExperiment's tolerance overrides it when defined)");
@@ -62,15 +64,24 @@ public:
         parameter("V_max", &V_max_)
             .unit("V")
             .min(0)
+            .max(admitted::voltage)
             .describe("Voltage saturation |V_m| <= V_max; 0 = none (paper)");
         parameter("disturbance_time", &t_d_).unit("s").describe("Time of the hub-angle jump (Sec. 7.2)");
         parameter("disturbance_angle", &d_angle_)
             .unit("rad")
+            .min(-admitted::jump)
+            .max(admitted::jump)
             .describe("Size of the hub-angle jump at disturbance_time; 0 = no disturbance");
         calculated_parameter("J_link", &J_link_).unit("kg.m2").describe("Link inertia M L^3 / 3");
-        input("V_m", &V_m_).unit("V").describe("Motor voltage");
+        input("V_m", &V_m_)
+            .unit("V")
+            .min(-admitted::voltage)
+            .max(admitted::voltage)
+            .describe("Motor voltage");
         input("tau_d", &tau_d_)
             .unit("N.m")
+            .min(-admitted::torque)
+            .max(admitted::torque)
             .describe("External torque on the link: J_link (theta'' + alpha'') = "
                       "-K_s alpha + tau_d");
         output("theta", &x_[0]).unit("rad").display_unit("deg").describe("Hub angle");
@@ -192,7 +203,7 @@ private:
 
     flm::plant::plant_parameters p_;
     double theta_0_ = 0.0, alpha_0_ = 0.0, theta_dot_0_ = 0.0, alpha_dot_0_ = 0.0;
-    std::string solver_ = "cvode";
+    std::string solver_ = "exact_hold";
     bool use_exact_ = false;
     double rtol_ = cvode_integrator::default_rtol;
     double atol_ = cvode_integrator::default_atol;

@@ -3,7 +3,8 @@
 #include <stdexcept>
 
 #include "flm/design/flm_designs.hpp"
-#include "flm/plant/zoh.hpp"
+#include "flm/design/zoh.hpp"
+#include "flm/plant/table1_variables.hpp"
 
 namespace flm::controllers {
 
@@ -23,7 +24,7 @@ template <int N, int M> void held_lti<N, M>::assign(const design::state_space_co
 
 template <int N, int M> void held_lti<N, M>::step(state& x, const input& y, double h) {
     if (h != h_) {
-        const auto z = plant::zoh_discretise(A, B, h); // exact for the held input
+        const auto z = design::zoh_discretise(A, B, h); // exact for the held input
         Phi_ = z.Phi;
         Gamma_ = z.Gamma;
         h_ = h;
@@ -42,45 +43,19 @@ eq16_block::eq16_block() {
 
 void controller_model::declare_design_plant(plant::plant_parameters& p, double L_design_default) {
     p.L = L_design_default;
-    parameter("B_eq", &p.B_eq)
-        .unit("N.m.s/rad")
-        .min(0)
-        .describe("Plant for the design: high-gear viscous damping");
-    parameter("J_eq", &p.J_eq).unit("kg.m2").min(0).describe("Plant for the design: high-gear inertia");
-    parameter("eta_m", &p.eta_m).min(0).max(1).describe("Plant for the design: motor efficiency");
-    parameter("eta_g", &p.eta_g).min(0).max(1).describe("Plant for the design: gearbox efficiency");
-    parameter("K_m", &p.K_m).unit("V.s/rad").min(0).describe("Plant for the design: back-emf constant");
-    parameter("K_g", &p.K_g).min(0).describe("Plant for the design: high-gear ratio");
-    parameter("K_t", &p.K_t).unit("N.m/A").min(0).describe("Plant for the design: motor torque constant");
-    parameter("R_m", &p.R_m).unit("Ohm").min(0).describe("Plant for the design: armature resistance");
-    parameter("M", &p.M).unit("kg/m").min(0).describe("Plant for the design: link mass per unit length");
-    parameter("K_s", &p.K_s).unit("N.m/rad").min(0).describe("Plant for the design: link stiffness");
-    parameter("L_design", &p.L)
-        .unit("m")
-        .display_unit("cm")
-        .min(0)
-        .describe("Link length the controller is designed for; the design is kept for other plant lengths");
+    plant::declare_table1(
+        variables(), p,
+        {"Plant for the design: ", "L_design",
+         "Link length the controller is designed for; the design is kept for other plant lengths"});
 }
 
 void controller_model::declare_eq16(eq16_block& b) {
-    for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) {
-            parameter("A_k[" + std::to_string(i + 1) + "," + std::to_string(j + 1) + "]", &b.lti.A(i, j))
-                .describe("Eq. 16 controller matrix A_k (paper's printed value)");
-        }
-    }
-    for (int i = 0; i < 4; ++i) {
-        parameter("B_k[" + std::to_string(i + 1) + "]", &b.lti.B(i, 0))
-            .describe("Eq. 16 input matrix B_k (alpha)");
-    }
-    for (int i = 0; i < 4; ++i) {
-        parameter("C_k[" + std::to_string(i + 1) + "]", &b.lti.C(0, i))
-            .describe("Eq. 16 output matrix C_k (= F)");
-    }
+    matrix_parameter("A_k", b.lti.A).describe("Eq. 16 controller matrix A_k (paper's printed value)");
+    vector_parameter("B_k", b.lti.B).describe("Eq. 16 input matrix B_k (alpha)");
+    vector_parameter("C_k", b.lti.C).describe("Eq. 16 output matrix C_k (= F)");
     parameter("D_k", &b.lti.D(0, 0)).describe("Eq. 16 feedthrough (0 for the central controller)");
-    for (int i = 0; i < 4; ++i) {
-        local("x_k[" + std::to_string(i + 1) + "]", &b.x_k(i)).describe("Eq. 16 controller state");
-    }
+    vector_variables(fmu::declared_as::local, "x_k", fmu::real_matrix_of(b.x_k))
+        .describe("Eq. 16 controller state");
 }
 
 fmu::model_info controller_info(const std::string& id, const std::string& description) {

@@ -105,7 +105,11 @@ struct cvode_integrator::impl {
     bool cvode_initialised = false; ///< CVodeInit done; later (re)starts use CVodeReInit
     bool fresh = false;             ///< CVODE was (re)initialised at (t, x) and has not stepped since
     bool needs_reinit = false;
-    integrator_stats base; ///< counters of the runs before the last CVodeReInit
+    bool collect = false;  ///< fold CVODE's counters into base at each re-initialisation
+    integrator_stats base; ///< CVODE's counters of the runs before the last CVodeReInit (when collecting)
+    long rhs_evals = 0;    ///< counted by the callbacks and the wrapper themselves, always
+    long jac_evals = 0;
+    long reinits = 0;
 
     context_ptr ctx;
     vector_ptr y;
@@ -142,6 +146,8 @@ struct cvode_integrator::impl {
         return s;
     }
 
+    // CVODE's own counters of the current run (CVodeReInit resets them), only those of the method in
+    // use: CVodeGetNumJacEvals belongs to the linear solver, which the Adams set-up does not have.
     [[nodiscard]] integrator_stats current() const {
         integrator_stats s;
         if (!cvode_initialised) {
@@ -149,24 +155,48 @@ struct cvode_integrator::impl {
         }
         void* m = mem.get();
         CVodeGetNumSteps(m, &s.num_steps);
-        CVodeGetNumRhsEvals(m, &s.num_rhs_evals);
-        CVodeGetNumJacEvals(m, &s.num_jac_evals);
-        CVodeGetNumLinSolvSetups(m, &s.num_lin_setups);
         CVodeGetNumErrTestFails(m, &s.num_err_test_fails);
         CVodeGetNumNonlinSolvConvFails(m, &s.num_nonlin_conv_fails);
+        if (method == cvode_method::bdf) {
+            CVodeGetNumLinSolvSetups(m, &s.num_lin_setups);
+        }
         return s;
     }
 
+    // Folds the current run into base before CVodeReInit resets it; nothing unless collecting.
+    void fold_current() {
+        if (!collect) {
+            return;
+        }
+        const integrator_stats c = current();
+        base.num_steps += c.num_steps;
+        base.num_lin_setups += c.num_lin_setups;
+        base.num_err_test_fails += c.num_err_test_fails;
+        base.num_nonlin_conv_fails += c.num_nonlin_conv_fails;
+    }
+
     [[nodiscard]] integrator_stats total() const {
-        integrator_stats c = current();
+        integrator_stats c = collect ? current() : integrator_stats{};
         c.num_steps += base.num_steps;
-        c.num_rhs_evals += base.num_rhs_evals;
-        c.num_jac_evals += base.num_jac_evals;
         c.num_lin_setups += base.num_lin_setups;
         c.num_err_test_fails += base.num_err_test_fails;
         c.num_nonlin_conv_fails += base.num_nonlin_conv_fails;
-        c.num_reinits = base.num_reinits;
+        c.num_rhs_evals = rhs_evals;
+        c.num_jac_evals = jac_evals;
+        c.num_reinits = reinits;
         return c;
+    }
+
+    // CVODE's initial-step rule (a first-order step whose local error h^2/2 |x''| is half the
+    // tolerance: h0 = 0.5 sqrt(2 / |x''|_wrms), Hindmarsh et al., CVODE's cvHin) with the exact second
+    // derivative of the linear ODE, x'' = A (A x + B V_m + E tau_d), instead of cvHin's finite-difference
+    // estimate: saves its right-hand-side evaluations at every restart. At most the whole step.
+    [[nodiscard]] double first_step(double t_end) const {
+        const Eigen::Vector4d xdd = A * (A * x + B * V_m + E * tau_d);
+        const Eigen::Vector4d w = (rtol * x.cwiseAbs().array() + atol).inverse().matrix();
+        const double norm = std::sqrt(xdd.cwiseProduct(w).squaredNorm() / 4.0);
+        const double span = t_end - t;
+        return norm * span * span > 2.0 ? 0.5 * std::sqrt(2.0 / norm) : span;
     }
 
     void load_state() noexcept { Eigen::Map<Eigen::Vector4d>(N_VGetArrayPointer(y.get())) = x; }
@@ -199,6 +229,7 @@ void record(std::string& slot, const char* message) noexcept {
 
 int cvode_integrator::impl::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept {
     auto* self = static_cast<impl*>(user_data);
+    ++self->rhs_evals;
     try {
         const Eigen::Map<const Eigen::Vector4d> x(N_VGetArrayPointer(y));
         Eigen::Map<Eigen::Vector4d> dx(N_VGetArrayPointer(ydot));
@@ -219,6 +250,7 @@ int cvode_integrator::impl::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* 
 int cvode_integrator::impl::jacobian(sunrealtype, N_Vector, N_Vector, SUNMatrix J, void* user_data, N_Vector,
                                      N_Vector, N_Vector) noexcept {
     auto* self = static_cast<impl*>(user_data);
+    ++self->jac_evals;
     try {
         Eigen::Map<Eigen::Matrix4d>(SUNDenseMatrix_Data(J)) = self->A;
         return 0;
@@ -267,10 +299,9 @@ void cvode_integrator::impl::restart() {
         check(CVodeSetMaxNumSteps(m, max_steps), "CVodeSetMaxNumSteps");
         cvode_initialised = true;
     } else {
-        const integrator_stats c = total();
-        base = c;
+        fold_current();
         check(CVodeReInit(mem.get(), t, y.get()), "CVodeReInit");
-        ++base.num_reinits;
+        ++reinits;
     }
     fresh = true;
     needs_reinit = false;
@@ -292,6 +323,7 @@ cvode_integrator::cvode_integrator(double rtol, double atol, reinit_policy polic
     }
     p->ctx.reset(c);
     p->y.reset(N_VNew_Serial(n_states, c));
+
     bool solver_ok = false;
     if (p->y && method == cvode_method::bdf) {
         p->J.reset(SUNDenseMatrix(n_states, n_states, c));
@@ -393,6 +425,9 @@ void cvode_integrator::advance(double t_end, double V_m, double tau_d, Eigen::Ve
     s.V_m = V_m;
     s.tau_d = tau_d;
     void* m = s.mem.get();
+    if (s.fresh) {
+        s.check(CVodeSetInitStep(m, s.first_step(t_end)), "CVodeSetInitStep");
+    }
     // Re-armed every call: the inputs change at t_end, so CVODE must not step past it (CVODE guide,
     // CVodeSetStopTime; the return is then interpolated exactly at tstop).
     s.check(CVodeSetStopTime(m, t_end), "CVodeSetStopTime");
@@ -438,6 +473,20 @@ const Eigen::Vector4d& cvode_integrator::state() const {
 }
 integrator_stats cvode_integrator::stats() const {
     return live(impl_).total();
+}
+void cvode_integrator::collect_statistics(bool on) {
+    impl& s = live(impl_);
+    if (on && !s.collect && s.cvode_initialised) {
+        // Counting starts now: what CVODE counted earlier in the current run is left out.
+        const integrator_stats c = s.current();
+        s.base.num_steps -= c.num_steps;
+        s.base.num_lin_setups -= c.num_lin_setups;
+        s.base.num_err_test_fails -= c.num_err_test_fails;
+        s.base.num_nonlin_conv_fails -= c.num_nonlin_conv_fails;
+    } else if (!on && s.collect) {
+        s.fold_current(); // keeps what was counted
+    }
+    s.collect = on;
 }
 double cvode_integrator::rtol() const {
     return live(impl_).rtol;

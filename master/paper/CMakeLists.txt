@@ -20,7 +20,7 @@ target_link_libraries(flm_paper_figures PRIVATE flm_paper_metrics flm_warnings)
 # part of master/paper that needs the design library and the plant model.
 add_library(flm_paper_reference STATIC src/reference_loops.cpp)
 target_include_directories(flm_paper_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(flm_paper_reference PUBLIC flm_design flm_plant_model PRIVATE flm_warnings)
+target_link_libraries(flm_paper_reference PUBLIC flm_paper_designs flm_plant_model PRIVATE flm_warnings)
 
 # `flm-cosim paper`. The core flm_master links neither design nor model code; this library does,
 # through flm_paper_reference.

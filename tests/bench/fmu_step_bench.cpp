@@ -1,16 +1,17 @@
 // Google Benchmark: the cost of one fmi2DoStep of each built FMU, through the FMI C interface of the
 // unzipped artifact (the protocol suite's loader, independent of the master), with inputs that change
 // at every step, as in a closed loop. One benchmark iteration = one communication step:
-//   plant: read theta, alpha, theta_dot, alpha_dot; V_m = N r - K x with r(t) = 0.5 sin(pi t) + 0.5
-//          (the paper's LQR gain at 50 cm); fmi2SetReal(V_m); fmi2DoStep; at h = 0.1 ms and 1 ms, at
-//          the plant's default tolerances (those its accuracy tests use), for each `solver` the
-//          plant offers (CVODE only when it has no `solver` parameter);
+//   plant: read theta, alpha, theta_dot, alpha_dot; V_m from the paper's LQR or PD law on a 1 rad step
+//          (paper_loops.hpp: the same trajectory as tests/unit/plant/bench_cvode.cpp, restarted from rest
+//          every 5 s); fmi2SetReal(V_m); fmi2DoStep at h = 0.1 ms; for each `solver` the plant offers
+//          (CVODE at its default tolerances, those its accuracy tests use);
 //   controllers: every Real input set to a slowly varying deterministic value, fmi2DoStep, output read.
 // After the runs a summary prints each figure (CPU time per step) and the plant's target.
 
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include "fmu_harness.hpp"
+#include "paper_loops.hpp"
 
 namespace {
 
@@ -86,32 +88,40 @@ void fail(benchmark::State& state, const instance& inst, const char* fn) {
     state.SkipWithError(msg.c_str());
 }
 
-void plant_closed_loop(benchmark::State& state, double h, const std::string& solver) {
+void plant_closed_loop(benchmark::State& state, const flm::bench::paper_loop& loop,
+                       const std::string& solver) {
     std::map<std::string, std::string> strings;
     if (!solver.empty())
         strings["solver"] = solver;
-    instance p("flm_plant", strings);
-    const fmi2ValueReference x_vr[4] = {p.vr("theta"), p.vr("alpha"), p.vr("theta_dot"), p.vr("alpha_dot")};
-    const fmi2ValueReference u_vr = p.vr("V_m");
-    const double K[4] = {17.3205, -7.886, 0.827, 0.328}; // flm_lqr's design at 50 cm
-    const double N = K[0];
-    const auto& f = p.fmi();
+    auto p = std::make_unique<instance>("flm_plant", strings);
+    const fmi2ValueReference x_vr[4] = {p->vr("theta"), p->vr("alpha"), p->vr("theta_dot"),
+                                        p->vr("alpha_dot")};
+    const fmi2ValueReference u_vr = p->vr("V_m");
+    const double h = flm::bench::step;
     long long k = 0;
+    long long total = 0;
     for (auto _ : state) {
+        if (k == flm::bench::steps_per_run) { // from rest again, outside the timing
+            state.PauseTiming();
+            p.reset();
+            p = std::make_unique<instance>("flm_plant", strings);
+            k = 0;
+            state.ResumeTiming();
+        }
+        const auto& f = p->fmi();
         double x[4];
-        if (f.GetReal(p.handle(), x_vr, 4, x) != fmi2OK)
-            return fail(state, p, "fmi2GetReal");
-        const double t = static_cast<double>(k) * h;
-        const double r = 0.5 * std::sin(M_PI * t) + 0.5;
-        const double u = N * r - (K[0] * x[0] + K[1] * x[1] + K[2] * x[2] + K[3] * x[3]);
-        if (f.SetReal(p.handle(), &u_vr, 1, &u) != fmi2OK)
-            return fail(state, p, "fmi2SetReal");
-        if (f.DoStep(p.handle(), t, h, fmi2True) != fmi2OK)
-            return fail(state, p, "fmi2DoStep");
+        if (f.GetReal(p->handle(), x_vr, 4, x) != fmi2OK)
+            return fail(state, *p, "fmi2GetReal");
+        const double u = flm::bench::voltage(loop, x);
+        if (f.SetReal(p->handle(), &u_vr, 1, &u) != fmi2OK)
+            return fail(state, *p, "fmi2SetReal");
+        if (f.DoStep(p->handle(), static_cast<double>(k) * h, h, fmi2True) != fmi2OK)
+            return fail(state, *p, "fmi2DoStep");
         ++k;
+        ++total;
         benchmark::DoNotOptimize(x);
     }
-    state.counters["sim_seconds"] = static_cast<double>(k) * h;
+    state.counters["sim_seconds"] = static_cast<double>(total) * h;
 }
 
 void controller_step(benchmark::State& state, const std::string& id, double h) {
@@ -189,7 +199,7 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))
         return 2;
-    std::vector<std::string> solvers = {""}; // "": the plant's default (CVODE) without setting anything
+    std::vector<std::string> solvers = {""}; // "": the plant's default without setting anything
     try {
         const auto& md = load(built("flm_plant")).md();
         if (const scalar* s = md.find("solver"); s != nullptr && s->type == "String")
@@ -199,11 +209,11 @@ int main(int argc, char** argv) {
         return 1;
     }
     for (const auto& solver : solvers)
-        for (double h : {1e-4, 1e-3}) {
+        for (const auto* loop : {&flm::bench::lqr_loop, &flm::bench::pd_loop}) {
             const std::string name = "plant_closed_loop/" + (solver.empty() ? std::string("cvode") : solver) +
-                                     (h < 5e-4 ? "/h=0.1ms" : "/h=1ms");
-            benchmark::RegisterBenchmark(name.c_str(), [h, solver](benchmark::State& s) {
-                plant_closed_loop(s, h, solver);
+                                     "/" + loop->name + "/h=0.1ms";
+            benchmark::RegisterBenchmark(name.c_str(), [loop, solver](benchmark::State& s) {
+                plant_closed_loop(s, *loop, solver);
             })->Unit(benchmark::kMicrosecond);
         }
     for (const char* id :

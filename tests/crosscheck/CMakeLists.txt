@@ -8,7 +8,7 @@ endif()
 
 string(REPLACE ";" "," model_list "${models}")
 add_executable(crosscheck_test crosscheck_test.cpp crosscheck_files.cpp)
-target_link_libraries(crosscheck_test PRIVATE flm_test_harness flm_plant_model GTest::gtest_main flm_warnings)
+target_link_libraries(crosscheck_test PRIVATE flm_test_harness flm_plant_model flm_design GTest::gtest_main flm_warnings)
 target_compile_definitions(crosscheck_test PRIVATE
   FLM_CROSSCHECK_DIR="${FLM_CROSSCHECK_DIR}" FLM_FMU_OUTPUT_DIR="${FLM_FMU_OUTPUT_DIR}"
   FLM_VERSION="${PROJECT_VERSION}" FLM_CROSSCHECK_MODELS="${model_list}")

@@ -32,9 +32,9 @@
 #include <gtest/gtest.h>
 
 #include "crosscheck_files.hpp"
+#include "flm/design/zoh.hpp"
 #include "flm/plant/plant_parameters.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 #include "fmu_harness.hpp"
 
 namespace flm::crosscheck {
@@ -320,7 +320,7 @@ TEST(crosscheck_plant, ReferenceMatchesTheExactHeldInputSolution) {
     Eigen::Matrix<double, 4, 2> BE;
     BE << ss.B, ss.E;
     const double h = f.opt.at("StepSize");
-    const auto z = plant::zoh_discretise(ss.A, BE, h);
+    const auto z = design::zoh_discretise(ss.A, BE, h);
     const auto column = [&](const std::string& name) {
         return static_cast<std::size_t>(std::find(f.in->names.begin(), f.in->names.end(), name) -
                                         f.in->names.begin());

@@ -8,8 +8,8 @@
 
 #include "flm/design/flm_designs.hpp"
 #include "flm/design/lqr.hpp"
+#include "flm/design/zoh.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 #include "fmu_session.hpp"
 #include "step_response.hpp"
 
@@ -86,7 +86,7 @@ TEST(pd_fmu, output_is_Kp_error_minus_Kd_velocity) {
 TEST(hinf_paper_fmu, state_follows_the_exact_held_input_solution) {
     const auto k = design::paper_eq16_controller();
     const double h = 1e-4;
-    const auto z = plant::zoh_discretise(k.A_k, k.B_k, h);
+    const auto z = design::zoh_discretise(k.A_k, k.B_k, h);
     for (const char* id : {"flm_hinf_paper", "flm_pd_hinf"}) {
         fmu_session s(id);
         s.begin();

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "flm/design/zoh.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 #include "fmu_session.hpp"
 
 namespace flm::protocol {
@@ -30,7 +30,7 @@ struct exact_plant {
         const auto ss = plant::state_space(p);
         Eigen::Matrix<double, 4, 2> BE;
         BE << ss.B, ss.E;
-        const auto z = plant::zoh_discretise(ss.A, BE, h);
+        const auto z = design::zoh_discretise(ss.A, BE, h);
         Phi = z.Phi;
         Gamma_V = z.Gamma.col(0);
         Gamma_tau = z.Gamma.col(1);
@@ -88,8 +88,10 @@ TEST_P(plant_open_loop, matches_the_exact_held_input_solution) {
     }
 }
 
+// The paper's lengths and the ends of the admitted range (0.30 and 1.20 m).
 INSTANTIATE_TEST_SUITE_P(lengths, plant_open_loop,
-                         ::testing::Combine(::testing::Values(0.5, 0.75, 1.0), ::testing::ValuesIn(solvers)));
+                         ::testing::Combine(::testing::Values(0.3, 0.5, 0.75, 1.0, 1.2),
+                                            ::testing::ValuesIn(solvers)));
 
 class plant_solver : public ::testing::TestWithParam<std::string> {};
 INSTANTIATE_TEST_SUITE_P(solvers, plant_solver, ::testing::ValuesIn(solvers));
@@ -213,7 +215,7 @@ TEST(plant_parameters, setup_experiment_tolerance_overrides_rtol) {
     const exact_plant ex(0.5, h);
     auto error_with = [&](double tolerance) {
         fmu_session s("flm_plant");
-        s.begin(0.0, tolerance);
+        begin(s, "cvode", 0.0, tolerance);
         s.end_initialization();
         Vector4d x = Vector4d::Zero();
         double worst = 0.0;
@@ -261,12 +263,97 @@ TEST(plant_parameters, unknown_solver_is_an_error) {
     EXPECT_TRUE(s.sink().has_error_mentioning("rk4"));
 }
 
-TEST(plant_parameters, non_physical_parameters_are_an_error) {
+TEST(plant_parameters, the_default_solver_is_exact_hold) {
     fmu_session s("flm_plant");
-    s.begin();
-    ASSERT_EQ(s.set("L", 0.0), fmi2OK); // allowed by min = 0, refused by the model
-    EXPECT_EQ(s.f().ExitInitializationMode(s.handle()), fmi2Error);
-    EXPECT_TRUE(s.sink().has_error_mentioning("L"));
+    const scalar* v = s.md().find("solver");
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(v->start, "exact_hold");
+}
+
+// Accurate or refuses: values outside the admitted ranges are refused when they are set, with
+// fmi2Error and a message naming the variable and the value. The defects: exact_hold returned NaN
+// states with fmi2OK at L = 1e-10 or V_m = 1e308, theta = -7.9e-87 rad with fmi2OK at L = 1e-10 and
+// V_m = 1, and a result 11 % off with fmi2OK at L = 1e-5.
+TEST(plant_parameters, values_outside_the_admitted_ranges_are_refused) {
+    struct refused {
+        const char* name;
+        double value;
+    };
+    for (const refused r :
+         {refused{"L", 1e-10}, refused{"L", 1e-5}, refused{"L", 0.0}, refused{"L", 0.29}, refused{"L", 1.21},
+          refused{"V_m", 1e308}, refused{"V_m", -100.5}, refused{"tau_d", 2.0}, refused{"K_s", 100.0},
+          refused{"theta_0", 1e6}, refused{"disturbance_angle", 4.0}, refused{"V_max", 1e3}}) {
+        for (const auto& solver : solvers) {
+            SCOPED_TRACE(std::string(r.name) + " = " + std::to_string(r.value) + ", " + solver);
+            fmu_session s("flm_plant");
+            begin(s, solver);
+            EXPECT_EQ(s.set(r.name, r.value), fmi2Error);
+            EXPECT_TRUE(s.sink().has_error_mentioning(std::string("'") + r.name + "'"));
+        }
+    }
+    // The same in Step Mode, for an input.
+    for (const auto& solver : solvers) {
+        fmu_session s("flm_plant");
+        begin(s, solver);
+        s.end_initialization();
+        ASSERT_EQ(s.step(0, 1e-4), fmi2OK);
+        EXPECT_EQ(s.set("V_m", 1e308), fmi2Error);
+        EXPECT_TRUE(s.sink().has_error_mentioning("'V_m' = 1e+308 is outside [-100, 100]"));
+    }
+}
+
+// At the ends of the admitted ranges the FMU answers, and exactly: L = 0.30 m with V_m = 100 V over
+// one 0.1 ms step against the exact held-input solution (the unit tests check every range end).
+TEST_P(plant_solver, the_ends_of_the_ranges_are_admitted_and_accurate) {
+    for (const double L : {0.3, 1.2}) {
+        for (const double V : {-100.0, 100.0}) {
+            fmu_session s("flm_plant");
+            begin(s, GetParam());
+            ASSERT_EQ(s.set("L", L), fmi2OK);
+            s.end_initialization();
+            const exact_plant ex(L, 1e-4);
+            Vector4d x = Vector4d::Zero();
+            for (long k = 0; k < 100; ++k) {
+                ASSERT_EQ(s.set("V_m", V), fmi2OK);
+                ASSERT_EQ(s.step(k, 1e-4), fmi2OK);
+                x = ex.step(x, V);
+            }
+            const Vector4d got = read_state(s);
+            for (int i = 0; i < 4; ++i)
+                EXPECT_NEAR(got[i], x[i], 1e-9 * x.cwiseAbs().maxCoeff()) << "L = " << L << ", V = " << V;
+        }
+    }
+}
+
+// Phi, Gamma and the new state are checked: a step so long that the matrix exponential overflows is
+// fmi2Error with a message, never NaN states with fmi2OK.
+TEST(plant_parameters, a_step_the_solution_cannot_represent_is_an_error) {
+    fmu_session s("flm_plant");
+    begin(s, "exact_hold");
+    s.end_initialization();
+    ASSERT_EQ(s.set("V_m", 100.0), fmi2OK);
+    // The hub's speed settles at about 176 rad/s, so theta(h) overflows for h = 1e307 s.
+    EXPECT_EQ(s.f().DoStep(s.handle(), 0.0, 1e307, fmi2True), fmi2Error);
+    EXPECT_TRUE(s.sink().has_error_mentioning("not finite"));
+}
+
+// The defect: with logging on, the CVODE plant logged "CVODE error in CVLS/CVodeGetNumJacEvals ...
+// Linear solver memory is NULL" at every step (linear-solver statistics asked of the fixed-point
+// solver). A successful run says nothing in the solver's category, or any other warning.
+TEST(plant_parameters, a_logging_run_of_the_cvode_plant_has_no_solver_message) {
+    fmu_session s("flm_plant");
+    ASSERT_EQ(s.f().SetDebugLogging(s.handle(), fmi2True, 0, nullptr), fmi2OK);
+    begin(s, "cvode");
+    s.end_initialization();
+    for (long k = 0; k < 200; ++k) {
+        ASSERT_EQ(s.set("V_m", k % 20 < 10 ? 1.0 : -1.0), fmi2OK);
+        ASSERT_EQ(s.step(k, 1e-4), fmi2OK);
+    }
+    for (const auto& r : s.sink().records) {
+        EXPECT_NE(r.category, "logSolver") << r.message;
+        EXPECT_EQ(r.message.find("CVODE"), std::string::npos) << r.message;
+        EXPECT_EQ(r.status, fmi2OK) << r.message;
+    }
 }
 
 } // namespace

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "flm/design/zoh.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
+#include "flm/plant/table1.hpp"
 
 namespace flm::paper {
 namespace {
@@ -43,12 +44,12 @@ Eigen::VectorXd Er() {
 struct cl_stepper {
     const design::closed_loop& cl;
     double cached_dt = -1.0;
-    plant::zoh_result z;
+    design::zoh_result z;
     void step(Eigen::VectorXd& xi, double dt, double r) {
         if (dt <= 0.0)
             return;
         if (dt != cached_dt) {
-            z = plant::zoh_discretise(cl.A, cl.B, dt);
+            z = design::zoh_discretise(cl.A, cl.B, dt);
             cached_dt = dt;
         }
         xi = z.Phi * xi + z.Gamma * r;
@@ -134,17 +135,8 @@ const std::vector<std::string>& plant_readback_names() {
 
 plant::plant_parameters plant_from_fmu(const value_lookup& get) {
     plant::plant_parameters p;
-    p.B_eq = get("B_eq");
-    p.J_eq = get("J_eq");
-    p.eta_m = get("eta_m");
-    p.eta_g = get("eta_g");
-    p.K_m = get("K_m");
-    p.K_g = get("K_g");
-    p.K_t = get("K_t");
-    p.R_m = get("R_m");
-    p.M = get("M");
-    p.K_s = get("K_s");
-    p.L = get("L");
+    for (const auto& d : plant::table1())
+        p.*d.value = get(std::string(d.name));
     return p;
 }
 
@@ -230,21 +222,21 @@ loop_samples sampled_data_response(const plant::plant_parameters& p, const loop_
     const Eigen::Index n = k.A_k.rows();
     struct plant_step {
         double dt = -1.0;
-        plant::zoh_result z;
+        design::zoh_result z;
     };
     std::vector<plant_step> cache; // h, last step, and the pieces around t_d
-    auto plant_zoh = [&](double dt) -> const plant::zoh_result& {
+    auto plant_zoh = [&](double dt) -> const design::zoh_result& {
         for (const auto& c : cache)
             if (c.dt == dt)
                 return c.z;
-        cache.push_back({dt, plant::zoh_discretise(A, B, dt)});
+        cache.push_back({dt, design::zoh_discretise(A, B, dt)});
         return cache.back().z;
     };
-    std::optional<plant::zoh_result> ctrl_h, ctrl_last;
+    std::optional<design::zoh_result> ctrl_h, ctrl_last;
     if (n > 0) {
-        ctrl_h = plant::zoh_discretise(k.A_k, k.B_k, plan.h);
+        ctrl_h = design::zoh_discretise(k.A_k, k.B_k, plan.h);
         if (plan.last_step > 0.0)
-            ctrl_last = plant::zoh_discretise(k.A_k, k.B_k, plan.last_step);
+            ctrl_last = design::zoh_discretise(k.A_k, k.B_k, plan.last_step);
     }
     (void)plant_zoh(plan.h);
 

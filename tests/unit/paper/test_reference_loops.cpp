@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "flm/design/flm_designs.hpp"
+#include "flm/design/zoh.hpp"
 #include "flm/paper/reference_loops.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 
 namespace flm::paper {
 namespace {
@@ -91,7 +91,7 @@ TEST(ReferenceLoops, SampledDataIsTheZohRecursion) {
     const auto k = controller_from_fmu("flm_lqr", from(v));
     const double h = 1e-3;
     const auto ss = plant::state_space(at(1.0));
-    const auto z = plant::zoh_discretise(ss.A, ss.B, h);
+    const auto z = design::zoh_discretise(ss.A, ss.B, h);
     const sampled_plan plan{h, 1000, 0.0, 1};
     const auto sd = sampled_data_response(at(1.0), k, plan, 1.0, std::nullopt);
     ASSERT_EQ(sd.theta.size(), 1001u);

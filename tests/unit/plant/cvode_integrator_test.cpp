@@ -14,9 +14,9 @@
 
 #include <gtest/gtest.h>
 
+#include "flm/design/zoh.hpp"
 #include "flm/plant/cvode_integrator.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 
 namespace {
 
@@ -39,7 +39,7 @@ struct exact_plant {
     exact_plant(const state_space_model& m, double h) {
         Eigen::Matrix<double, 4, 2> BE;
         BE << m.B, m.E;
-        const auto r = flm::plant::zoh_discretise(m.A, BE, h);
+        const auto r = flm::design::zoh_discretise(m.A, BE, h);
         Phi = r.Phi;
         Gamma = r.Gamma;
     }
@@ -148,6 +148,7 @@ closed_loop_result closed_loop(double L, reinit_policy policy, double h, long st
     const double r = 1.0;
     const double N = K_lqr(0);
     cvode_integrator integ(cvode_integrator::default_rtol, cvode_integrator::default_atol, policy, method);
+    integ.collect_statistics(true);
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
     Eigen::Vector4d x_ref = x;
     integ.reset(m, 0.0, x);
@@ -283,6 +284,7 @@ TEST(PlantCvode, StatsCountStepsAndReinits) {
                            cvode_integrator::default_policy, cvode_method::bdf);
     EXPECT_EQ(integ.policy(), cvode_integrator::default_policy);
     integ.set_policy(reinit_policy::every_step);
+    integ.collect_statistics(true);
     integ.reset(plant_at(0.5), 0.0, Eigen::Vector4d::Zero());
     Eigen::Vector4d x;
     for (long k = 0; k < 10; ++k) {
@@ -293,8 +295,56 @@ TEST(PlantCvode, StatsCountStepsAndReinits) {
     EXPECT_GE(s.num_steps, 10);
     EXPECT_GT(s.num_rhs_evals, s.num_steps);
     EXPECT_GE(s.num_jac_evals, 10); // the analytic Jacobian is used after every re-initialisation
+    EXPECT_GE(s.num_lin_setups, 10);
     EXPECT_EQ(integ.rtol(), cvode_integrator::default_rtol);
     EXPECT_EQ(integ.atol(), cvode_integrator::default_atol);
+}
+
+// Without collection no CVODE counter is read (an FMU step queries nothing); the wrapper's own counts
+// (right-hand sides, re-initialisations) are kept either way, and collection can start late.
+TEST(PlantCvode, StatisticsAreCollectedOnlyWhenAsked) {
+    cvode_integrator integ;
+    integ.reset(plant_at(0.5), 0.0, Eigen::Vector4d::Zero());
+    Eigen::Vector4d x;
+    long k = 0;
+    for (; k < 10; ++k)
+        integ.advance(static_cast<double>(k + 1) * 1e-4, 1.0, 0.0, x);
+    auto s = integ.stats();
+    EXPECT_EQ(s.num_steps, 0);
+    EXPECT_EQ(s.num_reinits, 9);
+    EXPECT_GT(s.num_rhs_evals, 10);
+    EXPECT_EQ(s.num_jac_evals, 0); // Adams: no Jacobian
+    integ.collect_statistics(true);
+    for (; k < 20; ++k)
+        integ.advance(static_cast<double>(k + 1) * 1e-4, 1.0, 0.0, x);
+    s = integ.stats();
+    EXPECT_GE(s.num_steps, 10);
+    EXPECT_LT(s.num_steps, s.num_rhs_evals);
+    integ.collect_statistics(false);
+    EXPECT_EQ(integ.stats().num_steps, s.num_steps); // kept after collection stops
+    EXPECT_EQ(integ.stats().num_lin_setups, 0);
+}
+
+// The defect: the statistics query asked the Adams set-up for linear-solver counters and CVODE
+// reported "Linear solver memory is NULL" through the error sink at every step. A successful run
+// says nothing now, with collection on or off and with either method.
+TEST(PlantCvode, ASuccessfulRunSendsNoSolverMessage) {
+    for (const cvode_method method : {cvode_method::adams, cvode_method::bdf}) {
+        for (const bool collect : {false, true}) {
+            std::vector<std::string> messages;
+            cvode_integrator integ(cvode_integrator::default_rtol, cvode_integrator::default_atol,
+                                   reinit_policy::every_step, method);
+            integ.set_error_sink([&](const std::string& m) { messages.push_back(m); });
+            integ.collect_statistics(collect);
+            integ.reset(plant_at(0.75), 0.0, Eigen::Vector4d::Zero());
+            Eigen::Vector4d x;
+            for (long k = 0; k < 100; ++k)
+                integ.advance(static_cast<double>(k + 1) * 1e-4, k % 2 == 0 ? 1.0 : -1.0, 0.0, x);
+            (void)integ.stats();
+            EXPECT_TRUE(messages.empty()) << (method == cvode_method::adams ? "adams" : "bdf")
+                                          << (collect ? " collecting: " : ": ") << messages.front();
+        }
+    }
 }
 
 TEST(PlantCvode, InstancesAreIndependentAndMovable) {

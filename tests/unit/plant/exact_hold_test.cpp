@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "flm/design/zoh.hpp"
 #include "flm/plant/exact_hold.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 
 namespace {
 
@@ -25,7 +25,7 @@ TEST(ExactHold, OneStepIsPhiXPlusGammaU) {
     const auto m = model(0.75);
     Eigen::Matrix<double, 4, 2> BE;
     BE << m.B, m.E;
-    const auto z = flm::plant::zoh_discretise(m.A, BE, 2e-3);
+    const auto z = flm::design::zoh_discretise(m.A, BE, 2e-3);
     const Eigen::Vector4d x0(0.1, -0.02, 0.3, 0.05);
     Eigen::Vector4d x = x0;
     exact_hold_stepper s(m);

@@ -43,14 +43,17 @@ enum class cvode_method {
     bdf,   ///< BDF, Newton iteration with the dense linear solver and the analytic Jacobian: for stiff ones
 };
 
-/// CVODE counters, cumulative over every (re)initialisation since reset() was first called.
+/// Work counters, cumulative since construction. The wrapper counts the right-hand-side and Jacobian
+/// evaluations (in its callbacks) and the re-initialisations itself, always. The other four are CVODE's
+/// and are gathered only while collect_statistics(true) is on (from then on): CVodeReInit resets them,
+/// so collecting means querying them at each re-initialisation, which an FMU step should not pay for.
 struct integrator_stats {
-    long num_steps = 0;             ///< CVodeGetNumSteps
-    long num_rhs_evals = 0;         ///< CVodeGetNumRhsEvals
-    long num_jac_evals = 0;         ///< CVodeGetNumJacEvals
-    long num_lin_setups = 0;        ///< CVodeGetNumLinSolvSetups
-    long num_err_test_fails = 0;    ///< CVodeGetNumErrTestFails
-    long num_nonlin_conv_fails = 0; ///< CVodeGetNumNonlinSolvConvFails
+    long num_steps = 0;             ///< CVodeGetNumSteps (collected)
+    long num_rhs_evals = 0;         ///< right-hand-side evaluations (counted by the wrapper)
+    long num_jac_evals = 0;         ///< analytic Jacobian evaluations, BDF only (counted by the wrapper)
+    long num_lin_setups = 0;        ///< CVodeGetNumLinSolvSetups, BDF only (collected)
+    long num_err_test_fails = 0;    ///< CVodeGetNumErrTestFails (collected)
+    long num_nonlin_conv_fails = 0; ///< CVodeGetNumNonlinSolvConvFails (collected)
     long num_reinits = 0;           ///< CVodeReInit calls made by this wrapper
 };
 
@@ -58,11 +61,12 @@ struct integrator_stats {
 /// a moved-from integrator throws std::logic_error from every member except time() and the destructor.
 class cvode_integrator {
 public:
-    /// Defaults chosen so that the held-input solution matches the exact one (zoh_discretise) within
-    /// 1e-8 rad over 1 s at L = 0.5, 0.75 and 1.0 m, at h = 1e-3 and 1e-4 s (measured worst 2.3e-9 rad;
-    /// rtol = 1e-10 gave 1.7e-8). See tests/unit/plant/cvode_integrator_test.cpp.
-    static constexpr double default_rtol = 1e-11;
-    static constexpr double default_atol = 1e-13;
+    /// Defaults chosen for the plant's accuracy bound, 1e-9 relative to the state's scale at the ends of
+    /// every admitted range (tests/unit/plant/plant_accuracy_test.cpp; the error grows in proportion to
+    /// rtol: worst 1.8e-10 at 1e-12, 1.8e-9 at 1e-11, which misses the bound). atol keeps rtol's accuracy
+    /// down to a state of 0.01 (rad, rad/s) and is 1e-14 absolute below.
+    static constexpr double default_rtol = 1e-12;
+    static constexpr double default_atol = 1e-14;
     /// every_step: continuing the BDF history across a jump in the held input (on_demand) makes CVODE's
     /// error test fail repeatedly at these tolerances (CV_ERR_FAILURE, h -> 1e-11); CVODE's guide advises
     /// re-initialising at discontinuities of the right-hand side.
@@ -116,6 +120,8 @@ public:
     [[nodiscard]] double time() const noexcept;
     [[nodiscard]] const Eigen::Vector4d& state() const;
     [[nodiscard]] integrator_stats stats() const;
+    /// Starts (or stops) gathering CVODE's own counters (see integrator_stats); off by default.
+    void collect_statistics(bool on);
     [[nodiscard]] double rtol() const;
     [[nodiscard]] double atol() const;
     [[nodiscard]] cvode_method method() const;

@@ -2,6 +2,7 @@
 // The base class a model author subclasses: declare variables in the constructor, write the
 // equations in update_parameters/update_outputs/do_step. The framework does everything else.
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -19,6 +20,50 @@ class instance;
 }
 
 enum class log_level { info, warning, error };
+
+/// A dense matrix (or vector) of doubles in a model's memory: entry (i, j) (0-based) is at
+/// data[i * row_stride + j * col_stride]. Eigen types convert through real_matrix_of; the framework
+/// itself needs no Eigen.
+struct real_matrix {
+    double* data = nullptr;
+    std::size_t rows = 0;
+    std::size_t cols = 0;
+    std::ptrdiff_t row_stride = 1;
+    std::ptrdiff_t col_stride = 1;
+    [[nodiscard]] double* at(std::size_t i, std::size_t j) const {
+        return data + static_cast<std::ptrdiff_t>(i) * row_stride +
+               static_cast<std::ptrdiff_t>(j) * col_stride;
+    }
+};
+
+/// Any dense type with data(), rows(), cols(), rowStride() and colStride() (Eigen's matrices, vectors,
+/// maps and blocks of them).
+template <class M> [[nodiscard]] real_matrix real_matrix_of(M& m) {
+    return {m.data(), static_cast<std::size_t>(m.rows()), static_cast<std::size_t>(m.cols()),
+            static_cast<std::ptrdiff_t>(m.rowStride()), static_cast<std::ptrdiff_t>(m.colStride())};
+}
+
+/// How the indexed declarations name entry i (1-based): "name[i]" (FMI's structured naming, the
+/// default) or "name_i" (a subscript, e.g. the LQR gains K_1 ... K_4).
+enum class index_style { brackets, subscript };
+
+/// What each entry of an indexed declaration is (the model's declaration of the same name).
+enum class declared_as { parameter, calculated_parameter, local };
+
+/// The variables of one indexed declaration, in declaration order; each call applies to all of them.
+class variable_group {
+public:
+    variable_group& unit(std::string u);
+    variable_group& display_unit(std::string u);
+    variable_group& describe(const std::string& text);
+    variable_group& min(double v);
+    variable_group& max(double v);
+    [[nodiscard]] std::size_t size() const { return members_.size(); }
+
+private:
+    friend class model;
+    std::vector<variable_builder> members_;
+};
 
 /// What an instance hands its model: a noexcept log sink and where the resources are.
 struct model_context {
@@ -109,6 +154,22 @@ protected:
     variable_builder output(std::string name, double* v);               ///< continuous, calculated
     variable_builder local(std::string name, double* v);
 
+    /// One variable per entry of a matrix, named name[i,j] (1-based), declared row by row.
+    /// @throws declaration_error for an empty matrix or a name already declared.
+    variable_group matrix_variables(declared_as kind, std::string_view name, real_matrix m);
+    /// One variable per entry of a row or column vector, named name[i] (or name_i).
+    /// @throws declaration_error unless m has one row or one column (and is not empty).
+    variable_group vector_variables(declared_as kind, std::string_view name, real_matrix v,
+                                    index_style style = index_style::brackets);
+    /// Fixed parameters name[i,j] bound to the entries of m, e.g. matrix_parameter("A_k", A).
+    template <class M> variable_group matrix_parameter(std::string_view name, M& m) {
+        return matrix_variables(declared_as::parameter, name, real_matrix_of(m));
+    }
+    /// Fixed parameters name[i] bound to the entries of a vector, e.g. vector_parameter("B_k", B).
+    template <class V> variable_group vector_parameter(std::string_view name, V& v) {
+        return vector_variables(declared_as::parameter, name, real_matrix_of(v));
+    }
+
     void log(log_level level, std::string_view category, std::string_view text) const;
     /// True between fmi2EnterInitializationMode and fmi2ExitInitializationMode: initial
     /// states follow their parameters only then.
@@ -116,6 +177,7 @@ protected:
 
 private:
     friend class detail::instance;
+    variable_builder declare(declared_as kind, std::string name, double* v);
     bool initializing_ = false;
     model_context ctx_;
     variable_table table_;

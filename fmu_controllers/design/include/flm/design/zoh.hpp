@@ -2,10 +2,11 @@
 // Exact zero-order-hold discretisation of x' = A x + B u with u held over [t, t + h]:
 // x(t + h) = Phi x(t) + Gamma u(t), Phi = e^{A h}, Gamma = int_0^h e^{A s} ds B.
 // Dynamic sizes: it serves the 4-state plant (Eq. 1), controllers and closed loops alike.
+// Generic linear-systems code: it knows nothing of the plant or of FMI.
 
 #include <Eigen/Dense>
 
-namespace flm::plant {
+namespace flm::design {
 
 struct zoh_result {
     Eigen::MatrixXd Phi;   ///< n x n state transition over one hold interval
@@ -19,4 +20,4 @@ struct zoh_result {
 [[nodiscard]] zoh_result zoh_discretise(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                         const Eigen::Ref<const Eigen::MatrixXd>& B, double h);
 
-} // namespace flm::plant
+} // namespace flm::design

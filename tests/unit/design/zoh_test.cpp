@@ -6,14 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
+#include "flm/design/zoh.hpp"
 
 namespace {
 
-using flm::plant::zoh_discretise;
+using flm::design::zoh_discretise;
 
-TEST(PlantZoh, ScalarFirstOrder) {
+TEST(Zoh, ScalarFirstOrder) {
     // x' = a x + b u: Phi = e^{ah}, Gamma = (e^{ah} - 1) b / a.
     const double a = -2.0, b = 3.0, h = 0.1;
     const auto r = zoh_discretise(Eigen::MatrixXd::Constant(1, 1, a), Eigen::MatrixXd::Constant(1, 1, b), h);
@@ -23,7 +22,7 @@ TEST(PlantZoh, ScalarFirstOrder) {
     EXPECT_NEAR(r.Gamma(0, 0), (std::exp(a * h) - 1.0) * b / a, 1e-15);
 }
 
-TEST(PlantZoh, PureIntegrators) {
+TEST(Zoh, PureIntegrators) {
     const double h = 0.25;
     // Scalar integrator: Phi = 1, Gamma = h b (A singular, which the augmented form handles).
     const auto s = zoh_discretise(Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Constant(1, 1, 2.0), h);
@@ -40,7 +39,7 @@ TEST(PlantZoh, PureIntegrators) {
     EXPECT_NEAR(d.Gamma(1, 0), h, 1e-15);
 }
 
-TEST(PlantZoh, HarmonicOscillator) {
+TEST(Zoh, HarmonicOscillator) {
     // x'' = -w^2 x + u: Phi = [c s/w; -w s c], Gamma = [(1 - c)/w^2; s/w].
     const double w = 7.0, h = 0.3;
     Eigen::Matrix2d A;
@@ -54,25 +53,31 @@ TEST(PlantZoh, HarmonicOscillator) {
     EXPECT_NEAR(r.Gamma(1, 0), s / w, 1e-14);
 }
 
-TEST(PlantZoh, PlantSemigroupAndInputColumns) {
-    const auto m = flm::plant::state_space({});
+TEST(Zoh, SemigroupAndInputColumns) {
+    // Two masses on a spring with damping and a free rigid mode (the shape of the plant's Eq. 1).
+    Eigen::Matrix4d A;
+    A << 0, 0, 1, 0,    //
+        0, 0, 0, 1,     //
+        0, 673, -35, 0, //
+        0, -1285, 35, 0;
     Eigen::Matrix<double, 4, 2> BE;
-    BE << m.B, m.E;
+    BE << 0, 0, 0, 0, 61.7, 0, -61.7, 874;
+    const Eigen::Vector4d B = BE.col(0);
     const double h = 1e-3;
-    const auto one = zoh_discretise(m.A, BE, h);
-    const auto two = zoh_discretise(m.A, BE, 2.0 * h);
+    const auto one = zoh_discretise(A, BE, h);
+    const auto two = zoh_discretise(A, BE, 2.0 * h);
     ASSERT_EQ(one.Gamma.cols(), 2);
     // Phi(2h) = Phi(h)^2 and Gamma(2h) = Phi(h) Gamma(h) + Gamma(h).
     EXPECT_LT((two.Phi - one.Phi * one.Phi).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT((two.Gamma - (one.Phi * one.Gamma + one.Gamma)).cwiseAbs().maxCoeff(), 1e-12);
     // A multi-column B gives the single-column results column by column.
-    const auto b_only = zoh_discretise(m.A, m.B, h);
+    const auto b_only = zoh_discretise(A, B, h);
     EXPECT_LT((b_only.Gamma.col(0) - one.Gamma.col(0)).cwiseAbs().maxCoeff(), 1e-15);
     // No input: Gamma is n x 0.
-    EXPECT_EQ(zoh_discretise(m.A, Eigen::MatrixXd(4, 0), h).Gamma.cols(), 0);
+    EXPECT_EQ(zoh_discretise(A, Eigen::MatrixXd(4, 0), h).Gamma.cols(), 0);
 }
 
-TEST(PlantZoh, BadArgumentsThrow) {
+TEST(Zoh, BadArgumentsThrow) {
     const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(2, 2);
     const Eigen::MatrixXd B = Eigen::MatrixXd::Ones(2, 1);
     EXPECT_THROW((void)zoh_discretise(Eigen::MatrixXd::Ones(2, 3), Eigen::MatrixXd::Ones(2, 1), 0.1),

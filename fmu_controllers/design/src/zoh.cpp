@@ -1,4 +1,4 @@
-#include "flm/plant/zoh.hpp"
+#include "flm/design/zoh.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-namespace flm::plant {
+namespace flm::design {
 
 zoh_result zoh_discretise(const Eigen::Ref<const Eigen::MatrixXd>& A,
                           const Eigen::Ref<const Eigen::MatrixXd>& B, double h) {
@@ -43,4 +43,4 @@ zoh_result zoh_discretise(const Eigen::Ref<const Eigen::MatrixXd>& A,
     return r;
 }
 
-} // namespace flm::plant
+} // namespace flm::design
