@@ -3,8 +3,8 @@
 #   would need 10x the rows for nothing: every input here changes on a 10 ms grid);
 # * outputs every 10 ms: 501 rows, far below the rules' 1 MB per CSV;
 # * inputs sampled every 10 ms (HOLD) and held; steps and sine switching times on that grid;
-# * RelTol: for the plant, the CVODE rtol the reference was computed with (the FMU's default
-#   rtol; an importer that passes RelTol to fmi2SetupExperiment gets the same integration);
+# * RelTol: for the plant, the comparison tolerance (its default solver, exact_hold, solves the
+#   held-input plant exactly and uses no tolerance);
 #   the controllers have no integrator, so there it is only the comparison tolerance.
 # flm_test_lag is not included: it is the framework's test fixture (its interface changes with
 # the framework's tests), not a model of this project, and a submitted FMU may never change.
@@ -12,9 +12,9 @@ set(controller_reltol_text
     "the FMU has no numerical integrator (its states, if any, are propagated exactly over each step by the matrix exponential, inputs held); RelTol only guides the comparison.")
 
 flm_crosscheck_model(flm_plant
-  DESCRIPTION "Servo-driven rotary flexible link (paper Eq. 1-3, Table 1), link length L = 0.5 m: x = [theta, alpha, theta_dot, alpha_dot], x' = A x + B V_m + E tau_d, tip = theta + alpha; integrated by SUNDIALS CVODE (BDF) inside the FMU."
+  DESCRIPTION "Servo-driven rotary flexible link (paper Eq. 1-3, Table 1), link length L = 0.5 m: x = [theta, alpha, theta_dot, alpha_dot], x' = A x + B V_m + E tau_d, tip = theta + alpha; solved exactly over each communication step with the inputs held (matrix exponential: the FMU's default solver, exact_hold; its parameter solver = cvode integrates with SUNDIALS CVODE instead)."
   INPUTS_TEXT "V_m (motor voltage, V): 0, +1 V from 0.5 s, -1 V from 1.5 s, 0 from 2.5 s, then 0.5 V sin(2 pi 1 Hz (t - 3)) from 3 s to 5 s. tau_d (torque on the link, N.m): a 5 mN.m pulse from 1.0 s to 1.2 s, which excites the link mode."
-  RELTOL_TEXT "the CVODE relative tolerance of the reference run (the FMU's default rtol); an importer that passes it to fmi2SetupExperiment gets the same integration."
+  RELTOL_TEXT "the comparison tolerance: the reference is the exact held-input solution (solver = exact_hold, the default), which uses no tolerance; with solver = cvode, a RelTol passed to fmi2SetupExperiment becomes CVODE's relative tolerance."
   STOP_TIME 5 STEP_SIZE 0.001 OUTPUT_INTERVAL 0.01 HOLD 0.01 REL_TOL 1e-11
   OUTPUTS theta alpha theta_dot alpha_dot tip
   SIGNALS "V_m=step(0.5, 1)+step(1.5, -2)+step(2.5, 1)+sine(0.5, 1, 3, 5)"

@@ -10,3 +10,9 @@ add_library(flm_design STATIC
   src/zoh.cpp)
 target_include_directories(flm_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_design PUBLIC Eigen3::Eigen PRIVATE flm_warnings)
+# One translation unit: the files share Eigen's dense decompositions (eigenvalues, Schur, SVD, LU, QR)
+# and dynamic-size products, which a unity build instantiates and optimises once instead of in every file.
+# zoh.cpp stays apart: the plant FMU needs only the zero-order hold, and a static library's unity object
+# would bring every design routine into its binary.
+set_target_properties(flm_design PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+set_source_files_properties(src/zoh.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

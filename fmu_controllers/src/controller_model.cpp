@@ -58,13 +58,4 @@ void controller_model::declare_eq16(eq16_block& b) {
         .describe("Eq. 16 controller state");
 }
 
-fmu::model_info controller_info(const std::string& id, const std::string& description) {
-    fmu::model_info info;
-    info.model_identifier = id;
-    info.model_name = id;
-    info.description = description;
-    info.experiment = {0.0, 5.0, std::nullopt, 1e-4};
-    return info;
-}
-
 } // namespace flm::controllers

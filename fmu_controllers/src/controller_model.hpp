@@ -5,8 +5,9 @@
 
 #include <string>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
+#include "controller_info.hpp"
 #include "flm/design/hinf_synthesis.hpp"
 #include "flm/fmu/model.hpp"
 #include "flm/plant/plant_parameters.hpp"
@@ -56,8 +57,5 @@ protected:
     /// states as locals x_k[i].
     void declare_eq16(eq16_block& b);
 };
-
-/// Every controller's model_info: co-simulation, the paper's default experiment.
-[[nodiscard]] fmu::model_info controller_info(const std::string& id, const std::string& description);
 
 } // namespace flm::controllers

@@ -3,13 +3,13 @@
 // The derivative acts on the measured hub velocity, not on the error, so a reference step
 // gives no derivative kick (the paper does not say; this is the usual choice).
 
-#include "controller_model.hpp"
+#include "controller_info.hpp"
 
 namespace {
 
-class pd_controller final : public flm::controllers::controller_model {
+class pd_controller final : public flm::fmu::model {
 public:
-    explicit pd_controller(flm::fmu::model_context ctx) : controller_model(std::move(ctx)) {
+    explicit pd_controller(flm::fmu::model_context ctx) : model(std::move(ctx)) {
         parameter("K_p", &K_p_).unit("V/rad").describe("Proportional gain (Table 2: 100)");
         parameter("K_d", &K_d_).describe("Derivative gain on the hub velocity, V.s/rad (Table 2: 2)");
         input("r", &r_).unit("rad").describe("Reference hub angle");

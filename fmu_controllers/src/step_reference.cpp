@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controller_model.hpp"
+#include "controller_info.hpp"
 
 namespace {
 

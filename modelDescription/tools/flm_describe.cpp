@@ -5,12 +5,23 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "flm/fmu/guid.hpp"
 #include "model_description_writer.hpp"
 
 namespace {
+
+std::string read_file(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    if (!f && !f.eof())
+        throw std::runtime_error("cannot read " + path);
+    if (text.empty())
+        throw std::runtime_error(path + ": the model's documentation is missing or empty");
+    return text;
+}
 
 void write_file(const std::string& path, const std::string& text) {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
@@ -22,13 +33,15 @@ void write_file(const std::string& path, const std::string& text) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string xml_path, html_path, expect_id, version;
+    std::string xml_path, html_path, doc_path, expect_id, version;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i];
         if (key == "--xml")
             xml_path = argv[i + 1];
         else if (key == "--html")
             html_path = argv[i + 1];
+        else if (key == "--doc")
+            doc_path = argv[i + 1];
         else if (key == "--model-identifier")
             expect_id = argv[i + 1];
         else if (key == "--version")
@@ -40,7 +53,8 @@ int main(int argc, char** argv) {
     }
     if (xml_path.empty() || version.empty()) {
         std::fprintf(stderr,
-                     "usage: flm_describe --xml FILE --version V [--html FILE] [--model-identifier ID]\n");
+                     "usage: flm_describe --xml FILE --version V [--html FILE [--doc FRAGMENT]] "
+                     "[--model-identifier ID]\n");
         return 2;
     }
     try {
@@ -54,7 +68,8 @@ int main(int argc, char** argv) {
         const flm::fmu::generation_info gen{version, "flm-fmu " + version};
         write_file(xml_path, flm::fmu::write_model_description(info, m->variables(), gen));
         if (!html_path.empty())
-            write_file(html_path, flm::fmu::write_documentation(info, m->variables(), gen));
+            write_file(html_path, flm::fmu::write_documentation(info, m->variables(), gen,
+                                                                doc_path.empty() ? std::string() : read_file(doc_path)));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "flm_describe: %s\n", e.what());
         return 1;

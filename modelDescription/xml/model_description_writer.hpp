@@ -17,9 +17,11 @@ struct generation_info {
 [[nodiscard]] std::string write_model_description(const model_info& info, const variable_table& table,
                                                   const generation_info& gen);
 
-/// documentation/index.html: the variables as a table (same source, HTML-escaped).
+/// documentation/index.html: the model's own text (an HTML fragment the model provides: what it is,
+/// its equations, the paper it comes from, a usage example; inserted as it is), then the variables as a
+/// table (same source as the XML, HTML-escaped).
 [[nodiscard]] std::string write_documentation(const model_info& info, const variable_table& table,
-                                              const generation_info& gen);
+                                              const generation_info& gen, const std::string& model_html = {});
 
 /// FMI 2.0 InitialUnknowns: outputs with initial approx/calculated and calculated parameters.
 [[nodiscard]] bool is_initial_unknown(const variable_spec& spec);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 namespace flm::design {
 
@@ -104,18 +105,26 @@ double relative_care_residual(const Eigen::Ref<const Eigen::MatrixXd>& A,
     return denom > 0.0 ? Res.norm() / denom : Res.norm();
 }
 
+Eigen::VectorXcd eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& A, const std::string& what) {
+    require_square(A, what, true);
+    require_finite(A, what);
+    if (A.size() == 0) {
+        return {};
+    }
+    Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
+    if (es.info() != Eigen::Success) {
+        throw design_error("flm::design: the eigenvalue iteration on " + what +
+                           " did not converge; check its scaling");
+    }
+    return es.eigenvalues();
+}
+
 double spectral_abscissa(const Eigen::Ref<const Eigen::MatrixXd>& A) {
     FLM_DESIGN_THROW_UNLESS(A.rows() == A.cols(), "spectral_abscissa needs a square matrix");
     if (A.size() == 0) {
         return -std::numeric_limits<double>::infinity();
     }
-    require_finite(A, "A in spectral_abscissa");
-    Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-    if (es.info() != Eigen::Success) {
-        throw design_error("flm::design::spectral_abscissa: the eigenvalue iteration did not converge; "
-                           "check the matrix scaling");
-    }
-    return es.eigenvalues().real().maxCoeff();
+    return eigenvalues(A, "A in spectral_abscissa").real().maxCoeff();
 }
 
 bool is_hurwitz(const Eigen::Ref<const Eigen::MatrixXd>& A, double margin) {
@@ -130,16 +139,12 @@ std::optional<std::complex<double>> pbh(const Eigen::MatrixXd& A, const Eigen::M
     if (n == 0) {
         return std::nullopt;
     }
-    Eigen::EigenSolver<Eigen::MatrixXd> es(A, false);
-    if (es.info() != Eigen::Success) {
-        throw design_error(
-            "flm::design: eigenvalues of A did not converge in the PBH test; check A's scaling");
-    }
+    const Eigen::VectorXcd lambdas = eigenvalues(A, "A in the PBH test");
     Eigen::MatrixXd AB(n, n + B.cols());
     AB << A, B;
     const double scale = std::max(1.0, AB.norm());
     for (Eigen::Index i = 0; i < n; ++i) {
-        const std::complex<double> lambda = es.eigenvalues()(i);
+        const std::complex<double> lambda = lambdas(i);
         if (lambda.real() < re_min || lambda.real() > re_max) {
             continue;
         }

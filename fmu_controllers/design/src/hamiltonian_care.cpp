@@ -29,13 +29,9 @@ Eigen::MatrixXd hamiltonian_matrix(const Eigen::Ref<const Eigen::MatrixXd>& A,
 double hamiltonian_axis_distance(const Eigen::Ref<const Eigen::MatrixXd>& H) {
     require_square(H, "H in hamiltonian_axis_distance");
     require_finite(H, "H in hamiltonian_axis_distance");
-    Eigen::EigenSolver<Eigen::MatrixXd> es(H, false);
-    if (es.info() != Eigen::Success) {
-        throw design_error("flm::design::hamiltonian_axis_distance: the eigenvalue iteration on the "
-                           "Hamiltonian did not converge; check the scaling of A, G and Q");
-    }
+    const Eigen::VectorXcd lambdas = eigenvalues(H, "the Hamiltonian (check the scaling of A, G and Q)");
     const double scale = std::max(1.0, H.cwiseAbs().colwise().sum().maxCoeff());
-    return es.eigenvalues().real().cwiseAbs().minCoeff() / scale;
+    return lambdas.real().cwiseAbs().minCoeff() / scale;
 }
 
 Eigen::MatrixXd solve_lyapunov(const Eigen::Ref<const Eigen::MatrixXd>& A,

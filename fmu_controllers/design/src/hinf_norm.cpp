@@ -6,7 +6,6 @@
 #include <limits>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
@@ -71,11 +70,7 @@ double hinf_norm(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<co
     if (n == 0 || m == 0 || p == 0) {
         return sigma_max_static(Dm);
     }
-    Eigen::EigenSolver<Eigen::MatrixXd> es(Am, false);
-    if (es.info() != Eigen::Success) {
-        throw design_error("flm::design::hinf_norm: eigenvalues of A did not converge; check A's scaling");
-    }
-    const Eigen::VectorXcd poles = es.eigenvalues();
+    const Eigen::VectorXcd poles = eigenvalues(Am, "A in hinf_norm");
     if (poles.real().maxCoeff() >= 0.0) {
         return std::numeric_limits<double>::infinity();
     }
@@ -104,14 +99,11 @@ double hinf_norm(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<co
         H << Am - Bm * RinvDtC, -gamma * Bm * RinvBt,
             gamma * Cm.transpose() * Eigen::PartialPivLU<Eigen::MatrixXd>(S).solve(Cm),
             -Am.transpose() + Cm.transpose() * Dm * RinvBt;
-        Eigen::EigenSolver<Eigen::MatrixXd> hs(H, false);
-        if (hs.info() != Eigen::Success) {
-            throw design_error("flm::design::hinf_norm: eigenvalues of the Hamiltonian did not converge");
-        }
+        const Eigen::VectorXcd lambdas = eigenvalues(H, "the Hamiltonian in hinf_norm");
         const double scale = std::max(1.0, H.cwiseAbs().colwise().sum().maxCoeff());
         std::vector<double> omegas{0.0};
         for (Eigen::Index i = 0; i < 2 * n; ++i) {
-            const std::complex<double> lambda = hs.eigenvalues()(i);
+            const std::complex<double> lambda = lambdas(i);
             if (std::abs(lambda.real()) <= 1e-9 * scale && lambda.imag() > 0.0) {
                 omegas.push_back(lambda.imag());
             }

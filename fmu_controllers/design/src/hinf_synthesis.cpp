@@ -134,8 +134,7 @@ gamma_iteration test_normalised(const generalised_plant& P, double gamma, Eigen:
     if (!is_positive_semidefinite(Y, psd_tol)) {
         return fail(hinf_failure::y_not_psd, "min eigenvalue " + std::to_string(min_symmetric_eigenvalue(Y)));
     }
-    Eigen::EigenSolver<Eigen::MatrixXd> es(X * Y, false);
-    const double rho = es.eigenvalues().cwiseAbs().maxCoeff();
+    const double rho = eigenvalues(X * Y, "X_inf Y_inf").cwiseAbs().maxCoeff();
     if (!(rho < gamma * gamma)) {
         return fail(hinf_failure::spectral_radius,
                     "rho = " + std::to_string(rho) + ", gamma^2 = " + std::to_string(gamma * gamma));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "flm/design/zoh.hpp"
+#include "flm/design/checks.hpp"
 #include "flm/plant/state_space.hpp"
 #include "flm/plant/table1.hpp"
 
@@ -168,10 +169,8 @@ design::closed_loop continuous_loop(const plant::plant_parameters& p, const loop
 }
 
 std::vector<std::complex<double>> closed_loop_eigenvalues(const design::closed_loop& cl) {
-    Eigen::EigenSolver<Eigen::MatrixXd> es(cl.A, false);
-    if (es.info() != Eigen::Success)
-        throw std::runtime_error("closed_loop_eigenvalues: the eigenvalue iteration did not converge");
-    std::vector<std::complex<double>> ev(es.eigenvalues().begin(), es.eigenvalues().end());
+    const Eigen::VectorXcd lambdas = design::eigenvalues(cl.A, "the closed loop's A");
+    std::vector<std::complex<double>> ev(lambdas.begin(), lambdas.end());
     std::sort(ev.begin(), ev.end(), [](const auto& a, const auto& b) {
         return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
     });

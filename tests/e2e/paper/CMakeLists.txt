@@ -16,12 +16,12 @@ else()
 endif()
 add_test(NAME flm_paper_e2e_run COMMAND flm-cosim ${paper_args})
 set_tests_properties(flm_paper_e2e_run PROPERTIES LABELS e2e FIXTURES_SETUP flm_paper_results TIMEOUT 900)
-# The same runs with the plant's exact held-input solver, figures aside.
-set(exact_results ${CMAKE_CURRENT_BINARY_DIR}/results_exact_hold)
-list(TRANSFORM paper_args REPLACE "^${results}$" "${exact_results}")
-add_test(NAME flm_paper_e2e_run_exact_hold
-  COMMAND flm-cosim ${paper_args} --no-figures --set plant.solver=exact_hold)
-set_tests_properties(flm_paper_e2e_run_exact_hold PROPERTIES
+# The same runs with the plant's other solver, CVODE (the shipped default is exact_hold), figures aside.
+set(cvode_results ${CMAKE_CURRENT_BINARY_DIR}/results_cvode)
+list(TRANSFORM paper_args REPLACE "^${results}$" "${cvode_results}")
+add_test(NAME flm_paper_e2e_run_cvode
+  COMMAND flm-cosim ${paper_args} --no-figures --set plant.solver=cvode)
+set_tests_properties(flm_paper_e2e_run_cvode PROPERTIES
   LABELS e2e FIXTURES_SETUP flm_paper_results RESOURCE_LOCK flm_paper_cpu TIMEOUT 900)
 set_tests_properties(flm_paper_e2e_run PROPERTIES RESOURCE_LOCK flm_paper_cpu)
 
@@ -31,7 +31,7 @@ cmake_path(SET golden_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../exampl
 target_compile_definitions(flm_paper_e2e_tests PRIVATE
   FLM_COSIM="$<TARGET_FILE:flm-cosim>"
   FLM_PAPER_RESULTS="${results}"
-  FLM_PAPER_EXACT_RESULTS="${exact_results}"
+  FLM_PAPER_CVODE_RESULTS="${cvode_results}"
   FLM_PAPER_SUBSET=${subset}
   FLM_PAPER_SSP_DIR="${FLM_PAPER_SSP_DIR}"
   FLM_PAPER_VALUES_CSV="${values_csv}"
@@ -43,3 +43,13 @@ add_dependencies(flm_paper_e2e_tests flm-cosim flm_paper_ssp)
 gtest_discover_tests(flm_paper_e2e_tests
   PROPERTIES LABELS e2e FIXTURES_REQUIRED flm_paper_results TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
+
+# The two plant solvers on every scenario of the study (its own file, so that it uses only the
+# command line's results and none of the study engine's internals).
+add_executable(flm_paper_solvers_tests solver_agreement_test.cpp)
+target_compile_definitions(flm_paper_solvers_tests PRIVATE
+  FLM_PAPER_RESULTS="${results}" FLM_PAPER_CVODE_RESULTS="${cvode_results}" FLM_PAPER_SUBSET=${subset})
+target_link_libraries(flm_paper_solvers_tests PRIVATE flm_paper_metrics GTest::gtest_main flm_warnings)
+add_dependencies(flm_paper_solvers_tests flm-cosim flm_paper_ssp)
+gtest_discover_tests(flm_paper_solvers_tests
+  PROPERTIES LABELS e2e FIXTURES_REQUIRED flm_paper_results TIMEOUT 600 DISCOVERY_TIMEOUT 60)

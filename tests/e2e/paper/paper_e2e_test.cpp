@@ -256,10 +256,10 @@ TEST(PaperE2E, MatchesTheGoldenMetrics) {
     expect_matches_golden(results);
 }
 
-// The same study with the plant's exact held-input solver (flm-cosim paper --set plant.solver=exact_hold):
-// the two plant solvers agree on every metric within the golden tolerance.
-TEST(PaperE2E, ExactHoldPlantMatchesTheGoldenMetrics) {
-    expect_matches_golden(FLM_PAPER_EXACT_RESULTS);
+// The same study with the plant's CVODE solver (flm-cosim paper --set plant.solver=cvode; the shipped
+// default is exact_hold): it matches the golden metrics too (solver_agreement_test.cpp compares the two).
+TEST(PaperE2E, CvodePlantMatchesTheGoldenMetrics) {
+    expect_matches_golden(FLM_PAPER_CVODE_RESULTS);
 }
 
 TEST(PaperE2E, ReportHasEveryTableAndTheNotes) {

@@ -3,7 +3,7 @@
 set(md_schema "${FLM_SHARED_DIR}/fmi2-schema/fmi2ModelDescription.xsd")
 set(md_test_lag_so "${PROJECT_BINARY_DIR}/fmu_staging/flm_test_lag/binaries/linux64/flm_test_lag.so")
 
-foreach(name rules guid state_io)
+foreach(name rules guid state_io indexed_variables)
   add_executable(md_${name}_test ${name}_test.cpp)
   target_link_libraries(md_${name}_test PRIVATE flm_fmu_core GTest::gtest_main flm_warnings)
   gtest_discover_tests(md_${name}_test PROPERTIES LABELS unit)
@@ -13,6 +13,10 @@ add_executable(md_xml_writer_test xml_writer_test.cpp)
 target_compile_definitions(md_xml_writer_test PRIVATE FLM_FMI2_SCHEMA="${md_schema}")
 target_link_libraries(md_xml_writer_test PRIVATE flm_fmu_xml LibXml2::LibXml2 GTest::gtest_main flm_warnings)
 gtest_discover_tests(md_xml_writer_test PROPERTIES LABELS unit)
+
+add_executable(md_documentation_writer_test documentation_writer_test.cpp)
+target_link_libraries(md_documentation_writer_test PRIVATE flm_fmu_xml GTest::gtest_main flm_warnings)
+gtest_discover_tests(md_documentation_writer_test PROPERTIES LABELS unit)
 
 # The artifact test links the model's object code, so it compares the zip with the very table
 # that produced it, and needs the packaged FMU and the describe tool to exist.

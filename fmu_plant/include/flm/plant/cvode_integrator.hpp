@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/plant/state_space.hpp"
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <cstddef>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/plant/state_space.hpp"
 

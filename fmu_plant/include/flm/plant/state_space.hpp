@@ -1,7 +1,7 @@
 #pragma once
 // The linear model of paper Eq. (1)-(2): x = [theta, alpha, theta_dot, alpha_dot].
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/plant/plant_parameters.hpp"
 

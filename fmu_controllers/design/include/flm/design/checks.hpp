@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/design/errors.hpp"
 
@@ -43,6 +43,13 @@ void require_symmetric(const Eigen::Ref<const Eigen::MatrixXd>& M, const std::st
                                             const Eigen::Ref<const Eigen::MatrixXd>& G,
                                             const Eigen::Ref<const Eigen::MatrixXd>& Q,
                                             const Eigen::Ref<const Eigen::MatrixXd>& X);
+
+/// Eigenvalues of a square matrix (eigenvalues only, unordered): the library's one eigenvalue solver, so
+/// that the decomposition is compiled once. `what` names the matrix in the error message.
+/// @throws std::invalid_argument unless A is square and finite; design_error if the iteration does not
+///         converge.
+[[nodiscard]] Eigen::VectorXcd eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                           const std::string& what = "the matrix");
 
 /// Largest real part of the eigenvalues of a square matrix (-inf for an empty one).
 [[nodiscard]] double spectral_abscissa(const Eigen::Ref<const Eigen::MatrixXd>& A);

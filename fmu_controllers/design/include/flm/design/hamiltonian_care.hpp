@@ -9,7 +9,7 @@
 // solved for X in the least-squares sense; X is then refined by Newton (Kleinman) steps on the residual,
 // each a Lyapunov equation solved by a complex Schur (Bartels-Stewart) back substitution.
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/design/errors.hpp"
 

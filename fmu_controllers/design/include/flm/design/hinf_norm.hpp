@@ -1,7 +1,7 @@
 #pragma once
 // H-infinity norm of a stable LTI system, the quantity of paper Eq. (13) and Fig. 6.
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/design/errors.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // Linear-quadratic regulator, paper Eq. (4)-(7).
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/design/hamiltonian_care.hpp"
 

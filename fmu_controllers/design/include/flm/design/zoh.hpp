@@ -4,7 +4,7 @@
 // Dynamic sizes: it serves the 4-state plant (Eq. 1), controllers and closed loops alike.
 // Generic linear-systems code: it knows nothing of the plant or of FMI.
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace flm::design {
 

@@ -2,7 +2,7 @@
 // The flexible-link manipulator's designs: the paper's LQR (Eq. 4-7) and PD/H-infinity (Eq. 8, 16) closed
 // loops, and flm-fmu's own robust H-infinity controller (design_flm_hinf).
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/design/hinf_synthesis.hpp"
 #include "flm/plant/plant_parameters.hpp"
