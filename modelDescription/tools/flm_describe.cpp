@@ -52,9 +52,8 @@ int main(int argc, char** argv) {
         }
     }
     if (xml_path.empty() || version.empty()) {
-        std::fprintf(stderr,
-                     "usage: flm_describe --xml FILE --version V [--html FILE [--doc FRAGMENT]] "
-                     "[--model-identifier ID]\n");
+        std::fprintf(stderr, "usage: flm_describe --xml FILE --version V [--html FILE [--doc FRAGMENT]] "
+                             "[--model-identifier ID]\n");
         return 2;
     }
     try {
@@ -68,8 +67,9 @@ int main(int argc, char** argv) {
         const flm::fmu::generation_info gen{version, "flm-fmu " + version};
         write_file(xml_path, flm::fmu::write_model_description(info, m->variables(), gen));
         if (!html_path.empty())
-            write_file(html_path, flm::fmu::write_documentation(info, m->variables(), gen,
-                                                                doc_path.empty() ? std::string() : read_file(doc_path)));
+            write_file(html_path,
+                       flm::fmu::write_documentation(info, m->variables(), gen,
+                                                     doc_path.empty() ? std::string() : read_file(doc_path)));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "flm_describe: %s\n", e.what());
         return 1;

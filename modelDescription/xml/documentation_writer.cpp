@@ -35,8 +35,8 @@ std::string start_cell(const variable& v) {
 
 } // namespace
 
-std::string write_documentation(const model_info& info, const variable_table& table, const generation_info& gen,
-                                const std::string& model_html) {
+std::string write_documentation(const model_info& info, const variable_table& table,
+                                const generation_info& gen, const std::string& model_html) {
     std::string h;
     h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>" + esc(info.model_name) +
          "</title></head>\n<body>\n";

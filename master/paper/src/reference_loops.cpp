@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "flm/design/zoh.hpp"
 #include "flm/design/checks.hpp"
+#include "flm/design/zoh.hpp"
 #include "flm/plant/state_space.hpp"
 #include "flm/plant/table1.hpp"
 

@@ -15,7 +15,8 @@ TEST(DocumentationWriter, TheModelsTextComesBeforeTheVariableTable) {
     (void)m.parameter("K_p", &m.r[0]).unit("V/rad").describe("gain <V per rad>");
     const flm::fmu::generation_info gen{"1.0", "flm-fmu 1.0"};
     const std::string fragment = "<h2>Equations</h2>\n<pre>V_m = K_p (r - theta)</pre>";
-    const std::string html = flm::fmu::write_documentation(flm_test::small_info(), m.variables(), gen, fragment);
+    const std::string html =
+        flm::fmu::write_documentation(flm_test::small_info(), m.variables(), gen, fragment);
     const auto text = html.find(fragment);
     const auto table = html.find("<h2>Variables</h2>");
     ASSERT_NE(text, std::string::npos) << html; // inserted as it is, not escaped

@@ -27,7 +27,9 @@ template <bool RowMajor> struct dense {
     [[nodiscard]] long cols() const { return static_cast<long>(cols_); }
     [[nodiscard]] long rowStride() const { return RowMajor ? cols() : 1; }
     [[nodiscard]] long colStride() const { return RowMajor ? 1 : rows(); }
-    double& operator()(std::size_t i, std::size_t j) { return RowMajor ? v[i * cols_ + j] : v[j * rows_ + i]; }
+    double& operator()(std::size_t i, std::size_t j) {
+        return RowMajor ? v[i * cols_ + j] : v[j * rows_ + i];
+    }
     std::size_t rows_, cols_;
     std::vector<double> v;
 };
@@ -83,8 +85,8 @@ TEST(IndexedVariables, VectorsOfEitherOrientationAndBothNamingStyles) {
     std::array<double, 2> plain{};
     (void)m.vector_parameter("B_k", column);
     (void)m.vector_variables(declared_as::local, "x_k", flm::fmu::real_matrix_of(row));
-    (void)m.vector_variables(declared_as::calculated_parameter, "K",
-                             real_matrix{plain.data(), 2, 1, 1, 1}, index_style::subscript);
+    (void)m.vector_variables(declared_as::calculated_parameter, "K", real_matrix{plain.data(), 2, 1, 1, 1},
+                             index_style::subscript);
     const std::vector<std::string> expected = {"B_k[1]", "B_k[2]", "B_k[3]", "B_k[4]", "x_k[1]",
                                                "x_k[2]", "x_k[3]", "K_1",    "K_2"};
     EXPECT_EQ(m.names(), expected);
@@ -115,7 +117,8 @@ TEST(IndexedVariables, EmptyMatricesNonVectorsAndDuplicatesAreRefused) {
     indexed_model m;
     dense<false> a(2, 2);
     EXPECT_THROW((void)m.vector_parameter("V", a), flm::fmu::declaration_error);
-    EXPECT_THROW((void)m.matrix_variables(declared_as::parameter, "E", real_matrix{}), flm::fmu::declaration_error);
+    EXPECT_THROW((void)m.matrix_variables(declared_as::parameter, "E", real_matrix{}),
+                 flm::fmu::declaration_error);
     double x = 0.0;
     (void)m.parameter("A[1,1]", &x);
     EXPECT_THROW((void)m.matrix_parameter("A", a), flm::fmu::declaration_error);
