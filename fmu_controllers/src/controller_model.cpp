@@ -54,8 +54,7 @@ void controller_model::declare_eq16(eq16_block& b) {
     vector_parameter("B_k", b.lti.B).describe("Eq. 16 input matrix B_k (alpha)");
     vector_parameter("C_k", b.lti.C).describe("Eq. 16 output matrix C_k (= F)");
     parameter("D_k", &b.lti.D(0, 0)).describe("Eq. 16 feedthrough (0 for the central controller)");
-    vector_variables(fmu::declared_as::local, "x_k", fmu::real_matrix_of(b.x_k))
-        .describe("Eq. 16 controller state");
+    vector_variables(fmu::declared_as::local, "x_k", b.x_k).describe("Eq. 16 controller state");
 }
 
 } // namespace flm::controllers

@@ -29,12 +29,11 @@ public:
         calculated_parameter("gamma_opt", &gamma_opt_).describe("Estimated optimal H-infinity level");
         // The synthesised controller itself, so that users and tests can inspect it.
         using flm::fmu::declared_as;
-        matrix_variables(declared_as::calculated_parameter, "A_k", flm::fmu::real_matrix_of(k_.A))
+        matrix_variables(declared_as::calculated_parameter, "A_k", k_.A)
             .describe("Designed controller matrix A_k");
-        matrix_variables(declared_as::calculated_parameter, "B_k", flm::fmu::real_matrix_of(k_.B))
+        matrix_variables(declared_as::calculated_parameter, "B_k", k_.B)
             .describe("Designed controller matrix B_k (columns r, theta, alpha, theta_dot, alpha_dot)");
-        vector_variables(declared_as::calculated_parameter, "C_k", flm::fmu::real_matrix_of(k_.C))
-            .describe("Designed controller C_k");
+        vector_variables(declared_as::calculated_parameter, "C_k", k_.C).describe("Designed controller C_k");
         input("r", &y_[0]).unit("rad").describe("Reference hub angle");
         input("theta", &y_[1]).unit("rad").describe("Measured hub angle");
         input("alpha", &y_[2]).unit("rad").describe("Measured link deflection");
@@ -42,8 +41,7 @@ public:
         input("alpha_dot", &y_[4]).unit("rad/s").describe("Measured deflection velocity");
         // The central controller has D_k = 0: V_m depends on the inputs only through its state.
         output("V_m", &V_m_).unit("V").describe("Motor voltage C_k x_k");
-        vector_variables(declared_as::local, "x_k", flm::fmu::real_matrix_of(x_k_))
-            .describe("Controller state");
+        vector_variables(declared_as::local, "x_k", x_k_).describe("Controller state");
     }
 
     void update_parameters() override {

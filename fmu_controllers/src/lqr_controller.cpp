@@ -18,7 +18,7 @@ public:
         parameter("q_3", &q_[2]).min(0).describe("Eq. 6 state weight on theta_dot (paper: 0)");
         parameter("q_4", &q_[3]).min(0).describe("Eq. 6 state weight on alpha_dot (paper: 0)");
         parameter("R", &R_).min(0).describe("Eq. 5 input weight (paper: 1)");
-        vector_variables(flm::fmu::declared_as::calculated_parameter, "K", flm::fmu::real_matrix_of(K_),
+        vector_variables(flm::fmu::declared_as::calculated_parameter, "K", K_,
                          flm::fmu::index_style::subscript)
             .describe("Eq. 4 LQR gain, designed from the parameters");
         calculated_parameter("N", &N_).unit("V/rad").describe("Reference gain N = K_1");

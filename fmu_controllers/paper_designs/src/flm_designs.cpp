@@ -61,18 +61,16 @@ closed_loop pd_hinf_closed_loop(const plant::plant_parameters& p, double K_p, do
     require_size(hinf.B_k, nk, 1, "B_k of the PD/H-infinity controller (input alpha)");
     require_size(hinf.C_k, 1, nk, "C_k of the PD/H-infinity controller (output u_hinf)");
     require_size(hinf.D_k, 1, 1, "D_k of the PD/H-infinity controller");
-    const plant::state_space_model m = plant::state_space(p);
-    const Eigen::RowVector4d K_pd(K_p, 0.0, K_d, 0.0);
-    Eigen::RowVectorXd u_row(4 + nk); // u = -K_pd x + D_k alpha + C_k x_k + K_p r
-    u_row << -K_pd + hinf.D_k(0, 0) * Eigen::RowVector4d(0.0, 1.0, 0.0, 0.0), hinf.C_k;
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4 + nk, 4 + nk);
-    A.topLeftCorner(4, 4) = m.A;
-    A.topRows(4) += m.B * u_row;
-    A.block(4, 1, nk, 1) = hinf.B_k; // x_k' = A_k x_k + B_k alpha
-    A.bottomRightCorner(nk, nk) = hinf.A_k;
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(4 + nk, 1);
-    B.topRows(4) = m.B * K_p;
-    return make_outputs(A, B, u_row, K_p);
+    // The same law on y = [r, theta, alpha, theta_dot, alpha_dot]: V_m = K_p (r - theta) - K_d theta_dot
+    // + C_k x_k + D_k alpha, x_k' = A_k x_k + B_k alpha.
+    state_space_controller k;
+    k.A_k = hinf.A_k;
+    k.B_k = Eigen::MatrixXd::Zero(nk, 5);
+    k.B_k.col(2) = hinf.B_k;
+    k.C_k = hinf.C_k;
+    k.D_k.resize(1, 5);
+    k.D_k << K_p, -K_p, hinf.D_k(0, 0), -K_d, 0.0;
+    return controller_closed_loop(p, k);
 }
 
 closed_loop controller_closed_loop(const plant::plant_parameters& p, const state_space_controller& K) {

@@ -84,7 +84,7 @@ TEST(IndexedVariables, VectorsOfEitherOrientationAndBothNamingStyles) {
     dense<true> row(1, 3);
     std::array<double, 2> plain{};
     (void)m.vector_parameter("B_k", column);
-    (void)m.vector_variables(declared_as::local, "x_k", flm::fmu::real_matrix_of(row));
+    (void)m.vector_variables(declared_as::local, "x_k", row);
     (void)m.vector_variables(declared_as::calculated_parameter, "K", real_matrix{plain.data(), 2, 1, 1, 1},
                              index_style::subscript);
     const std::vector<std::string> expected = {"B_k[1]", "B_k[2]", "B_k[3]", "B_k[4]", "x_k[1]",

@@ -2,6 +2,7 @@
 // The base class a model author subclasses: declare variables in the constructor, write the
 // equations in update_parameters/update_outputs/do_step. The framework does everything else.
 
+#include <concepts>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -38,7 +39,16 @@ struct real_matrix {
 
 /// Any dense type with data(), rows(), cols(), rowStride() and colStride() (Eigen's matrices, vectors,
 /// maps and blocks of them).
-template <class M> [[nodiscard]] real_matrix real_matrix_of(M& m) {
+template <class M>
+concept dense_matrix = requires(M& m) {
+    { m.data() } -> std::convertible_to<double*>;
+    m.rows();
+    m.cols();
+    m.rowStride();
+    m.colStride();
+};
+
+template <dense_matrix M> [[nodiscard]] real_matrix real_matrix_of(M& m) {
     return {m.data(), static_cast<std::size_t>(m.rows()), static_cast<std::size_t>(m.cols()),
             static_cast<std::ptrdiff_t>(m.rowStride()), static_cast<std::ptrdiff_t>(m.colStride())};
 }
@@ -161,12 +171,20 @@ protected:
     /// @throws declaration_error unless m has one row or one column (and is not empty).
     variable_group vector_variables(declared_as kind, std::string_view name, real_matrix v,
                                     index_style style = index_style::brackets);
+    template <dense_matrix M> variable_group matrix_variables(declared_as kind, std::string_view name, M& m) {
+        return matrix_variables(kind, name, real_matrix_of(m));
+    }
+    template <dense_matrix V>
+    variable_group vector_variables(declared_as kind, std::string_view name, V& v,
+                                    index_style style = index_style::brackets) {
+        return vector_variables(kind, name, real_matrix_of(v), style);
+    }
     /// Fixed parameters name[i,j] bound to the entries of m, e.g. matrix_parameter("A_k", A).
-    template <class M> variable_group matrix_parameter(std::string_view name, M& m) {
+    template <dense_matrix M> variable_group matrix_parameter(std::string_view name, M& m) {
         return matrix_variables(declared_as::parameter, name, real_matrix_of(m));
     }
     /// Fixed parameters name[i] bound to the entries of a vector, e.g. vector_parameter("B_k", B).
-    template <class V> variable_group vector_parameter(std::string_view name, V& v) {
+    template <dense_matrix V> variable_group vector_parameter(std::string_view name, V& v) {
         return vector_variables(declared_as::parameter, name, real_matrix_of(v));
     }
 
