@@ -315,16 +315,19 @@ std::size_t instance::lookup(const char* fn, fmi2ValueReference vr, var_type exp
 
 void instance::check_settable(const char* fn, const variable& v) const {
     const auto& s = v.spec;
-    const std::string who = std::string(fn) + ": '" + s.name + "' (" + std::string(to_string(s.causality)) +
-                            ", " + std::string(to_string(s.variability)) + ")";
+    // Built only for a refusal: this runs for every value of every fmi2Set call.
+    const auto who = [&] {
+        return std::string(fn) + ": '" + s.name + "' (" + std::string(to_string(s.causality)) + ", " +
+               std::string(to_string(s.variability)) + ")";
+    };
     if (s.causality == causality::input)
         return;
     if (s.causality == causality::parameter && s.variability != variability::constant) {
         if (s.variability == variability::tunable || phase_ != step_complete)
             return;
-        throw error(who + " is a fixed parameter and cannot be set after initialisation");
+        throw error(who() + " is a fixed parameter and cannot be set after initialisation");
     }
-    throw error(who + " cannot be set: only inputs and parameters can");
+    throw error(who() + " cannot be set: only inputs and parameters can");
 }
 
 template <class T, class Read>

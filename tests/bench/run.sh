@@ -44,9 +44,9 @@ fi
 
 echo "== flm-cosim bench"
 "$build/bin/flm-cosim" bench "${bench_args[@]}" | tee "$out/flm-cosim-bench.txt"
-echo "== flm-cosim bench, paper suite with the plant's exact_hold solver (the other rows repeat)"
-"$build/bin/flm-cosim" bench "${bench_args[@]}" --paper-option=--set=plant.solver=exact_hold |
-  tee "$out/flm-cosim-bench-exact-hold.txt"
+echo "== flm-cosim bench, paper suite with the plant's cvode solver (the default is exact_hold; the other rows repeat)"
+"$build/bin/flm-cosim" bench "${bench_args[@]}" --paper-option=--set=plant.solver=cvode |
+  tee "$out/flm-cosim-bench-cvode.txt"
 echo "== fmu_step_bench (Google Benchmark)"
 "$build/tests/bench/fmu_step_bench" "${gbench_args[@]}" | tee "$out/fmu_step_bench.txt"
 
@@ -56,8 +56,8 @@ echo "== fmu_step_bench (Google Benchmark)"
        "load average $(cut -d' ' -f1-3 /proc/loadavg) (at the end)"
   echo
   sed -n '/^| measurement/,/^$/p' "$out/flm-cosim-bench.txt"
-  echo "paper suite with plant.solver=exact_hold:"
-  grep -i '^| *flm-cosim paper' "$out/flm-cosim-bench-exact-hold.txt" || true
+  echo "paper suite with plant.solver=cvode:"
+  grep -i '^| *flm-cosim paper' "$out/flm-cosim-bench-cvode.txt" || true
   echo
   sed -n '/^FMU steps/,$p' "$out/fmu_step_bench.txt"
 } > "$out/summary.txt"

@@ -311,9 +311,9 @@ TEST(crosscheck_plant, ReferenceMatchesTheExactHeldInputSolution) {
         ASSERT_TRUE(v != nullptr && v->start.has_value()) << name;
         EXPECT_EQ(protocol::parse_double(*v->start), value) << name;
     }
-    // ReadMe.txt and RelTol (models.cmake) describe a CVODE integration: the default solver.
+    // ReadMe.txt (models.cmake) describes the exact held-input solution: the default solver.
     if (const auto* solver = md.find("solver")) {
-        EXPECT_EQ(solver->start.value_or(""), "cvode");
+        EXPECT_EQ(solver->start.value_or(""), "exact_hold");
     }
 
     const auto ss = plant::state_space(p);

@@ -3,6 +3,9 @@
 // back from the FMUs have the properties the controllers issue asks for.
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -215,6 +218,19 @@ TEST(closed_loops_from_fmus, designed_hinf_meets_the_acceptance_over_50_to_100_c
         }
         EXPECT_LE(m.peak_u, 10.0) << "L = " << L;
         ++idx;
+    }
+}
+
+// Each FMU's documentation/index.html says what the model is: the paper, its equations, a usage
+// example (flm_add_fmu's DOC text), and still lists the variables.
+TEST(documentation, every_controller_page_describes_its_model) {
+    for (const char* id :
+         {"flm_lqr", "flm_pd", "flm_hinf_paper", "flm_pd_hinf", "flm_hinf_designed", "flm_step"}) {
+        std::ifstream in(load(built_fmu(id)).dir() + "/documentation/index.html", std::ios::binary);
+        const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        for (const char* part : {"<h2>What it is</h2>", "<h2>Equations</h2>", "<h2>Usage</h2>",
+                                 "Robustness and Disturbance Rejection", "<h2>Variables</h2>"})
+            EXPECT_NE(page.find(part), std::string::npos) << id << ": no " << part;
     }
 }
 

@@ -3,6 +3,8 @@
 // "cvode" within the bounds, "exact_hold" to round-off (1e-12 rad).
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <tuple>
@@ -354,6 +356,18 @@ TEST(plant_parameters, a_logging_run_of_the_cvode_plant_has_no_solver_message) {
         EXPECT_EQ(r.message.find("CVODE"), std::string::npos) << r.message;
         EXPECT_EQ(r.status, fmi2OK) << r.message;
     }
+}
+
+// The FMU's documentation/index.html says what the model is (flm_add_fmu's DOC text): the paper, the
+// equations, the solvers, the admitted ranges and a usage example, before the variable table.
+TEST(plant_documentation, the_page_describes_the_model) {
+    std::ifstream in(load(built_fmu("flm_plant")).dir() + "/documentation/index.html", std::ios::binary);
+    const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* part :
+         {"Robustness and Disturbance Rejection", "x' = A x + B V_m + E tau_d", "<h2>Solvers</h2>",
+          "<h2>Accurate or refuses</h2>", "<h2>Usage</h2>", "<h2>Variables</h2>"})
+        EXPECT_NE(page.find(part), std::string::npos) << "no " << part;
+    EXPECT_LT(page.find("<h2>Usage</h2>"), page.find("<h2>Variables</h2>"));
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 // and every metric to the golden file's tolerance.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -89,7 +90,9 @@ TEST(PaperSolvers, EverySampleAgreesWithinTheBound) {
     }
     EXPECT_GT(runs, 0);
     EXPECT_LE(worst, signal_bound) << where;
-    RecordProperty("worst_relative_difference", std::to_string(worst) + " (" + where + ")");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3e", worst);
+    RecordProperty("worst_relative_difference", std::string(text) + " (" + where + ")");
 }
 
 // The golden file's tolerance (paper_e2e_test.cpp): 1e-6 relative plus 1e-9 absolute.
