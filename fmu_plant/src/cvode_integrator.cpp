@@ -1,5 +1,6 @@
 #include "flm/plant/cvode_integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -97,7 +98,7 @@ struct cvode_integrator::impl {
     double atol;
     reinit_policy policy;
     cvode_method method;
-    long max_steps = 500;
+    long max_steps = default_max_steps;
 
     double t = std::numeric_limits<double>::quiet_NaN();
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
@@ -190,13 +191,18 @@ struct cvode_integrator::impl {
     // CVODE's initial-step rule (a first-order step whose local error h^2/2 |x''| is half the
     // tolerance: h0 = 0.5 sqrt(2 / |x''|_wrms), Hindmarsh et al., CVODE's cvHin) with the exact second
     // derivative of the linear ODE, x'' = A (A x + B V_m + E tau_d), instead of cvHin's finite-difference
-    // estimate: saves its right-hand-side evaluations at every restart. At most the whole step.
+    // estimate: saves its right-hand-side evaluations at every restart. At most the whole step, at
+    // least cvHin's lower bound, 100 unit round-offs of the time (so that t + h0 > t).
     [[nodiscard]] double first_step(double t_end) const {
         const Eigen::Vector4d xdd = A * (A * x + B * V_m + E * tau_d);
         const Eigen::Vector4d w = (rtol * x.cwiseAbs().array() + atol).inverse().matrix();
         const double norm = std::sqrt(xdd.cwiseProduct(w).squaredNorm() / 4.0);
         const double span = t_end - t;
-        return norm * span * span > 2.0 ? 0.5 * std::sqrt(2.0 / norm) : span;
+        if (!(norm * span * span > 2.0))
+            return span;
+        const double lowest =
+            100.0 * std::numeric_limits<double>::epsilon() * std::max(std::fabs(t), std::fabs(t_end));
+        return std::min(span, std::max(0.5 * std::sqrt(2.0 / norm), lowest));
     }
 
     void load_state() noexcept { Eigen::Map<Eigen::Vector4d>(N_VGetArrayPointer(y.get())) = x; }
@@ -323,7 +329,6 @@ cvode_integrator::cvode_integrator(double rtol, double atol, reinit_policy polic
     }
     p->ctx.reset(c);
     p->y.reset(N_VNew_Serial(n_states, c));
-
     bool solver_ok = false;
     if (p->y && method == cvode_method::bdf) {
         p->J.reset(SUNDenseMatrix(n_states, n_states, c));

@@ -90,7 +90,7 @@ TEST_P(plant_open_loop, matches_the_exact_held_input_solution) {
     }
 }
 
-// The paper's lengths and the ends of the admitted range (0.30 and 1.20 m).
+// The paper's lengths and the ends of the project's sweeps (0.30 and 1.20 m).
 INSTANTIATE_TEST_SUITE_P(lengths, plant_open_loop,
                          ::testing::Combine(::testing::Values(0.3, 0.5, 0.75, 1.0, 1.2),
                                             ::testing::ValuesIn(solvers)));
@@ -282,8 +282,8 @@ TEST(plant_parameters, values_outside_the_admitted_ranges_are_refused) {
         double value;
     };
     for (const refused r :
-         {refused{"L", 1e-10}, refused{"L", 1e-5}, refused{"L", 0.0}, refused{"L", 0.29}, refused{"L", 1.21},
-          refused{"V_m", 1e308}, refused{"V_m", -100.5}, refused{"tau_d", 2.0}, refused{"K_s", 100.0},
+         {refused{"L", 1e-10}, refused{"L", 1e-5}, refused{"L", 0.0}, refused{"L", 0.2}, refused{"L", 1.3},
+          refused{"V_m", 1e308}, refused{"V_m", -120.5}, refused{"tau_d", 2.0}, refused{"K_s", 100.0},
           refused{"theta_0", 1e6}, refused{"disturbance_angle", 4.0}, refused{"V_max", 1e3}}) {
         for (const auto& solver : solvers) {
             SCOPED_TRACE(std::string(r.name) + " = " + std::to_string(r.value) + ", " + solver);
@@ -300,15 +300,16 @@ TEST(plant_parameters, values_outside_the_admitted_ranges_are_refused) {
         s.end_initialization();
         ASSERT_EQ(s.step(0, 1e-4), fmi2OK);
         EXPECT_EQ(s.set("V_m", 1e308), fmi2Error);
-        EXPECT_TRUE(s.sink().has_error_mentioning("'V_m' = 1e+308 is outside [-100, 100]"));
+        EXPECT_TRUE(s.sink().has_error_mentioning("'V_m' = 1e+308 is outside [-120, 120]"));
     }
 }
 
-// At the ends of the admitted ranges the FMU answers, and exactly: L = 0.30 m with V_m = 100 V over
-// one 0.1 ms step against the exact held-input solution (the unit tests check every range end).
+// At the ends of the admitted ranges the FMU answers, and exactly: L = 0.25 and 1.25 m with
+// V_m = +-120 V over 100 steps of 0.1 ms against the exact held-input solution (the unit tests check
+// every range end).
 TEST_P(plant_solver, the_ends_of_the_ranges_are_admitted_and_accurate) {
-    for (const double L : {0.3, 1.2}) {
-        for (const double V : {-100.0, 100.0}) {
+    for (const double L : {0.25, 1.25}) {
+        for (const double V : {-120.0, 120.0}) {
             fmu_session s("flm_plant");
             begin(s, GetParam());
             ASSERT_EQ(s.set("L", L), fmi2OK);

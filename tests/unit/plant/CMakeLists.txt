@@ -1,5 +1,5 @@
-# Plant unit tests (STYLE 6.7): Eq. (3) numbers, exact ZOH, and the CVODE wrapper against the exact
-# held-input solution.
+# Plant unit tests (STYLE 6.7): Eq. (3) numbers, the exact held-input solver, the CVODE wrapper, and
+# both solvers at the ends of every admitted range against an independent long-double solution.
 foreach(name state_space exact_hold cvode_integrator plant_accuracy)
   add_executable(plant_${name}_test ${name}_test.cpp)
   target_link_libraries(plant_${name}_test PRIVATE flm_cvode flm_design GTest::gtest_main flm_warnings)

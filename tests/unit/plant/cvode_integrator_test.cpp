@@ -327,19 +327,21 @@ TEST(PlantCvode, StatisticsAreCollectedOnlyWhenAsked) {
 
 // The defect: the statistics query asked the Adams set-up for linear-solver counters and CVODE
 // reported "Linear solver memory is NULL" through the error sink at every step. A successful run
-// says nothing now, with collection on or off and with either method.
+// says nothing now, with collection on or off, with either method, and late in a long run (where a
+// too small first step would make CVODE warn that t + h = t).
 TEST(PlantCvode, ASuccessfulRunSendsNoSolverMessage) {
     for (const cvode_method method : {cvode_method::adams, cvode_method::bdf}) {
         for (const bool collect : {false, true}) {
+            const double t0 = collect ? 1e6 : 0.0;
             std::vector<std::string> messages;
             cvode_integrator integ(cvode_integrator::default_rtol, cvode_integrator::default_atol,
                                    reinit_policy::every_step, method);
             integ.set_error_sink([&](const std::string& m) { messages.push_back(m); });
             integ.collect_statistics(collect);
-            integ.reset(plant_at(0.75), 0.0, Eigen::Vector4d::Zero());
+            integ.reset(plant_at(0.75), t0, Eigen::Vector4d::Zero());
             Eigen::Vector4d x;
             for (long k = 0; k < 100; ++k)
-                integ.advance(static_cast<double>(k + 1) * 1e-4, k % 2 == 0 ? 1.0 : -1.0, 0.0, x);
+                integ.advance(t0 + static_cast<double>(k + 1) * 1e-4, k % 2 == 0 ? 1.0 : -1.0, 0.0, x);
             (void)integ.stats();
             EXPECT_TRUE(messages.empty()) << (method == cvode_method::adams ? "adams" : "bdf")
                                           << (collect ? " collecting: " : ": ") << messages.front();

@@ -8,7 +8,7 @@
 
 namespace flm::plant::admitted {
 
-inline constexpr double voltage = 100.0;  ///< V: the paper's PD loop starts at K_p r = 100 V
+inline constexpr double voltage = 120.0;  ///< V: the paper's PD loop starts at K_p r = 100 V; 20 % margin
 inline constexpr double torque = 1.0;     ///< N.m: deflects the link by about 0.7 rad
 inline constexpr double angle = 100.0;    ///< rad: initial hub angle, about 16 turns
 inline constexpr double deflection = 1.5; ///< rad: a linear flexible link stays below a right angle

@@ -76,6 +76,9 @@ public:
     /// steps per communication step instead of BDF's 5.6, no linear algebra, about 0.6x BDF's time, and
     /// 3x smaller error (1.3e-9 vs 4.2e-9 rad over 5 s). tests/unit/plant/bench_cvode.cpp compares them.
     static constexpr cvode_method default_method = cvode_method::adams;
+    /// Internal steps allowed per advance(): CVODE's own default, 500, is too few for a 10 ms step at the
+    /// stiffest corner of the plant's admitted ranges (about 1000 there); beyond this CV_TOO_MUCH_WORK.
+    static constexpr long default_max_steps = 5000;
 
     /// @throws std::invalid_argument unless rtol and atol are finite and positive;
     ///         integrator_error if SUNDIALS cannot allocate its objects.
@@ -94,7 +97,7 @@ public:
     void set_policy(reinit_policy policy);
     [[nodiscard]] reinit_policy policy() const;
 
-    /// CVodeSetMaxNumSteps: internal steps allowed per advance() (CVODE's default is 500).
+    /// CVodeSetMaxNumSteps: internal steps allowed per advance() (default_max_steps).
     /// @throws std::invalid_argument unless mxstep > 0.
     void set_max_steps(long mxstep);
 
