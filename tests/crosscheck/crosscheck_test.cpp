@@ -32,9 +32,9 @@
 #include <gtest/gtest.h>
 
 #include "crosscheck_files.hpp"
+#include "flm/design/zoh.hpp"
 #include "flm/plant/plant_parameters.hpp"
 #include "flm/plant/state_space.hpp"
-#include "flm/plant/zoh.hpp"
 #include "fmu_harness.hpp"
 
 namespace flm::crosscheck {
@@ -311,16 +311,16 @@ TEST(crosscheck_plant, ReferenceMatchesTheExactHeldInputSolution) {
         ASSERT_TRUE(v != nullptr && v->start.has_value()) << name;
         EXPECT_EQ(protocol::parse_double(*v->start), value) << name;
     }
-    // ReadMe.txt and RelTol (models.cmake) describe a CVODE integration: the default solver.
+    // ReadMe.txt (models.cmake) describes the exact held-input solution: the default solver.
     if (const auto* solver = md.find("solver")) {
-        EXPECT_EQ(solver->start.value_or(""), "cvode");
+        EXPECT_EQ(solver->start.value_or(""), "exact_hold");
     }
 
     const auto ss = plant::state_space(p);
     Eigen::Matrix<double, 4, 2> BE;
     BE << ss.B, ss.E;
     const double h = f.opt.at("StepSize");
-    const auto z = plant::zoh_discretise(ss.A, BE, h);
+    const auto z = design::zoh_discretise(ss.A, BE, h);
     const auto column = [&](const std::string& name) {
         return static_cast<std::size_t>(std::find(f.in->names.begin(), f.in->names.end(), name) -
                                         f.in->names.begin());

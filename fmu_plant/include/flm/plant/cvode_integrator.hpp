@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "flm/plant/state_space.hpp"
 
@@ -43,14 +43,17 @@ enum class cvode_method {
     bdf,   ///< BDF, Newton iteration with the dense linear solver and the analytic Jacobian: for stiff ones
 };
 
-/// CVODE counters, cumulative over every (re)initialisation since reset() was first called.
+/// Work counters, cumulative since construction. The wrapper counts the right-hand-side and Jacobian
+/// evaluations (in its callbacks) and the re-initialisations itself, always. The other four are CVODE's
+/// and are gathered only while collect_statistics(true) is on (from then on): CVodeReInit resets them,
+/// so collecting means querying them at each re-initialisation, which an FMU step should not pay for.
 struct integrator_stats {
-    long num_steps = 0;             ///< CVodeGetNumSteps
-    long num_rhs_evals = 0;         ///< CVodeGetNumRhsEvals
-    long num_jac_evals = 0;         ///< CVodeGetNumJacEvals
-    long num_lin_setups = 0;        ///< CVodeGetNumLinSolvSetups
-    long num_err_test_fails = 0;    ///< CVodeGetNumErrTestFails
-    long num_nonlin_conv_fails = 0; ///< CVodeGetNumNonlinSolvConvFails
+    long num_steps = 0;             ///< CVodeGetNumSteps (collected)
+    long num_rhs_evals = 0;         ///< right-hand-side evaluations (counted by the wrapper)
+    long num_jac_evals = 0;         ///< analytic Jacobian evaluations, BDF only (counted by the wrapper)
+    long num_lin_setups = 0;        ///< CVodeGetNumLinSolvSetups, BDF only (collected)
+    long num_err_test_fails = 0;    ///< CVodeGetNumErrTestFails (collected)
+    long num_nonlin_conv_fails = 0; ///< CVodeGetNumNonlinSolvConvFails (collected)
     long num_reinits = 0;           ///< CVodeReInit calls made by this wrapper
 };
 
@@ -58,11 +61,12 @@ struct integrator_stats {
 /// a moved-from integrator throws std::logic_error from every member except time() and the destructor.
 class cvode_integrator {
 public:
-    /// Defaults chosen so that the held-input solution matches the exact one (zoh_discretise) within
-    /// 1e-8 rad over 1 s at L = 0.5, 0.75 and 1.0 m, at h = 1e-3 and 1e-4 s (measured worst 2.3e-9 rad;
-    /// rtol = 1e-10 gave 1.7e-8). See tests/unit/plant/cvode_integrator_test.cpp.
-    static constexpr double default_rtol = 1e-11;
-    static constexpr double default_atol = 1e-13;
+    /// Defaults chosen for the plant's accuracy bound, 1e-9 relative to the state's scale at the ends of
+    /// every admitted range (tests/unit/plant/plant_accuracy_test.cpp; the error grows in proportion to
+    /// rtol: worst 1.8e-10 at 1e-12, 1.8e-9 at 1e-11, which misses the bound). atol keeps rtol's accuracy
+    /// down to a state of 0.01 (rad, rad/s) and is 1e-14 absolute below.
+    static constexpr double default_rtol = 1e-12;
+    static constexpr double default_atol = 1e-14;
     /// every_step: continuing the BDF history across a jump in the held input (on_demand) makes CVODE's
     /// error test fail repeatedly at these tolerances (CV_ERR_FAILURE, h -> 1e-11); CVODE's guide advises
     /// re-initialising at discontinuities of the right-hand side.
@@ -72,6 +76,9 @@ public:
     /// steps per communication step instead of BDF's 5.6, no linear algebra, about 0.6x BDF's time, and
     /// 3x smaller error (1.3e-9 vs 4.2e-9 rad over 5 s). tests/unit/plant/bench_cvode.cpp compares them.
     static constexpr cvode_method default_method = cvode_method::adams;
+    /// Internal steps allowed per advance(): CVODE's own default, 500, is too few for a 10 ms step at the
+    /// stiffest corner of the plant's admitted ranges (about 1000 there); beyond this CV_TOO_MUCH_WORK.
+    static constexpr long default_max_steps = 5000;
 
     /// @throws std::invalid_argument unless rtol and atol are finite and positive;
     ///         integrator_error if SUNDIALS cannot allocate its objects.
@@ -90,7 +97,7 @@ public:
     void set_policy(reinit_policy policy);
     [[nodiscard]] reinit_policy policy() const;
 
-    /// CVodeSetMaxNumSteps: internal steps allowed per advance() (CVODE's default is 500).
+    /// CVodeSetMaxNumSteps: internal steps allowed per advance() (default_max_steps).
     /// @throws std::invalid_argument unless mxstep > 0.
     void set_max_steps(long mxstep);
 
@@ -116,6 +123,8 @@ public:
     [[nodiscard]] double time() const noexcept;
     [[nodiscard]] const Eigen::Vector4d& state() const;
     [[nodiscard]] integrator_stats stats() const;
+    /// Starts (or stops) gathering CVODE's own counters (see integrator_stats); off by default.
+    void collect_statistics(bool on);
     [[nodiscard]] double rtol() const;
     [[nodiscard]] double atol() const;
     [[nodiscard]] cvode_method method() const;
