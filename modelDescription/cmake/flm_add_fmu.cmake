@@ -64,6 +64,7 @@ function(flm_add_fmu)
     DEPENDS ${id} ${xml} ${html}
     COMMENT "Packaging ${id}.fmu")
   add_custom_target(${id}_fmu ALL DEPENDS ${fmu})
+  flm_fmi3_package(NAME ${id} DESCRIBE ${id}_describe DOCUMENTATION ${html}) # build/fmus/fmi3/<id>.fmu
 
   set_property(GLOBAL APPEND PROPERTY FLM_FMUS ${id})
   set_property(GLOBAL PROPERTY FLM_FMU_PROTOCOL_${id} "${F_PROTOCOL}")

@@ -28,9 +28,9 @@ void field(std::string& out, std::string_view v) {
 
 } // namespace
 
-std::string canonical_interface(const model_info& info, const variable_table& table) {
+std::string canonical_interface(const model_info& info, const variable_table& table, fmi_standard standard) {
     std::string t;
-    field(t, "fmi2-cs");
+    field(t, standard == fmi_standard::fmi2 ? "fmi2-cs" : "fmi3-cs");
     field(t, info.model_identifier);
     field(t, info.model_name);
     const auto& c = info.caps;
@@ -58,8 +58,8 @@ std::string canonical_interface(const model_info& info, const variable_table& ta
     return t;
 }
 
-std::string interface_guid(const model_info& info, const variable_table& table) {
-    const std::string text = canonical_interface(info, table);
+std::string interface_guid(const model_info& info, const variable_table& table, fmi_standard standard) {
+    const std::string text = canonical_interface(info, table, standard);
     const std::uint64_t a = fnv1a(text, 0xcbf29ce484222325ULL);
     const std::uint64_t b = fnv1a(text, 0x84222325cbf29ce4ULL);
     char buf[40];
@@ -67,6 +67,11 @@ std::string interface_guid(const model_info& info, const variable_table& table) 
                   static_cast<unsigned>((a >> 16) & 0xffffU), static_cast<unsigned>(a & 0xffffU),
                   static_cast<unsigned>(b >> 48), static_cast<unsigned long long>(b & 0xffffffffffffULL));
     return buf;
+}
+
+std::uint64_t instance_tag(const std::string& guid) {
+    // A basis of its own, so that the tag is not a word of the GUID text itself.
+    return fnv1a(guid, 0x464c4d2d54414721ULL) | 1U;
 }
 
 } // namespace flm::fmu

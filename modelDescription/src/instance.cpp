@@ -1,11 +1,14 @@
 #include "instance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <new>
+#include <span>
 #include <string>
+#include <variant>
 
 #include "flm/fmu/guid.hpp"
 #include "flm/fmu/number_format.hpp"
@@ -13,120 +16,245 @@
 namespace flm::fmu::detail {
 namespace {
 
-constexpr std::uint64_t instance_tag = 0x464c4d2d464d5532ULL; // "FLM-FMU2"
-constexpr std::uint64_t state_magic = 0x464c4d5354415445ULL;  // "FLMSTATE"
+constexpr std::uint64_t state_magic = 0x464c4d5354415445ULL; // "FLMSTATE"
 constexpr std::uint32_t state_format_version = 1;
 
-// FMI 2.0 gives no tolerance for communication points; Reference-FMUs compare with a
-// relative one. Ours: 1e-9 max(1, |t|), and within it the master's value is taken.
+// FMI gives no tolerance for communication points; Reference-FMUs compare with a relative one.
+// Ours: 1e-9 max(1, |t|), and within it the importer's value is taken.
 bool close_to(double a, double b) {
     return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b));
 }
 
-std::string decode_file_uri(const char* uri) {
-    if (uri == nullptr || *uri == '\0')
-        return {};
-    std::string s(uri);
-    std::string path;
-    if (s.rfind("file:///", 0) == 0) {
-        path = s.substr(7);
-    } else if (s.rfind("file://localhost/", 0) == 0) {
-        path = s.substr(16);
-    } else if (s.rfind("file:/", 0) == 0) {
-        path = s.substr(5);
-    } else {
-        return {}; // not a local file URI: the models here need no resources
-    }
-    std::string out;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        if (path[i] == '%' && i + 2 < path.size() && std::isxdigit(static_cast<unsigned char>(path[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(path[i + 2]))) {
-            out += static_cast<char>(std::stoi(path.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            out += path[i];
-        }
-    }
-    return out;
+std::string vr_text(unsigned vr) {
+    return "value reference " + std::to_string(vr);
 }
 
-std::string vr_text(fmi2ValueReference vr) {
-    return "value reference " + std::to_string(vr);
+bool is_blank(const char* s) {
+    for (; *s != '\0'; ++s) {
+        if (std::isspace(static_cast<unsigned char>(*s)) == 0)
+            return false;
+    }
+    return true;
+}
+
+/// This binary's instance tags, one per standard, from the GUIDs of a default-constructed model
+/// (computed once per process; immutable afterwards).
+std::uint64_t binary_tag(fmi_standard standard) {
+    static const std::array<std::uint64_t, 2> tags = [] {
+        const model_info info = describe_model();
+        const auto m = create_model(model_context{});
+        return std::array<std::uint64_t, 2>{
+            instance_tag(interface_guid(info, m->variables(), fmi_standard::fmi2)),
+            instance_tag(interface_guid(info, m->variables(), fmi_standard::fmi3))};
+    }();
+    return tags[standard == fmi_standard::fmi2 ? 0 : 1];
+}
+
+// The setters' rules on one value, shared with the FMU-state restore: a description of what is
+// wrong ("'K' = nan is not finite"), or nothing.
+std::optional<std::string> real_problem(const variable& v, double x) {
+    const auto& s = v.spec;
+    if (!std::isfinite(x))
+        return "'" + s.name + "' = " + format_double(x) + " is not finite";
+    if ((s.min && x < *s.min) || (s.max && x > *s.max)) {
+        return "'" + s.name + "' = " + format_double(x) + " is outside [" +
+               (s.min ? format_double(*s.min) : "-inf") + ", " + (s.max ? format_double(*s.max) : "inf") + "]";
+    }
+    return std::nullopt;
+}
+std::optional<std::string> integer_problem(const variable& v, int x) {
+    const auto& s = v.spec;
+    if ((s.min && x < *s.min) || (s.max && x > *s.max))
+        return "'" + s.name + "' = " + std::to_string(x) + " is out of range";
+    return std::nullopt;
+}
+/// Booleans arrive as int (fmi2Boolean), as a byte (fmi3Boolean) or as u32 (an FMU state).
+std::optional<std::string> boolean_problem(const variable& v, long long x) {
+    if (x != 0 && x != 1)
+        return "'" + v.spec.name + "' = " + std::to_string(x) + " is neither true (1) nor false (0)";
+    return std::nullopt;
+}
+
+using stored_value = std::variant<double, int, bool, std::string>;
+
+/// The framework's part of an FMU-state payload, read and checked before anything is changed.
+struct framework_state {
+    std::uint32_t phase = 0;
+    double start = 0.0;
+    bool has_stop = false;
+    double stop = 0.0;
+    bool has_tol = false;
+    double tol = 0.0;
+    double time = 0.0;
+    double next = 0.0;
+    std::uint32_t last = 0;
+    std::vector<stored_value> values;
+    std::size_t model_part = 0; ///< offset of the model's own internal state
+};
+
+bool read_flag(state_reader& r) {
+    const std::uint32_t f = r.get_u32();
+    if (f > 1U)
+        throw error("FMU state holds an invalid flag " + std::to_string(f));
+    return f != 0;
+}
+
+/// Reads the framework's part of `payload` for `entries`; with `check`, every value must pass
+/// the setters' rules and the experiment must be one fmi2SetupExperiment/fmi3EnterInitializationMode accepts.
+framework_state read_framework_state(const std::vector<char>& payload, const std::vector<variable>& entries,
+                                     bool check) {
+    state_reader r(payload);
+    framework_state st;
+    st.phase = r.get_u32();
+    const phase_mask valid = all_but_fatal | fatal_state;
+    if (st.phase == 0 || (st.phase & (st.phase - 1)) != 0 || (st.phase & valid) != st.phase)
+        throw error("FMU state holds an invalid call state");
+    st.start = r.get_double();
+    st.has_stop = read_flag(r);
+    st.stop = r.get_double();
+    st.has_tol = read_flag(r);
+    st.tol = r.get_double();
+    st.time = r.get_double();
+    st.next = r.get_double();
+    st.last = r.get_u32();
+    if (st.last > static_cast<std::uint32_t>(status::fatal))
+        throw error("FMU state holds an invalid step status");
+    if (check) {
+        if (!std::isfinite(st.start) || !std::isfinite(st.time) || !std::isfinite(st.next) ||
+            (st.has_stop && (!std::isfinite(st.stop) || st.stop < st.start)) ||
+            (st.has_tol && (!std::isfinite(st.tol) || st.tol <= 0.0))) {
+            throw error("FMU state holds a start, stop or current time or a tolerance that is not finite, or a "
+                        "stop time before the start time, or a tolerance that is not positive");
+        }
+    }
+    if (r.get_u64() != entries.size())
+        throw error("FMU state was saved by a model with other variables");
+    st.values.reserve(entries.size());
+    for (const auto& v : entries) {
+        std::optional<std::string> problem;
+        switch (v.ref.index()) {
+        case 0: {
+            const double x = r.get_double();
+            problem = check ? real_problem(v, x) : std::nullopt;
+            st.values.emplace_back(x);
+            break;
+        }
+        case 1: {
+            const int x = static_cast<int>(r.get_u32());
+            problem = check ? integer_problem(v, x) : std::nullopt;
+            st.values.emplace_back(x);
+            break;
+        }
+        case 2: {
+            const std::uint32_t x = r.get_u32();
+            problem = check ? boolean_problem(v, x) : std::nullopt;
+            st.values.emplace_back(x != 0);
+            break;
+        }
+        default: {
+            std::string x = r.get_string();
+            if (check && x.find('\0') != std::string::npos)
+                problem = "'" + v.spec.name + "' holds a NUL character, which no C string can set";
+            st.values.emplace_back(std::move(x));
+            break;
+        }
+        }
+        if (problem)
+            throw error("the FMU state sets " + *problem + " (restored values follow the setters' rules)");
+    }
+    st.model_part = payload.size() - r.remaining();
+    return st;
 }
 
 } // namespace
 
-instance::instance(std::string name, const fmi2CallbackFunctions& functions, model_info info,
-                   std::string resource_dir)
-    : tag_(instance_tag), name_(std::move(name)), logger_(functions.logger),
-      env_(functions.componentEnvironment), info_(std::move(info)), resource_dir_(std::move(resource_dir)) {
+instance::instance(instance_request request, model_info info)
+    : tag_(0), standard_(request.standard), name_(request.name), log_(std::move(request.log)),
+      info_(std::move(info)), resource_dir_(std::move(request.resource_dir)) {
     for (const auto& c : framework_log_categories())
         categories_.push_back(c.name);
     for (const auto& c : info_.extra_log_categories)
         categories_.push_back(c.name);
-    enabled_.assign(categories_.size(), false);
+    // loggingOn sets every category; fmi2SetDebugLogging/fmi3SetDebugLogging then change them one by one.
+    enabled_.assign(categories_.size(), request.logging_on);
 }
 
 instance::~instance() {
     tag_ = 0;
 }
 
-instance* instance::from(fmi2Component c) noexcept {
-    auto* self = static_cast<instance*>(c);
-    if (self == nullptr || self->tag_ != instance_tag)
+instance* instance::from(void* handle, fmi_standard standard) noexcept {
+    if (handle == nullptr)
         return nullptr;
-    return self;
+    try {
+        const std::uint64_t expected = binary_tag(standard);
+        auto* self = static_cast<instance*>(handle);
+        return self->tag_ == expected ? self : nullptr;
+    } catch (...) {
+        return nullptr; // this binary cannot even describe its model: no handle is ours
+    }
 }
 
 void instance::make_model() {
     model_context ctx;
     ctx.resource_dir = resource_dir_;
     ctx.log = [this](log_level level, std::string_view category, std::string_view text) {
-        const fmi2Status s = level == log_level::error     ? fmi2Error
-                             : level == log_level::warning ? fmi2Warning
-                                                           : fmi2OK;
+        const status s = level == log_level::error     ? status::error
+                         : level == log_level::warning ? status::warning
+                                                       : status::ok;
         log(s, category, text);
     };
     model_ = create_model(std::move(ctx));
     model_->variables().validate();
+    time_variable_.reset();
+    if (standard_ == fmi_standard::fmi3) {
+        if (auto spec = implicit_time(model_->variables()))
+            time_variable_ = variable{std::move(*spec), &time_};
+    }
 }
 
-instance* instance::create(fmi2String name, fmi2Type type, fmi2String guid, fmi2String resource_location,
-                           const fmi2CallbackFunctions* functions, fmi2Boolean logging_on) noexcept {
-    if (functions == nullptr || functions->logger == nullptr)
-        return nullptr;
-    const char* shown = (name != nullptr && *name != '\0') ? name : "?";
-    auto complain = [&](const std::string& text) {
-        functions->logger(functions->componentEnvironment, shown, fmi2Error, "logStatusError", "%s",
-                          ("fmi2Instantiate: " + text).c_str());
-    };
+void instance::refuse_instantiation(const instance_request& request, const std::string& why) noexcept {
+    if (!request.log)
+        return;
     try {
+        const std::string text = std::string(request.function) + ": " + why;
+        request.log(status::error, "logStatusError", text.c_str());
+    } catch (...) {
+        request.log(status::error, "logStatusError", "instantiation refused (message lost: out of memory)");
+    }
+}
+
+instance* instance::create(instance_request request) noexcept {
+    try {
+        if (request.name == nullptr || is_blank(request.name)) {
+            refuse_instantiation(request, "instanceName is NULL, empty or blank");
+            return nullptr;
+        }
+        const std::string token = request.token != nullptr ? request.token : "(NULL)";
+        const bool token_given = request.token != nullptr;
         model_info info = describe_model();
-        if (name == nullptr || *name == '\0') {
-            complain("instanceName is NULL or empty");
-            return nullptr;
-        }
-        if (type != fmi2CoSimulation) {
-            complain("fmuType " + std::to_string(static_cast<int>(type)) + " requested, but " +
-                     info.model_identifier + " supports co-simulation (fmi2CoSimulation = 1) only");
-            return nullptr;
-        }
-        auto self = std::unique_ptr<instance>(
-            new instance(name, *functions, std::move(info), decode_file_uri(resource_location)));
-        // loggingOn sets every category; fmi2SetDebugLogging then changes them one by one.
-        self->enabled_.assign(self->categories_.size(), logging_on != fmi2False);
+        auto self = std::unique_ptr<instance>(new instance(request, std::move(info)));
         self->make_model();
-        self->guid_ = interface_guid(self->info_, self->model_->variables());
-        if (guid == nullptr || self->guid_ != guid) {
-            complain(std::string("GUID ") + (guid ? guid : "(NULL)") + " does not match this binary's " +
-                     self->guid_ + " (modelDescription.xml and binary from different builds?)");
+        self->guid_ = interface_guid(self->info_, self->model_->variables(), self->standard_);
+        if (!token_given || self->guid_ != token) {
+            const bool v2 = self->standard_ == fmi_standard::fmi2;
+            const fmi_standard other = v2 ? fmi_standard::fmi3 : fmi_standard::fmi2;
+            const bool is_other = interface_guid(self->info_, self->model_->variables(), other) == token;
+            refuse_instantiation(
+                request, std::string(v2 ? "GUID " : "instantiationToken ") + token + " does not match this binary's " +
+                             self->guid_ +
+                             (is_other ? std::string(" (it is this FMU's FMI ") + std::string(version_text(other)) +
+                                             " token: use the modelDescription.xml of FMI " +
+                                             std::string(version_text(self->standard_)) + ")"
+                                       : " (modelDescription.xml and binary from different builds?)"));
             return nullptr;
         }
+        self->tag_ = instance_tag(self->guid_);
         return self.release();
     } catch (const std::exception& e) {
-        complain(e.what());
+        refuse_instantiation(request, e.what());
     } catch (...) {
-        complain("unknown exception");
+        refuse_instantiation(request, "unknown exception");
     }
     return nullptr;
 }
@@ -139,46 +267,49 @@ bool instance::category_enabled(std::string_view category) const noexcept {
     return false; // not declared in <LogCategories>: only errors get through
 }
 
-void instance::log(fmi2Status status, std::string_view category, std::string_view text) noexcept {
-    const bool always = status == fmi2Error || status == fmi2Fatal;
+void instance::log(status s, std::string_view category, std::string_view text) noexcept {
+    if (!log_)
+        return;
+    const bool always = s == status::error || s == status::fatal;
     if (!always && !category_enabled(category))
         return;
     try {
         const std::string cat(category);
         const std::string msg(text);
-        // The text is an argument, never the format: a '%' in it arrives as written.
-        logger_(env_, name_.c_str(), status, cat.c_str(), "%s", msg.c_str());
+        log_(s, cat.c_str(), msg.c_str());
     } catch (...) {
-        logger_(env_, name_.c_str(), status, "logStatusError", "%s", "(message lost: out of memory)");
+        log_(s, "logStatusError", "(message lost: out of memory)");
     }
 }
 
 void instance::log_call(const char* fn) noexcept {
     if (category_enabled("logCalls"))
-        log(fmi2OK, "logCalls", fn);
+        log(status::ok, "logCalls", fn);
 }
 
-fmi2Status instance::refuse(const char* fn) noexcept {
+status instance::refuse(const char* fn) noexcept {
     try {
-        log(fmi2Error, "logStatusError",
-            std::string(fn) + ": not allowed in state " + phase_name(phase_) + " (FMI 2.0 section 4.2.4)");
+        log(status::error, "logStatusError",
+            std::string(fn) + ": not allowed in state " + phase_name(standard_, phase_) +
+                (standard_ == fmi_standard::fmi2 ? " (FMI 2.0 section 4.2.4)"
+                                                 : " (FMI 3.0 co-simulation state machine)"));
     } catch (...) {
     }
     if (phase_ != fatal_state)
         phase_ = error_state;
-    return fmi2Error;
+    return status::error;
 }
 
-fmi2Status instance::fail(const char* fn, std::exception_ptr e) noexcept {
-    fmi2Status status = fmi2Error;
+status instance::fail(const char* fn, std::exception_ptr e) noexcept {
+    status s = status::error;
     std::string what = "unknown exception";
     try {
         std::rethrow_exception(e);
     } catch (const fatal_error& x) {
-        status = fmi2Fatal;
+        s = status::fatal;
         what = x.what();
     } catch (const discard& x) {
-        status = fmi2Discard;
+        s = status::discard;
         what = x.what();
     } catch (const std::bad_alloc&) {
         what = "out of memory";
@@ -186,11 +317,11 @@ fmi2Status instance::fail(const char* fn, std::exception_ptr e) noexcept {
         what = x.what();
     } catch (...) {
     }
-    switch (status) {
-    case fmi2Fatal:
+    switch (s) {
+    case status::fatal:
         phase_ = fatal_state;
         break;
-    case fmi2Discard:
+    case status::discard:
         phase_ = step_failed;
         break;
     default:
@@ -198,23 +329,27 @@ fmi2Status instance::fail(const char* fn, std::exception_ptr e) noexcept {
         break;
     }
     try {
-        const char* cat = status == fmi2Fatal     ? "logStatusFatal"
-                          : status == fmi2Discard ? "logStatusWarning"
-                                                  : "logStatusError";
-        log(status == fmi2Discard ? fmi2Warning : status, cat, std::string(fn) + ": " + what);
+        const char* cat = s == status::fatal     ? "logStatusFatal"
+                          : s == status::discard ? "logStatusWarning"
+                                                 : "logStatusError";
+        log(s == status::discard ? status::warning : s, cat, std::string(fn) + ": " + what);
     } catch (...) {
     }
-    return status;
+    return s;
 }
 
-fmi2Status instance::set_debug_logging(fmi2Boolean on, size_t n, const fmi2String categories[]) {
+std::string_view instance::type_name(var_type t) const {
+    return standard_ == fmi_standard::fmi2 ? to_string(t) : fmi3_type_name(t);
+}
+
+status instance::set_debug_logging(bool on, std::size_t n, const char* const categories[]) {
     if (n > 0 && categories == nullptr)
         throw error("categories is NULL with nCategories = " + std::to_string(n));
     std::vector<bool> enabled = enabled_;
     if (n == 0) {
-        enabled.assign(categories_.size(), on != fmi2False);
+        enabled.assign(categories_.size(), on);
     } else {
-        for (size_t i = 0; i < n; ++i) {
+        for (std::size_t i = 0; i < n; ++i) {
             if (categories[i] == nullptr)
                 throw error("category " + std::to_string(i) + " is NULL");
             const auto it = std::find(categories_.begin(), categories_.end(), categories[i]);
@@ -222,15 +357,14 @@ fmi2Status instance::set_debug_logging(fmi2Boolean on, size_t n, const fmi2Strin
                 throw error(std::string("unknown log category '") + categories[i] +
                             "' (see <LogCategories> in modelDescription.xml)");
             }
-            enabled[static_cast<std::size_t>(it - categories_.begin())] = on != fmi2False;
+            enabled[static_cast<std::size_t>(it - categories_.begin())] = on;
         }
     }
     enabled_ = std::move(enabled);
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::setup_experiment(fmi2Boolean tol_defined, fmi2Real tol, fmi2Real start,
-                                      fmi2Boolean stop_defined, fmi2Real stop) {
+status instance::setup_experiment(bool tol_defined, double tol, double start, bool stop_defined, double stop) {
     if (!std::isfinite(start))
         throw error("startTime is not finite: " + format_double(start));
     if (tol_defined && (!std::isfinite(tol) || tol <= 0.0)) {
@@ -244,15 +378,15 @@ fmi2Status instance::setup_experiment(fmi2Boolean tol_defined, fmi2Real tol, fmi
     stop_time_ = stop_defined ? std::optional<double>(stop) : std::nullopt;
     tolerance_ = tol_defined ? std::optional<double>(tol) : std::nullopt;
     model_->setup_experiment(start_time_, stop_time_, tolerance_);
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::enter_initialization_mode() {
+status instance::enter_initialization_mode() {
     model_->initializing_ = true;
     model_->enter_initialization_mode();
     parameters_dirty_ = true;
     phase_ = initialization_mode;
-    return fmi2OK;
+    return status::ok;
 }
 
 void instance::refresh() {
@@ -267,7 +401,7 @@ void instance::refresh() {
     }
 }
 
-fmi2Status instance::exit_initialization_mode() {
+status instance::exit_initialization_mode() {
     refresh();
     model_->initializing_ = false;
     model_->exit_initialization_mode();
@@ -276,16 +410,16 @@ fmi2Status instance::exit_initialization_mode() {
     time_ = start_time_;
     next_point_ = start_time_;
     phase_ = step_complete;
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::terminate() {
+status instance::terminate() {
     model_->terminate();
     phase_ = terminated;
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::reset() {
+status instance::reset() {
     // A fresh model restores every start value exactly as constructed.
     make_model();
     phase_ = instantiated;
@@ -296,21 +430,29 @@ fmi2Status instance::reset() {
     next_point_ = 0.0;
     parameters_dirty_ = true;
     outputs_dirty_ = true;
-    last_step_status_ = fmi2OK;
-    return fmi2OK;
+    last_step_status_ = status::ok;
+    return status::ok;
 }
 
-std::size_t instance::lookup(const char* fn, fmi2ValueReference vr, var_type expected) const {
+const variable* instance::find_variable(unsigned vr) const {
     const auto& table = model_->variables();
     const std::size_t i = table.find(vr);
-    if (i == variable_table::npos)
+    if (i != variable_table::npos)
+        return &table.entries()[i];
+    if (time_variable_ && vr == time_variable_->spec.value_reference)
+        return &*time_variable_;
+    return nullptr;
+}
+
+const variable& instance::lookup(const char* fn, unsigned vr, var_type expected) const {
+    const variable* v = find_variable(vr);
+    if (v == nullptr)
         throw error(std::string(fn) + ": unknown " + vr_text(vr));
-    const auto& v = table.entries()[i];
-    if (v.spec.type != expected) {
-        throw error(std::string(fn) + ": " + vr_text(vr) + " ('" + v.spec.name + "') is of type " +
-                    std::string(to_string(v.spec.type)) + ", not " + std::string(to_string(expected)));
+    if (v->spec.type != expected) {
+        throw error(std::string(fn) + ": " + vr_text(vr) + " ('" + v->spec.name + "') is of type " +
+                    std::string(type_name(v->spec.type)) + ", not " + std::string(type_name(expected)));
     }
-    return i;
+    return *v;
 }
 
 void instance::check_settable(const char* fn, const variable& v) const {
@@ -328,110 +470,111 @@ void instance::check_settable(const char* fn, const variable& v) const {
 }
 
 template <class T, class Read>
-fmi2Status instance::get_values(const char* fn, var_type type, const fmi2ValueReference vr[], size_t nvr,
-                                T value[], Read read) {
+status instance::get_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr, T value[],
+                            Read read) {
     if (nvr == 0)
-        return fmi2OK;
+        return status::ok;
     if (vr == nullptr || value == nullptr) {
         throw error(std::string(fn) + ": vr or value is NULL with nvr = " + std::to_string(nvr));
     }
-    refresh();
-    const auto& entries = model_->variables().entries();
-    for (size_t k = 0; k < nvr; ++k)
-        value[k] = read(entries[lookup(fn, vr[k], type)].ref);
-    return fmi2OK;
+    // In Instantiated (FMI 3.0 only) the getters return the start values: nothing is computed yet.
+    if (phase_ != instantiated)
+        refresh();
+    for (std::size_t k = 0; k < nvr; ++k)
+        value[k] = read(lookup(fn, vr[k], type).ref);
+    return status::ok;
 }
 
 template <class T, class Check, class Write>
-fmi2Status instance::set_values(const char* fn, var_type type, const fmi2ValueReference vr[], size_t nvr,
-                                const T value[], Check check, Write write) {
+status instance::set_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr, const T value[],
+                            Check check, Write write) {
     if (nvr == 0)
-        return fmi2OK;
+        return status::ok;
     if (vr == nullptr || value == nullptr) {
         throw error(std::string(fn) + ": vr or value is NULL with nvr = " + std::to_string(nvr));
     }
-    auto& entries = model_->variables().entries();
     // Check every element before writing any, so a refused call changes nothing.
-    for (size_t k = 0; k < nvr; ++k) {
-        const auto& v = entries[lookup(fn, vr[k], type)];
+    for (std::size_t k = 0; k < nvr; ++k) {
+        const auto& v = lookup(fn, vr[k], type);
         check_settable(fn, v);
-        check(fn, v, value[k]);
+        if (const auto problem = check(v, value[k]))
+            throw error(std::string(fn) + ": " + *problem);
     }
-    for (size_t k = 0; k < nvr; ++k) {
-        auto& v = entries[model_->variables().find(vr[k])];
+    for (std::size_t k = 0; k < nvr; ++k) {
+        const variable& v = *find_variable(vr[k]);
         write(v.ref, value[k]);
         if (v.spec.causality == causality::parameter)
             parameters_dirty_ = true;
         outputs_dirty_ = true;
     }
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::get_real(const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
-    return get_values("fmi2GetReal", var_type::real, vr, nvr, value,
-                      [](const binding& b) { return *std::get<double*>(b); });
+status instance::get_real(const char* fn, const unsigned vr[], std::size_t nvr, double value[]) {
+    return get_values(fn, var_type::real, vr, nvr, value, [](const binding& b) { return *std::get<double*>(b); });
 }
-fmi2Status instance::get_integer(const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
-    return get_values("fmi2GetInteger", var_type::integer, vr, nvr, value,
-                      [](const binding& b) { return *std::get<int*>(b); });
+status instance::get_integer(const char* fn, const unsigned vr[], std::size_t nvr, int value[]) {
+    return get_values(fn, var_type::integer, vr, nvr, value, [](const binding& b) { return *std::get<int*>(b); });
 }
-fmi2Status instance::get_boolean(const fmi2ValueReference vr[], size_t nvr, fmi2Boolean value[]) {
-    return get_values("fmi2GetBoolean", var_type::boolean, vr, nvr, value,
-                      [](const binding& b) { return *std::get<bool*>(b) ? fmi2True : fmi2False; });
+status instance::get_boolean(const char* fn, const unsigned vr[], std::size_t nvr, int value[]) {
+    return get_values(fn, var_type::boolean, vr, nvr, value,
+                      [](const binding& b) { return *std::get<bool*>(b) ? 1 : 0; });
 }
-fmi2Status instance::get_string(const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
-    return get_values("fmi2GetString", var_type::string, vr, nvr, value,
+status instance::get_boolean(const char* fn, const unsigned vr[], std::size_t nvr, bool value[]) {
+    return get_values(fn, var_type::boolean, vr, nvr, value, [](const binding& b) { return *std::get<bool*>(b); });
+}
+status instance::get_string(const char* fn, const unsigned vr[], std::size_t nvr, const char* value[]) {
+    return get_values(fn, var_type::string, vr, nvr, value,
                       [](const binding& b) { return std::get<std::string*>(b)->c_str(); });
 }
-fmi2Status instance::set_real(const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
-    return set_values(
-        "fmi2SetReal", var_type::real, vr, nvr, value,
-        [](const char* fn, const variable& v, double x) {
-            if (!std::isfinite(x)) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + format_double(x) +
-                            " is not finite");
-            }
-            if ((v.spec.min && x < *v.spec.min) || (v.spec.max && x > *v.spec.max)) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + format_double(x) +
-                            " is outside [" + (v.spec.min ? format_double(*v.spec.min) : "-inf") + ", " +
-                            (v.spec.max ? format_double(*v.spec.max) : "inf") + "]");
-            }
-        },
-        [](binding& b, double x) { *std::get<double*>(b) = x; });
+status instance::set_real(const char* fn, const unsigned vr[], std::size_t nvr, const double value[]) {
+    return set_values(fn, var_type::real, vr, nvr, value, real_problem,
+                      [](const binding& b, double x) { *std::get<double*>(b) = x; });
 }
-fmi2Status instance::set_integer(const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
-    return set_values(
-        "fmi2SetInteger", var_type::integer, vr, nvr, value,
-        [](const char* fn, const variable& v, int x) {
-            if ((v.spec.min && x < *v.spec.min) || (v.spec.max && x > *v.spec.max)) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + std::to_string(x) +
-                            " is out of range");
-            }
-        },
-        [](binding& b, int x) { *std::get<int*>(b) = x; });
+status instance::set_integer(const char* fn, const unsigned vr[], std::size_t nvr, const int value[]) {
+    return set_values(fn, var_type::integer, vr, nvr, value, integer_problem,
+                      [](const binding& b, int x) { *std::get<int*>(b) = x; });
 }
-fmi2Status instance::set_boolean(const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean value[]) {
+status instance::set_boolean(const char* fn, const unsigned vr[], std::size_t nvr, const int value[]) {
     return set_values(
-        "fmi2SetBoolean", var_type::boolean, vr, nvr, value,
-        [](const char* fn, const variable& v, fmi2Boolean x) {
-            if (x != fmi2True && x != fmi2False) {
-                throw error(std::string(fn) + ": '" + v.spec.name + "' = " + std::to_string(x) +
-                            " is neither fmi2True nor fmi2False");
-            }
-        },
-        [](binding& b, fmi2Boolean x) { *std::get<bool*>(b) = x != fmi2False; });
+        fn, var_type::boolean, vr, nvr, value,
+        [](const variable& v, int x) { return boolean_problem(v, x); },
+        [](const binding& b, int x) { *std::get<bool*>(b) = x != 0; });
 }
-fmi2Status instance::set_string(const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
+status instance::set_boolean(const char* fn, const unsigned vr[], std::size_t nvr, const bool value[]) {
+    // Read as bytes: a C bool holding 2 is a caller's bug the FMU refuses, and loading it as
+    // bool would be undefined behaviour.
+    static_assert(sizeof(bool) == 1);
     return set_values(
-        "fmi2SetString", var_type::string, vr, nvr, value,
-        [](const char* fn, const variable& v, fmi2String x) {
+        fn, var_type::boolean, vr, nvr, reinterpret_cast<const unsigned char*>(value),
+        [](const variable& v, unsigned char x) { return boolean_problem(v, x); },
+        [](const binding& b, unsigned char x) { *std::get<bool*>(b) = x != 0; });
+}
+status instance::set_string(const char* fn, const unsigned vr[], std::size_t nvr, const char* const value[]) {
+    return set_values(
+        fn, var_type::string, vr, nvr, value,
+        [](const variable& v, const char* x) -> std::optional<std::string> {
             if (x == nullptr)
-                throw error(std::string(fn) + ": '" + v.spec.name + "' is set to a NULL string");
+                return "'" + v.spec.name + "' is set to a NULL string";
+            return std::nullopt;
         },
-        [](binding& b, fmi2String x) { *std::get<std::string*>(b) = x; });
+        [](const binding& b, const char* x) { *std::get<std::string*>(b) = x; });
 }
 
-fmi2Status instance::do_step(fmi2Real t, fmi2Real h) {
+status instance::no_variable_of_type(const char* fn, const unsigned vr[], std::size_t nvr, std::string_view type) {
+    if (nvr == 0)
+        return status::ok;
+    if (vr == nullptr)
+        throw error(std::string(fn) + ": valueReferences is NULL with nValueReferences = " + std::to_string(nvr));
+    const variable* v = find_variable(vr[0]);
+    if (v == nullptr)
+        throw error(std::string(fn) + ": unknown " + vr_text(vr[0]));
+    throw error(std::string(fn) + ": " + vr_text(vr[0]) + " ('" + v->spec.name + "') is of type " +
+                std::string(type_name(v->spec.type)) + ", not " + std::string(type) +
+                " (this FMU has no variables of type " + std::string(type) + ")");
+}
+
+status instance::do_step(double t, double h) {
     if (!std::isfinite(t) || !std::isfinite(h) || h <= 0.0) {
         throw error(
             "communicationStepSize must be finite and positive and currentCommunicationPoint finite; got "
@@ -450,19 +593,24 @@ fmi2Status instance::do_step(fmi2Real t, fmi2Real h) {
             (t_end == t ? " does not advance time (t + h == t)" : " overflows (t + h is not finite)"));
     }
     if (stop_time_ && t_end > *stop_time_ && !close_to(t_end, *stop_time_)) {
-        throw error("the step [" + format_double(t) + ", " + format_double(t_end) +
-                    "] ends beyond stopTime " + format_double(*stop_time_));
+        throw error("the step [" + format_double(t) + ", " + format_double(t_end) + "] ends beyond stopTime " +
+                    format_double(*stop_time_));
     }
     refresh();
     model_->do_step(t, h);
     time_ = t_end;
     next_point_ = t_end;
     outputs_dirty_ = true;
-    last_step_status_ = fmi2OK;
-    return fmi2OK;
+    last_step_status_ = status::ok;
+    return status::ok;
 }
 
 // ---- FMU state -------------------------------------------------------------------------
+//
+// Payload (host byte order): phase u32, startTime f64, stop defined u32 (0/1), stopTime f64,
+// tolerance defined u32 (0/1), tolerance f64, time f64, next communication point f64, last step
+// status u32, number of variables u64, then each variable in value-reference order (Real f64,
+// Integer i32 as u32, Boolean u32 0/1, String u64 length + bytes), then the model's own part.
 
 std::vector<char> instance::capture() const {
     state_writer w;
@@ -497,59 +645,38 @@ std::vector<char> instance::capture() const {
     return w.take();
 }
 
-void instance::apply(const std::vector<char>& payload) {
-    state_reader r(payload);
-    const std::uint32_t p = r.get_u32();
-    const phase_mask valid = allowed::all_but_fatal | fatal_state;
-    if (p == 0 || (p & (p - 1)) != 0 || (p & valid) != p)
-        throw error("FMU state holds an invalid call state");
-    const double start = r.get_double();
-    const bool has_stop = r.get_u32() != 0;
-    const double stop = r.get_double();
-    const bool has_tol = r.get_u32() != 0;
-    const double tol = r.get_double();
-    const double t = r.get_double();
-    const double next = r.get_double();
-    const std::uint32_t last = r.get_u32();
-    if (last > static_cast<std::uint32_t>(fmi2Pending))
-        throw error("FMU state holds an invalid step status");
+void instance::apply(const std::vector<char>& payload, bool trusted) {
     auto& entries = model_->variables().entries();
-    if (r.get_u64() != entries.size())
-        throw error("FMU state was saved by a model with other variables");
-    for (auto& v : entries) {
-        switch (v.ref.index()) {
-        case 0:
-            *std::get<double*>(v.ref) = r.get_double();
-            break;
-        case 1:
-            *std::get<int*>(v.ref) = static_cast<int>(r.get_u32());
-            break;
-        case 2:
-            *std::get<bool*>(v.ref) = r.get_u32() != 0;
-            break;
-        default:
-            *std::get<std::string*>(v.ref) = r.get_string();
-            break;
-        }
+    framework_state st = read_framework_state(payload, entries, !trusted);
+    // Everything the framework knows is checked; from here on values change. A failure below
+    // (the model's own part) is undone by the caller.
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        std::visit(
+            [&](auto& x) {
+                using T = std::decay_t<decltype(x)>;
+                *std::get<T*>(entries[k].ref) = std::move(x);
+            },
+            st.values[k]);
     }
+    state_reader r(std::span<const char>(payload).subspan(st.model_part));
     model_->load_internal_state(r);
     if (r.remaining() != 0)
         throw error("FMU state has " + std::to_string(r.remaining()) + " unexpected trailing bytes");
-    phase_ = static_cast<phase>(p);
-    start_time_ = start;
-    stop_time_ = has_stop ? std::optional<double>(stop) : std::nullopt;
-    tolerance_ = has_tol ? std::optional<double>(tol) : std::nullopt;
-    time_ = t;
-    next_point_ = next;
+    phase_ = static_cast<phase>(st.phase);
+    start_time_ = st.start;
+    stop_time_ = st.has_stop ? std::optional<double>(st.stop) : std::nullopt;
+    tolerance_ = st.has_tol ? std::optional<double>(st.tol) : std::nullopt;
+    time_ = st.time;
+    next_point_ = st.next;
     model_->initializing_ = phase_ == initialization_mode;
     // Calculated parameters and outputs are derived again from the restored values, so a
     // fresh instance that deserialises a state continues exactly like the one that saved it.
     parameters_dirty_ = true;
     outputs_dirty_ = true;
-    last_step_status_ = static_cast<fmi2Status>(last);
+    last_step_status_ = static_cast<status>(st.last);
 }
 
-saved_state* instance::owned(fmi2FMUstate state, const char* fn) const {
+saved_state* instance::owned(void* state, const char* fn) const {
     for (const auto& s : states_) {
         if (s.get() == state)
             return s.get();
@@ -557,7 +684,7 @@ saved_state* instance::owned(fmi2FMUstate state, const char* fn) const {
     throw error(std::string(fn) + ": the FMU state was not created by this instance or was already freed");
 }
 
-saved_state* instance::adopt(fmi2FMUstate* state, const char* fn) {
+saved_state* instance::adopt(void** state, const char* fn) {
     if (state == nullptr)
         throw error(std::string(fn) + ": FMUstate pointer is NULL");
     if (*state != nullptr)
@@ -567,139 +694,113 @@ saved_state* instance::adopt(fmi2FMUstate* state, const char* fn) {
     return states_.back().get();
 }
 
-fmi2Status instance::get_fmu_state(fmi2FMUstate* state) {
+status instance::get_fmu_state(const char* fn, void** state) {
     if (!info_.caps.can_get_and_set_fmu_state)
-        throw error("fmi2GetFMUstate: canGetAndSetFMUstate is false");
+        throw error(std::string(fn) + ": canGetAndSetFMUstate is false");
     std::vector<char> payload = capture();
-    adopt(state, "fmi2GetFMUstate")->payload = std::move(payload);
+    adopt(state, fn)->payload = std::move(payload);
     model_->fmu_state_saved();
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::set_fmu_state(fmi2FMUstate state) {
+status instance::set_fmu_state(const char* fn, void* state) {
     if (!info_.caps.can_get_and_set_fmu_state)
-        throw error("fmi2SetFMUstate: canGetAndSetFMUstate is false");
-    const saved_state* s = owned(state, "fmi2SetFMUstate");
+        throw error(std::string(fn) + ": canGetAndSetFMUstate is false");
+    const saved_state* s = owned(state, fn);
     const std::vector<char> before = capture();
     try {
-        apply(s->payload);
+        apply(s->payload, false);
+        // After initialisation the calculated values are recomputed at once, so that the model's
+        // own checks refuse the state here rather than at the next step. (Earlier, parameters may
+        // still be in the making: they are checked when initialisation ends, as always.)
+        if ((phase_ & (step_complete | step_failed | terminated)) != 0U)
+            refresh();
     } catch (...) {
-        apply(before); // leave the instance as it was
+        apply(before, true); // all or nothing: the instance stays as it was
         throw;
     }
     model_->fmu_state_restored();
-    return fmi2OK;
+    return status::ok;
 }
 
-fmi2Status instance::free_fmu_state(fmi2FMUstate* state) {
+status instance::free_fmu_state(const char* fn, void** state) {
     if (state == nullptr)
-        throw error("fmi2FreeFMUstate: FMUstate pointer is NULL");
+        throw error(std::string(fn) + ": FMUstate pointer is NULL");
     if (*state == nullptr)
-        return fmi2OK;
-    const saved_state* s = owned(*state, "fmi2FreeFMUstate");
+        return status::ok;
+    const saved_state* s = owned(*state, fn);
     states_.erase(std::find_if(states_.begin(), states_.end(), [s](const auto& p) { return p.get() == s; }));
     *state = nullptr;
-    return fmi2OK;
+    return status::ok;
 }
 
 namespace {
-// Serialized form: magic, format version, GUID, payload size, payload (host byte order).
+// Serialized form: magic, format version, GUID or instantiationToken, payload size, payload.
 std::size_t header_size(const std::string& guid) {
     return 8 + 4 + 8 + guid.size() + 8;
 }
 } // namespace
 
-fmi2Status instance::serialized_size(fmi2FMUstate state, size_t* size) {
+status instance::serialized_size(const char* fn, void* state, std::size_t* size) {
     if (!info_.caps.can_serialize_fmu_state)
-        throw error("canSerializeFMUstate is false");
+        throw error(std::string(fn) + ": canSerializeFMUstate is false");
     if (size == nullptr)
-        throw error("fmi2SerializedFMUstateSize: size is NULL");
-    *size = header_size(guid_) + owned(state, "fmi2SerializedFMUstateSize")->payload.size();
-    return fmi2OK;
+        throw error(std::string(fn) + ": size is NULL");
+    *size = header_size(guid_) + owned(state, fn)->payload.size();
+    return status::ok;
 }
 
-fmi2Status instance::serialize(fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
+status instance::serialize(const char* fn, void* state, void* bytes, std::size_t size) {
     if (!info_.caps.can_serialize_fmu_state)
-        throw error("canSerializeFMUstate is false");
-    const saved_state* s = owned(state, "fmi2SerializeFMUstate");
+        throw error(std::string(fn) + ": canSerializeFMUstate is false");
+    const saved_state* s = owned(state, fn);
     const std::size_t needed = header_size(guid_) + s->payload.size();
     if (bytes == nullptr)
-        throw error("fmi2SerializeFMUstate: serializedState is NULL");
+        throw error(std::string(fn) + ": serializedState is NULL");
     if (size < needed) {
-        throw error("fmi2SerializeFMUstate: buffer of " + std::to_string(size) +
-                    " bytes is smaller than the " + std::to_string(needed) +
-                    " that fmi2SerializedFMUstateSize gives");
+        throw error(std::string(fn) + ": buffer of " + std::to_string(size) + " bytes is smaller than the " +
+                    std::to_string(needed) + " that the serialized size gives");
     }
     state_writer w;
     w.put_u64(state_magic);
     w.put_u32(state_format_version);
     w.put_string(guid_);
     w.put_u64(s->payload.size());
-    std::memcpy(bytes, w.bytes().data(), w.bytes().size());
-    std::memcpy(bytes + w.bytes().size(), s->payload.data(), s->payload.size());
-    return fmi2OK;
+    auto* out = static_cast<char*>(bytes);
+    std::memcpy(out, w.bytes().data(), w.bytes().size());
+    if (!s->payload.empty())
+        std::memcpy(out + w.bytes().size(), s->payload.data(), s->payload.size());
+    return status::ok;
 }
 
-fmi2Status instance::deserialize(const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
+status instance::deserialize(const char* fn, const void* bytes, std::size_t size, void** state) {
     if (!info_.caps.can_serialize_fmu_state)
-        throw error("canSerializeFMUstate is false");
+        throw error(std::string(fn) + ": canSerializeFMUstate is false");
     if (bytes == nullptr)
-        throw error("fmi2DeSerializeFMUstate: serializedState is NULL");
-    state_reader r(std::span<const char>(bytes, size));
+        throw error(std::string(fn) + ": serializedState is NULL");
+    const auto* in = static_cast<const char*>(bytes);
+    state_reader r(std::span<const char>(in, size));
     if (r.get_u64() != state_magic)
-        throw error("fmi2DeSerializeFMUstate: not an flm-fmu FMU state (bad magic)");
+        throw error(std::string(fn) + ": not an flm-fmu FMU state (bad magic)");
     const std::uint32_t version = r.get_u32();
     if (version != state_format_version) {
-        throw error("fmi2DeSerializeFMUstate: state format version " + std::to_string(version) +
-                    ", expected " + std::to_string(state_format_version));
+        throw error(std::string(fn) + ": state format version " + std::to_string(version) + ", expected " +
+                    std::to_string(state_format_version));
     }
     if (r.get_string() != guid_) {
-        throw error("fmi2DeSerializeFMUstate: the state was saved by a different FMU (GUID differs)");
+        throw error(std::string(fn) +
+                    ": the state was saved by a different FMU or through the other FMI version (GUID differs)");
     }
     const std::uint64_t payload_size = r.get_u64();
     if (payload_size != r.remaining()) {
-        throw error("fmi2DeSerializeFMUstate: state declares " + std::to_string(payload_size) +
-                    " payload bytes but " + std::to_string(r.remaining()) + " follow the header");
+        throw error(std::string(fn) + ": state declares " + std::to_string(payload_size) + " payload bytes but " +
+                    std::to_string(r.remaining()) + " follow the header");
     }
-    const std::size_t header = header_size(guid_);
-    std::vector<char> payload(bytes + header, bytes + size);
-    adopt(state, "fmi2DeSerializeFMUstate")->payload = std::move(payload);
-    return fmi2OK;
-}
-
-// ---- status ------------------------------------------------------------------------------
-
-fmi2Status instance::get_status(fmi2StatusKind kind, fmi2Status* value) {
-    if (value == nullptr)
-        throw error("fmi2GetStatus: value is NULL");
-    if (kind != fmi2DoStepStatus) {
-        throw error("fmi2GetStatus: status kind " + std::to_string(static_cast<int>(kind)) +
-                    " is not provided (this FMU never returns fmi2Pending)");
-    }
-    *value = last_step_status_;
-    return fmi2OK;
-}
-
-fmi2Status instance::get_real_status(fmi2StatusKind kind, fmi2Real* value) {
-    if (value == nullptr)
-        throw error("fmi2GetRealStatus: value is NULL");
-    if (kind != fmi2LastSuccessfulTime) {
-        throw error("fmi2GetRealStatus: only fmi2LastSuccessfulTime is provided, got kind " +
-                    std::to_string(static_cast<int>(kind)));
-    }
-    *value = time_;
-    return fmi2OK;
-}
-
-fmi2Status instance::get_boolean_status(fmi2StatusKind kind, fmi2Boolean* value) {
-    if (value == nullptr)
-        throw error("fmi2GetBooleanStatus: value is NULL");
-    if (kind != fmi2Terminated) {
-        throw error("fmi2GetBooleanStatus: only fmi2Terminated is provided, got kind " +
-                    std::to_string(static_cast<int>(kind)));
-    }
-    *value = fmi2False; // the models never ask to end the simulation
-    return fmi2OK;
+    std::vector<char> payload(in + header_size(guid_), in + size);
+    // The framework's part is checked now; the model's own part when the state is set.
+    (void)read_framework_state(payload, model_->variables().entries(), true);
+    adopt(state, fn)->payload = std::move(payload);
+    return status::ok;
 }
 
 } // namespace flm::fmu::detail

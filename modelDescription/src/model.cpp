@@ -7,7 +7,7 @@ const std::vector<log_category>& framework_log_categories() {
         {"logStatusWarning", "Warnings"},
         {"logStatusError", "Errors (always logged)"},
         {"logStatusFatal", "Fatal errors (always logged)"},
-        {"logCalls", "Every fmi2 function call"},
+        {"logCalls", "Every FMI function call (fmi2* or fmi3*)"},
     };
     return categories;
 }

@@ -16,6 +16,20 @@ std::string_view to_string(var_type t) {
     return "?";
 }
 
+std::string_view fmi3_type_name(var_type t) {
+    switch (t) {
+    case var_type::real:
+        return "Float64";
+    case var_type::integer:
+        return "Int32";
+    case var_type::boolean:
+        return "Boolean";
+    case var_type::string:
+        return "String";
+    }
+    return "?";
+}
+
 std::string_view to_string(causality c) {
     switch (c) {
     case causality::parameter:

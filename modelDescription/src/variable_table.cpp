@@ -147,4 +147,29 @@ void variable_table::validate() const {
     }
 }
 
+std::optional<variable_spec> implicit_time(const variable_table& table) {
+    for (const auto& v : table.entries()) {
+        if (v.spec.causality == causality::independent)
+            return std::nullopt;
+    }
+    if (table.find("time") != variable_table::npos) {
+        throw declaration_error("variable 'time' is not the independent variable, but FMI 3.0 needs one and "
+                                "the framework names it 'time': rename the variable or declare it independent");
+    }
+    // Built in one initialiser: GCC 12 warns falsely (-Wrestrict) on assigning short literals.
+    variable_spec s{.name = std::string("time"),
+                    .value_reference = static_cast<unsigned>(table.entries().size()),
+                    .type = var_type::real,
+                    .causality = causality::independent,
+                    .variability = variability::continuous,
+                    .initial = initial_kind::unspecified,
+                    .unit = std::string("s"),
+                    .display_unit = {},
+                    .description = std::string("Simulation time (the independent variable)"),
+                    .min = std::nullopt,
+                    .max = std::nullopt,
+                    .dependencies = {}};
+    return s;
+}
+
 } // namespace flm::fmu

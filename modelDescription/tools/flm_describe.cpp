@@ -1,5 +1,6 @@
-// Build-time tool linked with one model: writes its modelDescription.xml and
-// documentation/index.html from the compiled variable table of a default-constructed model.
+// Build-time tool linked with one model: writes its modelDescription.xml for FMI 2.0 (--xml) and
+// for FMI 3.0 (--fmi3-xml) and documentation/index.html from the compiled variable table of a
+// default-constructed model.
 
 #include <cstdio>
 #include <cstring>
@@ -22,11 +23,13 @@ void write_file(const std::string& path, const std::string& text) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string xml_path, html_path, expect_id, version;
+    std::string xml_path, fmi3_xml_path, html_path, expect_id, version;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i];
         if (key == "--xml")
             xml_path = argv[i + 1];
+        else if (key == "--fmi3-xml")
+            fmi3_xml_path = argv[i + 1];
         else if (key == "--html")
             html_path = argv[i + 1];
         else if (key == "--model-identifier")
@@ -38,9 +41,9 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (xml_path.empty() || version.empty()) {
-        std::fprintf(stderr,
-                     "usage: flm_describe --xml FILE --version V [--html FILE] [--model-identifier ID]\n");
+    if ((xml_path.empty() && fmi3_xml_path.empty()) || version.empty()) {
+        std::fprintf(stderr, "usage: flm_describe [--xml FILE] [--fmi3-xml FILE] --version V [--html FILE] "
+                             "[--model-identifier ID]\n");
         return 2;
     }
     try {
@@ -52,7 +55,10 @@ int main(int argc, char** argv) {
         flm::fmu::model_context ctx; // no logger: the build's model must construct silently
         const auto m = flm::fmu::create_model(ctx);
         const flm::fmu::generation_info gen{version, "flm-fmu " + version};
-        write_file(xml_path, flm::fmu::write_model_description(info, m->variables(), gen));
+        if (!xml_path.empty())
+            write_file(xml_path, flm::fmu::write_model_description(info, m->variables(), gen));
+        if (!fmi3_xml_path.empty())
+            write_file(fmi3_xml_path, flm::fmu::write_fmi3_model_description(info, m->variables(), gen));
         if (!html_path.empty())
             write_file(html_path, flm::fmu::write_documentation(info, m->variables(), gen));
     } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #pragma once
-// modelDescription.xml from the compiled variable table (host-side only; links libxml2).
+// modelDescription.xml from the compiled variable table (host-side only; links libxml2), for
+// FMI 2.0 and for FMI 3.0: one table, two documents.
 
 #include <string>
 
@@ -12,16 +13,23 @@ struct generation_info {
     std::string generation_tool; ///< e.g. "flm-fmu 0.1.0"
 };
 
-/// The whole document as UTF-8 text. No timestamps: two builds give identical bytes.
+/// The FMI 2.0 document as UTF-8 text. No timestamps: two builds give identical bytes.
 /// @throws declaration_error for an invalid table, std::runtime_error if libxml2 fails.
 [[nodiscard]] std::string write_model_description(const model_info& info, const variable_table& table,
                                                   const generation_info& gen);
+
+/// The FMI 3.0 co-simulation document (fmiVersion="3.0"): Float64/Int32/Boolean/String variables,
+/// the implicit independent variable "time" when the table has none, <Output> and
+/// <InitialUnknown> by value reference. Same guarantees and exceptions as the FMI 2.0 one.
+[[nodiscard]] std::string write_fmi3_model_description(const model_info& info, const variable_table& table,
+                                                       const generation_info& gen);
 
 /// documentation/index.html: the variables as a table (same source, HTML-escaped).
 [[nodiscard]] std::string write_documentation(const model_info& info, const variable_table& table,
                                               const generation_info& gen);
 
-/// FMI 2.0 InitialUnknowns: outputs with initial approx/calculated and calculated parameters.
+/// FMI 2.0 InitialUnknowns and FMI 3.0 InitialUnknown: outputs with initial approx/calculated and
+/// calculated parameters.
 [[nodiscard]] bool is_initial_unknown(const variable_spec& spec);
 
 } // namespace flm::fmu

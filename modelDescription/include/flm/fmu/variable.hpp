@@ -1,5 +1,6 @@
 #pragma once
-// One scalar variable of an FMU as FMI 2.0 section 2.2.7 describes it.
+// One scalar variable of an FMU as FMI 2.0 section 2.2.7 describes it (FMI 3.0 section 2.4.7
+// describes the same attributes for the scalar types used here).
 
 #include <optional>
 #include <string>
@@ -14,7 +15,10 @@ enum class variability { constant, fixed, tunable, discrete, continuous };
 /// `unspecified` means the attribute is absent in the XML (its FMI default applies).
 enum class initial_kind { unspecified, exact, approx, calculated };
 
+/// The FMI 2.0 element name of a type: Real, Integer, Boolean, String.
 [[nodiscard]] std::string_view to_string(var_type t);
+/// The FMI 3.0 element name of the same type: Float64, Int32, Boolean, String.
+[[nodiscard]] std::string_view fmi3_type_name(var_type t);
 [[nodiscard]] std::string_view to_string(causality c);
 [[nodiscard]] std::string_view to_string(variability v);
 [[nodiscard]] std::string_view to_string(initial_kind i);

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -66,6 +67,12 @@ private:
     std::vector<variable> entries_;
     std::unordered_map<unsigned, std::size_t> by_vr_;
 };
+
+/// FMI 3.0 requires exactly one independent variable (section 2.4.7.4). When the table declares
+/// none, the framework adds "time" (seconds, value reference = number of table entries) to the
+/// FMI 3.0 interface; FMI 2.0 keeps the table as declared.
+/// @throws declaration_error when another variable is already called "time".
+[[nodiscard]] std::optional<variable_spec> implicit_time(const variable_table& table);
 
 /// The type a binding stores.
 [[nodiscard]] var_type type_of(const binding& b);
