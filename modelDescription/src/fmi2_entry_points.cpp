@@ -25,7 +25,8 @@ fmi2Status to_fmi2(status s) {
     return static_cast<fmi2Status>(s);
 }
 
-template <class Body> fmi2Status guard(fmi2Component c, const char* fn, unsigned phases, Body&& body) noexcept {
+template <class Body>
+fmi2Status guard(fmi2Component c, const char* fn, unsigned phases, Body&& body) noexcept {
     instance* self = instance::from(c, fmi_standard::fmi2);
     if (self == nullptr)
         return fmi2Error; // no logger to tell: the handle itself is bad
@@ -114,15 +115,16 @@ void fmi2FreeInstance(fmi2Component c) {
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
                                const fmi2String categories[]) {
-    return guard(c, "fmi2SetDebugLogging", allowed::set_debug_logging,
-                 [&](instance& x) { return x.set_debug_logging(loggingOn != fmi2False, nCategories, categories); });
+    return guard(c, "fmi2SetDebugLogging", allowed::set_debug_logging, [&](instance& x) {
+        return x.set_debug_logging(loggingOn != fmi2False, nCategories, categories);
+    });
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
     return guard(c, "fmi2SetupExperiment", allowed::setup_experiment, [&](instance& x) {
-        return x.setup_experiment(toleranceDefined != fmi2False, tolerance, startTime, stopTimeDefined != fmi2False,
-                                  stopTime);
+        return x.setup_experiment(toleranceDefined != fmi2False, tolerance, startTime,
+                                  stopTimeDefined != fmi2False, stopTime);
     });
 }
 
@@ -193,8 +195,9 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* FMUstate) {
                  [&](instance& x) { return x.free_fmu_state("fmi2FreeFMUstate", FMUstate); });
 }
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t* size) {
-    return guard(c, "fmi2SerializedFMUstateSize", allowed::fmu_state,
-                 [&](instance& x) { return x.serialized_size("fmi2SerializedFMUstateSize", FMUstate, size); });
+    return guard(c, "fmi2SerializedFMUstateSize", allowed::fmu_state, [&](instance& x) {
+        return x.serialized_size("fmi2SerializedFMUstateSize", FMUstate, size);
+    });
 }
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
                                  size_t size) {

@@ -3,10 +3,9 @@
 // Mode, clocks, structural parameters, intermediate update, early return, derivatives) is
 // refused with fmi3Error and a message naming the capability flag of modelDescription.xml.
 
+#include <fmi3/fmi3Functions.h>
 #include <string>
 #include <type_traits>
-
-#include <fmi3/fmi3Functions.h>
 
 #include "call_state.hpp"
 #include "instance.hpp"
@@ -26,7 +25,8 @@ fmi3Status to_fmi3(status s) {
     return static_cast<fmi3Status>(s);
 }
 
-template <class Body> fmi3Status guard(fmi3Instance c, const char* fn, unsigned phases, Body&& body) noexcept {
+template <class Body>
+fmi3Status guard(fmi3Instance c, const char* fn, unsigned phases, Body&& body) noexcept {
     instance* self = instance::from(c, fmi_standard::fmi3);
     if (self == nullptr)
         return fmi3Error; // no logger to tell: the handle itself is bad
@@ -46,8 +46,9 @@ void check_scalars(const char* fn, size_t nValueReferences, size_t nValues) {
     }
 }
 
-fmi3Instance refuse_interface(fmi3String instanceName, fmi3InstanceEnvironment env, fmi3LogMessageCallback log_message,
-                              const char* fn, const char* interface) noexcept {
+fmi3Instance refuse_interface(fmi3String instanceName, fmi3InstanceEnvironment env,
+                              fmi3LogMessageCallback log_message, const char* fn,
+                              const char* interface) noexcept {
     if (log_message != nullptr) {
         try {
             const std::string text = std::string(fn) + ": " + (instanceName ? instanceName : "?") +
@@ -69,36 +70,37 @@ constexpr const char* no_structural =
 } // namespace
 
 // The getters and setters of one type that this FMU's variables have.
-#define FLM_FMI3_ACCESSORS(T, method, ctype)                                                                       \
-    fmi3Status fmi3Get##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, ctype values[],             \
-                          size_t nValues) {                                                                        \
-        return guard(c, "fmi3Get" #T, allowed::get_values, [&](instance& x) {                                      \
-            check_scalars("fmi3Get" #T, nvr, nValues);                                                             \
-            return x.get_##method("fmi3Get" #T, vr, nvr, values);                                                  \
-        });                                                                                                        \
-    }                                                                                                              \
-    fmi3Status fmi3Set##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const ctype values[],       \
-                          size_t nValues) {                                                                        \
-        return guard(c, "fmi3Set" #T, allowed::set_values, [&](instance& x) {                                      \
-            check_scalars("fmi3Set" #T, nvr, nValues);                                                             \
-            return x.set_##method("fmi3Set" #T, vr, nvr, values);                                                  \
-        });                                                                                                        \
+#define FLM_FMI3_ACCESSORS(T, method, ctype)                                                                 \
+    fmi3Status fmi3Get##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, ctype values[],         \
+                          size_t nValues) {                                                                  \
+        return guard(c, "fmi3Get" #T, allowed::get_values, [&](instance& x) {                                \
+            check_scalars("fmi3Get" #T, nvr, nValues);                                                       \
+            return x.get_##method("fmi3Get" #T, vr, nvr, values);                                            \
+        });                                                                                                  \
+    }                                                                                                        \
+    fmi3Status fmi3Set##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const ctype values[],   \
+                          size_t nValues) {                                                                  \
+        return guard(c, "fmi3Set" #T, allowed::set_values, [&](instance& x) {                                \
+            check_scalars("fmi3Set" #T, nvr, nValues);                                                       \
+            return x.set_##method("fmi3Set" #T, vr, nvr, values);                                            \
+        });                                                                                                  \
     }
 
 // The getters and setters of a type no variable has: OK with no value references, else an error.
-#define FLM_FMI3_ABSENT(T)                                                                                         \
-    fmi3Status fmi3Get##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, fmi3##T[], size_t nValues) { \
-        return guard(c, "fmi3Get" #T, allowed::get_values, [&](instance& x) {                                      \
-            check_scalars("fmi3Get" #T, nvr, nValues);                                                             \
-            return x.no_variable_of_type("fmi3Get" #T, vr, nvr, #T);                                               \
-        });                                                                                                        \
-    }                                                                                                              \
-    fmi3Status fmi3Set##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const fmi3##T[],            \
-                          size_t nValues) {                                                                        \
-        return guard(c, "fmi3Set" #T, allowed::set_values, [&](instance& x) {                                      \
-            check_scalars("fmi3Set" #T, nvr, nValues);                                                             \
-            return x.no_variable_of_type("fmi3Set" #T, vr, nvr, #T);                                               \
-        });                                                                                                        \
+#define FLM_FMI3_ABSENT(T)                                                                                   \
+    fmi3Status fmi3Get##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, fmi3##T[],              \
+                          size_t nValues) {                                                                  \
+        return guard(c, "fmi3Get" #T, allowed::get_values, [&](instance& x) {                                \
+            check_scalars("fmi3Get" #T, nvr, nValues);                                                       \
+            return x.no_variable_of_type("fmi3Get" #T, vr, nvr, #T);                                         \
+        });                                                                                                  \
+    }                                                                                                        \
+    fmi3Status fmi3Set##T(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const fmi3##T[],        \
+                          size_t nValues) {                                                                  \
+        return guard(c, "fmi3Set" #T, allowed::set_values, [&](instance& x) {                                \
+            check_scalars("fmi3Set" #T, nvr, nValues);                                                       \
+            return x.no_variable_of_type("fmi3Set" #T, vr, nvr, #T);                                         \
+        });                                                                                                  \
     }
 
 extern "C" {
@@ -115,9 +117,9 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
                                          fmi3InstanceEnvironment instanceEnvironment,
                                          fmi3LogMessageCallback logMessage,
                                          fmi3IntermediateUpdateCallback intermediateUpdate) {
-    (void)visible;               // there is no window to show
-    (void)earlyReturnAllowed;    // fmi3DoStep never returns early (mightReturnEarlyFromDoStep="false")
-    (void)intermediateUpdate;    // never called (providesIntermediateUpdate="false")
+    (void)visible;            // there is no window to show
+    (void)earlyReturnAllowed; // fmi3DoStep never returns early (mightReturnEarlyFromDoStep="false")
+    (void)intermediateUpdate; // never called (providesIntermediateUpdate="false")
     (void)requiredIntermediateVariables;
     try {
         flm::fmu::detail::instance_request request;
@@ -128,19 +130,22 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
         request.resource_dir = resourcePath != nullptr ? resourcePath : "";
         request.logging_on = loggingOn;
         if (logMessage != nullptr) {
-            request.log = [logMessage, instanceEnvironment](status s, const char* category, const char* message) {
+            request.log = [logMessage, instanceEnvironment](status s, const char* category,
+                                                            const char* message) {
                 logMessage(instanceEnvironment, to_fmi3(s), category, message);
             };
         }
         if (eventModeUsed) {
-            instance::refuse_instantiation(request, std::string("eventModeUsed = true, but ") + no_event_mode);
+            instance::refuse_instantiation(request,
+                                           std::string("eventModeUsed = true, but ") + no_event_mode);
             return nullptr;
         }
         if (nRequiredIntermediateVariables != 0) {
             instance::refuse_instantiation(
-                request, std::to_string(nRequiredIntermediateVariables) +
-                             " required intermediate variables, but no variable has intermediateUpdate=\"true\" "
-                             "(providesIntermediateUpdate=\"false\")");
+                request,
+                std::to_string(nRequiredIntermediateVariables) +
+                    " required intermediate variables, but no variable has intermediateUpdate=\"true\" "
+                    "(providesIntermediateUpdate=\"false\")");
             return nullptr;
         }
         return instance::create(std::move(request));
@@ -160,8 +165,8 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName, fmi3Stri
                                                fmi3Boolean, fmi3InstanceEnvironment instanceEnvironment,
                                                fmi3LogMessageCallback logMessage, fmi3ClockUpdateCallback,
                                                fmi3LockPreemptionCallback, fmi3UnlockPreemptionCallback) {
-    return refuse_interface(instanceName, instanceEnvironment, logMessage, "fmi3InstantiateScheduledExecution",
-                            "ScheduledExecution");
+    return refuse_interface(instanceName, instanceEnvironment, logMessage,
+                            "fmi3InstantiateScheduledExecution", "ScheduledExecution");
 }
 
 void fmi3FreeInstance(fmi3Instance c) {
@@ -175,7 +180,8 @@ fmi3Status fmi3SetDebugLogging(fmi3Instance c, fmi3Boolean loggingOn, size_t nCa
 }
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean toleranceDefined, fmi3Float64 tolerance,
-                                       fmi3Float64 startTime, fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
+                                       fmi3Float64 startTime, fmi3Boolean stopTimeDefined,
+                                       fmi3Float64 stopTime) {
     return guard(c, "fmi3EnterInitializationMode", allowed::enter_initialization_mode, [&](instance& x) {
         x.setup_experiment(toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
         return x.enter_initialization_mode();
@@ -258,10 +264,12 @@ fmi3Status fmi3FreeFMUState(fmi3Instance c, fmi3FMUState* FMUState) {
                  [&](instance& x) { return x.free_fmu_state("fmi3FreeFMUState", FMUState); });
 }
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance c, fmi3FMUState FMUState, size_t* size) {
-    return guard(c, "fmi3SerializedFMUStateSize", allowed::fmu_state,
-                 [&](instance& x) { return x.serialized_size("fmi3SerializedFMUStateSize", FMUState, size); });
+    return guard(c, "fmi3SerializedFMUStateSize", allowed::fmu_state, [&](instance& x) {
+        return x.serialized_size("fmi3SerializedFMUStateSize", FMUState, size);
+    });
 }
-fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState FMUState, fmi3Byte serializedState[], size_t size) {
+fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState FMUState, fmi3Byte serializedState[],
+                                 size_t size) {
     return guard(c, "fmi3SerializeFMUState", allowed::fmu_state, [&](instance& x) {
         return x.serialize("fmi3SerializeFMUState", FMUState, serializedState, size);
     });
@@ -279,8 +287,9 @@ fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference
     return unsupported(c, "fmi3GetDirectionalDerivative",
                        "directional derivatives are not provided (providesDirectionalDerivatives=\"false\")");
 }
-fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3ValueReference[],
-                                    size_t, const fmi3Float64[], size_t, fmi3Float64[], size_t) {
+fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference[], size_t,
+                                    const fmi3ValueReference[], size_t, const fmi3Float64[], size_t,
+                                    fmi3Float64[], size_t) {
     return unsupported(c, "fmi3GetAdjointDerivative",
                        "adjoint derivatives are not provided (providesAdjointDerivatives=\"false\")");
 }
@@ -296,14 +305,15 @@ fmi3Status fmi3GetIntervalDecimal(fmi3Instance c, const fmi3ValueReference[], si
                                   fmi3IntervalQualifier[]) {
     return unsupported(c, "fmi3GetIntervalDecimal", no_clocks);
 }
-fmi3Status fmi3GetIntervalFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[],
-                                   fmi3IntervalQualifier[]) {
+fmi3Status fmi3GetIntervalFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[],
+                                   fmi3UInt64[], fmi3IntervalQualifier[]) {
     return unsupported(c, "fmi3GetIntervalFraction", no_clocks);
 }
 fmi3Status fmi3GetShiftDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Float64[]) {
     return unsupported(c, "fmi3GetShiftDecimal", no_clocks);
 }
-fmi3Status fmi3GetShiftFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[]) {
+fmi3Status fmi3GetShiftFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[],
+                                fmi3UInt64[]) {
     return unsupported(c, "fmi3GetShiftFraction", no_clocks);
 }
 fmi3Status fmi3SetIntervalDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3Float64[]) {
@@ -340,9 +350,10 @@ fmi3Status fmi3GetOutputDerivatives(fmi3Instance c, const fmi3ValueReference[], 
                        "output derivatives are not provided (maxOutputDerivativeOrder=\"0\")");
 }
 
-fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 currentCommunicationPoint, fmi3Float64 communicationStepSize,
-                      fmi3Boolean noSetFMUStatePriorToCurrentPoint, fmi3Boolean* eventHandlingNeeded,
-                      fmi3Boolean* terminateSimulation, fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime) {
+fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 currentCommunicationPoint,
+                      fmi3Float64 communicationStepSize, fmi3Boolean noSetFMUStatePriorToCurrentPoint,
+                      fmi3Boolean* eventHandlingNeeded, fmi3Boolean* terminateSimulation,
+                      fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime) {
     (void)noSetFMUStatePriorToCurrentPoint; // states are cheap to keep; the hint changes nothing
     const fmi3Status s = guard(c, "fmi3DoStep", allowed::do_step, [&](instance& x) {
         if (eventHandlingNeeded == nullptr || terminateSimulation == nullptr || earlyReturn == nullptr ||

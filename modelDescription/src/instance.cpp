@@ -58,7 +58,8 @@ std::optional<std::string> real_problem(const variable& v, double x) {
         return "'" + s.name + "' = " + format_double(x) + " is not finite";
     if ((s.min && x < *s.min) || (s.max && x > *s.max)) {
         return "'" + s.name + "' = " + format_double(x) + " is outside [" +
-               (s.min ? format_double(*s.min) : "-inf") + ", " + (s.max ? format_double(*s.max) : "inf") + "]";
+               (s.min ? format_double(*s.min) : "-inf") + ", " + (s.max ? format_double(*s.max) : "inf") +
+               "]";
     }
     return std::nullopt;
 }
@@ -123,8 +124,9 @@ framework_state read_framework_state(const std::vector<char>& payload, const std
         if (!std::isfinite(st.start) || !std::isfinite(st.time) || !std::isfinite(st.next) ||
             (st.has_stop && (!std::isfinite(st.stop) || st.stop < st.start)) ||
             (st.has_tol && (!std::isfinite(st.tol) || st.tol <= 0.0))) {
-            throw error("FMU state holds a start, stop or current time or a tolerance that is not finite, or a "
-                        "stop time before the start time, or a tolerance that is not positive");
+            throw error(
+                "FMU state holds a start, stop or current time or a tolerance that is not finite, or a "
+                "stop time before the start time, or a tolerance that is not positive");
         }
     }
     if (r.get_u64() != entries.size())
@@ -241,12 +243,13 @@ instance* instance::create(instance_request request) noexcept {
             const fmi_standard other = v2 ? fmi_standard::fmi3 : fmi_standard::fmi2;
             const bool is_other = interface_guid(self->info_, self->model_->variables(), other) == token;
             refuse_instantiation(
-                request, std::string(v2 ? "GUID " : "instantiationToken ") + token + " does not match this binary's " +
-                             self->guid_ +
-                             (is_other ? std::string(" (it is this FMU's FMI ") + std::string(version_text(other)) +
-                                             " token: use the modelDescription.xml of FMI " +
-                                             std::string(version_text(self->standard_)) + ")"
-                                       : " (modelDescription.xml and binary from different builds?)"));
+                request,
+                std::string(v2 ? "GUID " : "instantiationToken ") + token + " does not match this binary's " +
+                    self->guid_ +
+                    (is_other ? std::string(" (it is this FMU's FMI ") + std::string(version_text(other)) +
+                                    " token: use the modelDescription.xml of FMI " +
+                                    std::string(version_text(self->standard_)) + ")"
+                              : " (modelDescription.xml and binary from different builds?)"));
             return nullptr;
         }
         self->tag_ = instance_tag(self->guid_);
@@ -364,7 +367,8 @@ status instance::set_debug_logging(bool on, std::size_t n, const char* const cat
     return status::ok;
 }
 
-status instance::setup_experiment(bool tol_defined, double tol, double start, bool stop_defined, double stop) {
+status instance::setup_experiment(bool tol_defined, double tol, double start, bool stop_defined,
+                                  double stop) {
     if (!std::isfinite(start))
         throw error("startTime is not finite: " + format_double(start));
     if (tol_defined && (!std::isfinite(tol) || tol <= 0.0)) {
@@ -486,8 +490,8 @@ status instance::get_values(const char* fn, var_type type, const unsigned vr[], 
 }
 
 template <class T, class Check, class Write>
-status instance::set_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr, const T value[],
-                            Check check, Write write) {
+status instance::set_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr,
+                            const T value[], Check check, Write write) {
     if (nvr == 0)
         return status::ok;
     if (vr == nullptr || value == nullptr) {
@@ -511,17 +515,20 @@ status instance::set_values(const char* fn, var_type type, const unsigned vr[], 
 }
 
 status instance::get_real(const char* fn, const unsigned vr[], std::size_t nvr, double value[]) {
-    return get_values(fn, var_type::real, vr, nvr, value, [](const binding& b) { return *std::get<double*>(b); });
+    return get_values(fn, var_type::real, vr, nvr, value,
+                      [](const binding& b) { return *std::get<double*>(b); });
 }
 status instance::get_integer(const char* fn, const unsigned vr[], std::size_t nvr, int value[]) {
-    return get_values(fn, var_type::integer, vr, nvr, value, [](const binding& b) { return *std::get<int*>(b); });
+    return get_values(fn, var_type::integer, vr, nvr, value,
+                      [](const binding& b) { return *std::get<int*>(b); });
 }
 status instance::get_boolean(const char* fn, const unsigned vr[], std::size_t nvr, int value[]) {
     return get_values(fn, var_type::boolean, vr, nvr, value,
                       [](const binding& b) { return *std::get<bool*>(b) ? 1 : 0; });
 }
 status instance::get_boolean(const char* fn, const unsigned vr[], std::size_t nvr, bool value[]) {
-    return get_values(fn, var_type::boolean, vr, nvr, value, [](const binding& b) { return *std::get<bool*>(b); });
+    return get_values(fn, var_type::boolean, vr, nvr, value,
+                      [](const binding& b) { return *std::get<bool*>(b); });
 }
 status instance::get_string(const char* fn, const unsigned vr[], std::size_t nvr, const char* value[]) {
     return get_values(fn, var_type::string, vr, nvr, value,
@@ -537,8 +544,7 @@ status instance::set_integer(const char* fn, const unsigned vr[], std::size_t nv
 }
 status instance::set_boolean(const char* fn, const unsigned vr[], std::size_t nvr, const int value[]) {
     return set_values(
-        fn, var_type::boolean, vr, nvr, value,
-        [](const variable& v, int x) { return boolean_problem(v, x); },
+        fn, var_type::boolean, vr, nvr, value, [](const variable& v, int x) { return boolean_problem(v, x); },
         [](const binding& b, int x) { *std::get<bool*>(b) = x != 0; });
 }
 status instance::set_boolean(const char* fn, const unsigned vr[], std::size_t nvr, const bool value[]) {
@@ -561,11 +567,13 @@ status instance::set_string(const char* fn, const unsigned vr[], std::size_t nvr
         [](const binding& b, const char* x) { *std::get<std::string*>(b) = x; });
 }
 
-status instance::no_variable_of_type(const char* fn, const unsigned vr[], std::size_t nvr, std::string_view type) {
+status instance::no_variable_of_type(const char* fn, const unsigned vr[], std::size_t nvr,
+                                     std::string_view type) {
     if (nvr == 0)
         return status::ok;
     if (vr == nullptr)
-        throw error(std::string(fn) + ": valueReferences is NULL with nValueReferences = " + std::to_string(nvr));
+        throw error(std::string(fn) +
+                    ": valueReferences is NULL with nValueReferences = " + std::to_string(nvr));
     const variable* v = find_variable(vr[0]);
     if (v == nullptr)
         throw error(std::string(fn) + ": unknown " + vr_text(vr[0]));
@@ -593,8 +601,8 @@ status instance::do_step(double t, double h) {
             (t_end == t ? " does not advance time (t + h == t)" : " overflows (t + h is not finite)"));
     }
     if (stop_time_ && t_end > *stop_time_ && !close_to(t_end, *stop_time_)) {
-        throw error("the step [" + format_double(t) + ", " + format_double(t_end) + "] ends beyond stopTime " +
-                    format_double(*stop_time_));
+        throw error("the step [" + format_double(t) + ", " + format_double(t_end) +
+                    "] ends beyond stopTime " + format_double(*stop_time_));
     }
     refresh();
     model_->do_step(t, h);
@@ -788,13 +796,14 @@ status instance::deserialize(const char* fn, const void* bytes, std::size_t size
                     std::to_string(state_format_version));
     }
     if (r.get_string() != guid_) {
-        throw error(std::string(fn) +
-                    ": the state was saved by a different FMU or through the other FMI version (GUID differs)");
+        throw error(
+            std::string(fn) +
+            ": the state was saved by a different FMU or through the other FMI version (GUID differs)");
     }
     const std::uint64_t payload_size = r.get_u64();
     if (payload_size != r.remaining()) {
-        throw error(std::string(fn) + ": state declares " + std::to_string(payload_size) + " payload bytes but " +
-                    std::to_string(r.remaining()) + " follow the header");
+        throw error(std::string(fn) + ": state declares " + std::to_string(payload_size) +
+                    " payload bytes but " + std::to_string(r.remaining()) + " follow the header");
     }
     std::vector<char> payload(in + header_size(guid_), in + size);
     // The framework's part is checked now; the model's own part when the state is set.

@@ -28,11 +28,11 @@ using log_function = std::function<void(status, const char* category, const char
 /// What an fmi2Instantiate or fmi3InstantiateCoSimulation call asks for, in neutral types.
 struct instance_request {
     fmi_standard standard = fmi_standard::fmi2;
-    const char* function = "";    ///< the instantiating function, named in messages
-    const char* name = nullptr;   ///< instanceName
-    const char* token = nullptr;  ///< the GUID (FMI 2.0) or the instantiationToken (FMI 3.0)
-    std::string resource_dir;     ///< a local folder; empty when none was given
-    log_function log;             ///< empty when the importer gave no callback (FMI 3.0 allows it)
+    const char* function = "";   ///< the instantiating function, named in messages
+    const char* name = nullptr;  ///< instanceName
+    const char* token = nullptr; ///< the GUID (FMI 2.0) or the instantiationToken (FMI 3.0)
+    std::string resource_dir;    ///< a local folder; empty when none was given
+    log_function log;            ///< empty when the importer gave no callback (FMI 3.0 allows it)
     bool logging_on = false;
 };
 
@@ -118,7 +118,8 @@ private:
     [[nodiscard]] const variable& lookup(const char* fn, unsigned vr, var_type expected) const;
     void check_settable(const char* fn, const variable& v) const;
     template <class T, class Read>
-    status get_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr, T value[], Read read);
+    status get_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr, T value[],
+                      Read read);
     template <class T, class Check, class Write>
     status set_values(const char* fn, var_type type, const unsigned vr[], std::size_t nvr, const T value[],
                       Check check, Write write);

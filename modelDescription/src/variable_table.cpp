@@ -153,8 +153,9 @@ std::optional<variable_spec> implicit_time(const variable_table& table) {
             return std::nullopt;
     }
     if (table.find("time") != variable_table::npos) {
-        throw declaration_error("variable 'time' is not the independent variable, but FMI 3.0 needs one and "
-                                "the framework names it 'time': rename the variable or declare it independent");
+        throw declaration_error(
+            "variable 'time' is not the independent variable, but FMI 3.0 needs one and "
+            "the framework names it 'time': rename the variable or declare it independent");
     }
     // Built in one initialiser: GCC 12 warns falsely (-Wrestrict) on assigning short literals.
     variable_spec s{.name = std::string("time"),

@@ -5,7 +5,6 @@
 #include "flm/fmu/number_format.hpp"
 #include "flm/fmu/rules.hpp"
 #include "flm/fmu/units.hpp"
-#include "model_description_writer.hpp"
 
 namespace flm::fmu {
 
@@ -32,12 +31,14 @@ void write_unit_definitions(xml_out& o, const std::set<std::string>& unit_names)
     for (const auto& name : unit_names) {
         const auto u = find_unit(name);
         if (!u)
-            throw declaration_error("unit '" + name + "' has no definition in modelDescription/src/units.cpp");
+            throw declaration_error("unit '" + name +
+                                    "' has no definition in modelDescription/src/units.cpp");
         o.open("Unit");
         o.attr("name", name);
         o.open("BaseUnit");
-        const std::pair<const char*, int> exps[] = {{"kg", u->kg}, {"m", u->m},    {"s", u->s},   {"A", u->A},
-                                                    {"K", u->K},   {"mol", u->mol}, {"cd", u->cd}, {"rad", u->rad}};
+        const std::pair<const char*, int> exps[] = {{"kg", u->kg}, {"m", u->m},    {"s", u->s},
+                                                    {"A", u->A},   {"K", u->K},    {"mol", u->mol},
+                                                    {"cd", u->cd}, {"rad", u->rad}};
         for (const auto& [sym, e] : exps) {
             if (e != 0)
                 o.attr(sym, std::to_string(e));
@@ -81,8 +82,41 @@ void write_default_experiment(xml_out& o, const model_info& info) {
     o.close();
 }
 
-std::string bound_text(const variable_spec& s, double bound) {
-    return s.type == var_type::integer ? std::to_string(static_cast<long long>(bound)) : format_double(bound);
+void write_root_attributes(xml_out& o, const std::string& fmi_version, const char* token_name,
+                           const std::string& token, const model_info& info, const generation_info& gen) {
+    o.attr("fmiVersion", fmi_version);
+    o.attr("modelName", info.model_name);
+    o.attr(token_name, token);
+    o.attr("description", info.description);
+    o.attr("author", std::string("flm-fmu"));
+    o.attr("version", gen.version);
+    o.attr("generationTool", gen.generation_tool);
+    o.attr("variableNamingConvention", std::string("structured"));
+}
+
+void write_variable_attributes(xml_out& o, const variable_spec& s) {
+    o.attr("name", s.name);
+    o.attr("valueReference", std::to_string(s.value_reference));
+    if (!s.description.empty())
+        o.attr("description", s.description);
+    o.attr("causality", std::string(to_string(s.causality)));
+    o.attr("variability", std::string(to_string(s.variability)));
+    if (s.initial != initial_kind::unspecified)
+        o.attr("initial", std::string(to_string(s.initial)));
+}
+
+void write_value_attributes(xml_out& o, const variable_spec& s) {
+    if (!s.unit.empty())
+        o.attr("unit", s.unit);
+    if (!s.display_unit.empty())
+        o.attr("displayUnit", s.display_unit);
+    auto bound = [&](double b) {
+        return s.type == var_type::integer ? std::to_string(static_cast<long long>(b)) : format_double(b);
+    };
+    if (s.min)
+        o.attr("min", bound(*s.min));
+    if (s.max)
+        o.attr("max", bound(*s.max));
 }
 
 bool is_initial_unknown(const variable_spec& s) {

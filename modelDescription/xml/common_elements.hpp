@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flm/fmu/model.hpp"
+#include "model_description_writer.hpp"
 #include "xml_out.hpp"
 
 namespace flm::fmu {
@@ -20,7 +21,15 @@ void write_unit_definitions(xml_out& o, const std::set<std::string>& unit_names)
 void write_log_categories(xml_out& o, const model_info& info);
 void write_default_experiment(xml_out& o, const model_info& info);
 
-/// A min or max as the schema types it: Integer/Int32 bounds are xs:int, never "1e+05".
-[[nodiscard]] std::string bound_text(const variable_spec& s, double bound);
+/// The root's attributes: fmiVersion, modelName, the GUID or token under `token_name`, and the
+/// descriptive ones, in this order for both standards.
+void write_root_attributes(xml_out& o, const std::string& fmi_version, const char* token_name,
+                           const std::string& token, const model_info& info, const generation_info& gen);
+
+/// name, valueReference, description, causality, variability, initial (the standards agree on them).
+void write_variable_attributes(xml_out& o, const variable_spec& s);
+
+/// unit, displayUnit, min, max. Integer/Int32 bounds are xs:int: whole numbers, never "1e+05".
+void write_value_attributes(xml_out& o, const variable_spec& s);
 
 } // namespace flm::fmu

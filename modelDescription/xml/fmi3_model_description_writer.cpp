@@ -26,22 +26,8 @@ std::string reference_list(const variable_table& table, const std::vector<std::s
 /// One typed variable element; `start` is the start value's text or nothing.
 void write_variable(xml_out& o, const variable_spec& s, const std::optional<std::string>& start) {
     o.open(std::string(fmi3_type_name(s.type)).c_str());
-    o.attr("name", s.name);
-    o.attr("valueReference", std::to_string(s.value_reference));
-    if (!s.description.empty())
-        o.attr("description", s.description);
-    o.attr("causality", std::string(to_string(s.causality)));
-    o.attr("variability", std::string(to_string(s.variability)));
-    if (s.initial != initial_kind::unspecified)
-        o.attr("initial", std::string(to_string(s.initial)));
-    if (!s.unit.empty())
-        o.attr("unit", s.unit);
-    if (!s.display_unit.empty())
-        o.attr("displayUnit", s.display_unit);
-    if (s.min)
-        o.attr("min", bound_text(s, *s.min));
-    if (s.max)
-        o.attr("max", bound_text(s, *s.max));
+    write_variable_attributes(o, s);
+    write_value_attributes(o, s);
     if (start && s.type != var_type::string)
         o.attr("start", *start);
     if (start && s.type == var_type::string) {
@@ -61,14 +47,8 @@ std::string write_fmi3_model_description(const model_info& info, const variable_
     const std::optional<variable_spec> time = implicit_time(table);
     xml_out o;
     o.open("fmiModelDescription");
-    o.attr("fmiVersion", std::string("3.0"));
-    o.attr("modelName", info.model_name);
-    o.attr("instantiationToken", interface_guid(info, table, fmi_standard::fmi3));
-    o.attr("description", info.description);
-    o.attr("author", std::string("flm-fmu"));
-    o.attr("version", gen.version);
-    o.attr("generationTool", gen.generation_tool);
-    o.attr("variableNamingConvention", std::string("structured"));
+    write_root_attributes(o, "3.0", "instantiationToken", interface_guid(info, table, fmi_standard::fmi3),
+                          info, gen);
 
     const auto& c = info.caps;
     o.open("CoSimulation");
@@ -102,8 +82,9 @@ std::string write_fmi3_model_description(const model_info& info, const variable_
     for (const auto& v : table.entries()) {
         const auto& s = v.spec;
         write_variable(o, s,
-                       start_required(s.causality, s.variability, s.initial) ? std::optional(value_text(v.ref))
-                                                                             : std::nullopt);
+                       start_required(s.causality, s.variability, s.initial)
+                           ? std::optional(value_text(v.ref))
+                           : std::nullopt);
     }
     o.close();
 

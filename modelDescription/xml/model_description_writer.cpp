@@ -26,14 +26,7 @@ std::string write_model_description(const model_info& info, const variable_table
     check_model_text(info);
     xml_out o;
     o.open("fmiModelDescription");
-    o.attr("fmiVersion", std::string("2.0"));
-    o.attr("modelName", info.model_name);
-    o.attr("guid", interface_guid(info, table, fmi_standard::fmi2));
-    o.attr("description", info.description);
-    o.attr("author", std::string("flm-fmu"));
-    o.attr("version", gen.version);
-    o.attr("generationTool", gen.generation_tool);
-    o.attr("variableNamingConvention", std::string("structured"));
+    write_root_attributes(o, "2.0", "guid", interface_guid(info, table, fmi_standard::fmi2), info, gen);
     o.attr("numberOfEventIndicators", std::string("0"));
 
     const auto& c = info.caps;
@@ -59,23 +52,9 @@ std::string write_model_description(const model_info& info, const variable_table
     for (const auto& v : table.entries()) {
         const auto& s = v.spec;
         o.open("ScalarVariable");
-        o.attr("name", s.name);
-        o.attr("valueReference", std::to_string(s.value_reference));
-        if (!s.description.empty())
-            o.attr("description", s.description);
-        o.attr("causality", std::string(to_string(s.causality)));
-        o.attr("variability", std::string(to_string(s.variability)));
-        if (s.initial != initial_kind::unspecified)
-            o.attr("initial", std::string(to_string(s.initial)));
+        write_variable_attributes(o, s);
         o.open(std::string(to_string(s.type)).c_str());
-        if (!s.unit.empty())
-            o.attr("unit", s.unit);
-        if (!s.display_unit.empty())
-            o.attr("displayUnit", s.display_unit);
-        if (s.min)
-            o.attr("min", bound_text(s, *s.min));
-        if (s.max)
-            o.attr("max", bound_text(s, *s.max));
+        write_value_attributes(o, s);
         if (start_required(s.causality, s.variability, s.initial))
             o.attr("start", value_text(v.ref));
         o.close();

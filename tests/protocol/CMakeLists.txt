@@ -8,13 +8,27 @@ foreach(id ${fmus})
 endforeach()
 set(list_file ${CMAKE_CURRENT_BINARY_DIR}/protocol_fmus.txt)
 file(GENERATE OUTPUT ${list_file} CONTENT "${list_content}")
+# Their FMI 3.0 twins (flm_fmi3_package: build/fmus/fmi3/<id>.fmu), same ids and hints.
+set(fmus3 "")
+set(list3_content "")
+foreach(id ${fmus})
+  if(TARGET ${id}_fmu3)
+    list(APPEND fmus3 ${id})
+    get_property(hints GLOBAL PROPERTY FLM_FMU_PROTOCOL_${id})
+    string(REPLACE ";" " " hints "${hints}")
+    string(APPEND list3_content "${id} ${FLM_FMU_OUTPUT_DIR}/fmi3/${id}.fmu ${hints}\n")
+  endif()
+endforeach()
+set(list3_file ${CMAKE_CURRENT_BINARY_DIR}/protocol_fmus3.txt)
+file(GENERATE OUTPUT ${list3_file} CONTENT "${list3_content}")
 
 # The test-side loader, shared by the suite and the model-specific behaviour tests.
-add_library(flm_test_harness STATIC fmu_harness.cpp)
+add_library(flm_test_harness STATIC fmu_harness.cpp fmu3_harness.cpp)
 target_include_directories(flm_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flm_test_harness PUBLIC flm_fmi2_headers GTest::gtest LibXml2::LibXml2 PkgConfig::LIBZIP
-                      Threads::Threads ${CMAKE_DL_LIBS} PRIVATE flm_warnings)
-target_compile_definitions(flm_test_harness PRIVATE FLM_PROTOCOL_FMU_LIST="${list_file}")
+target_link_libraries(flm_test_harness PUBLIC flm_fmi2_headers flm_fmi3_headers GTest::gtest LibXml2::LibXml2
+                      PkgConfig::LIBZIP Threads::Threads ${CMAKE_DL_LIBS} PRIVATE flm_warnings)
+target_compile_definitions(flm_test_harness PRIVATE FLM_PROTOCOL_FMU_LIST="${list_file}"
+                           FLM_PROTOCOL_FMU3_LIST="${list3_file}")
 if(NOT FLM_SANITIZE STREQUAL "")
   target_compile_definitions(flm_test_harness PRIVATE FLM_PROTOCOL_NODELETE)
 endif()
@@ -31,6 +45,19 @@ foreach(id ${fmus})
              ${PROJECT_BINARY_DIR}/fmu_staging/${id}/binaries/linux64/${id}.so)
     set_tests_properties(binary.${id} PROPERTIES LABELS protocol)
   endif()
+endforeach()
+
+# The FMI 3.0 suite over every FMI 3.0 twin (protocol3.<id>), and the two interfaces of one
+# binary compared bit for bit on the same inputs (fmi3_identity.<id>).
+foreach(suite protocol3 fmi3_identity)
+  add_executable(${suite}_test ${suite}_test.cpp)
+  target_link_libraries(${suite}_test PRIVATE flm_test_harness GTest::gtest_main flm_warnings)
+  target_compile_definitions(${suite}_test PRIVATE FLM_SHARED_DIR="${FLM_SHARED_DIR}")
+  foreach(id ${fmus3})
+    add_dependencies(${suite}_test ${id}_fmu ${id}_fmu3)
+    add_test(NAME ${suite}.${id} COMMAND ${suite}_test --gtest_filter=*/${id})
+    set_tests_properties(${suite}.${id} PROPERTIES LABELS protocol)
+  endforeach()
 endforeach()
 
 # Misuse at scale and state replay: more generic suites, also run once per FMU.

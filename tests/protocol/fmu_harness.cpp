@@ -14,12 +14,16 @@
 #include <libxml/tree.h>
 #include <zip.h>
 
+#include "harness_detail.hpp"
+
 namespace flm::protocol {
 namespace fs = std::filesystem;
 
-std::vector<fmu_under_test> built_fmus() {
+namespace {
+
+std::vector<fmu_under_test> read_fmu_list(const char* path) {
     std::vector<fmu_under_test> out;
-    std::ifstream f(FLM_PROTOCOL_FMU_LIST);
+    std::ifstream f(path);
     std::string line;
     while (std::getline(f, line)) {
         if (line.empty())
@@ -38,6 +42,16 @@ std::vector<fmu_under_test> built_fmus() {
     return out;
 }
 
+} // namespace
+
+std::vector<fmu_under_test> built_fmus() {
+    return read_fmu_list(FLM_PROTOCOL_FMU_LIST);
+}
+
+std::vector<fmu_under_test> built_fmus3() {
+    return read_fmu_list(FLM_PROTOCOL_FMU3_LIST);
+}
+
 const scalar* description::find(const std::string& name) const {
     for (const auto& v : variables) {
         if (v.name == name)
@@ -53,22 +67,9 @@ bool description::capability(const std::string& flag) const {
 
 namespace {
 
-std::string attr(xmlNode* n, const char* name) {
-    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-    if (v == nullptr)
-        return {};
-    std::string s(reinterpret_cast<char*>(v));
-    xmlFree(v);
-    return s;
-}
-
-bool has_attr(xmlNode* n, const char* name) {
-    return xmlHasProp(n, reinterpret_cast<const xmlChar*>(name)) != nullptr;
-}
-
-bool is(xmlNode* n, const char* name) {
-    return n->type == XML_ELEMENT_NODE && std::strcmp(reinterpret_cast<const char*>(n->name), name) == 0;
-}
+using detail::attr;
+using detail::has_attr;
+using detail::is;
 
 description read_description(const std::string& path) {
     xmlDoc* doc = xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET);
@@ -78,18 +79,9 @@ description read_description(const std::string& path) {
     xmlNode* root = xmlDocGetRootElement(doc);
     md.guid = attr(root, "guid");
     for (xmlNode* n = root->children; n; n = n->next) {
-        if (is(n, "CoSimulation")) {
-            for (xmlAttr* a = n->properties; a; a = a->next) {
-                md.cosim[reinterpret_cast<const char*>(a->name)] =
-                    attr(n, reinterpret_cast<const char*>(a->name));
-            }
-            md.model_identifier = md.cosim["modelIdentifier"];
-        } else if (is(n, "DefaultExperiment")) {
-            if (has_attr(n, "stepSize"))
-                md.default_step = parse_double(attr(n, "stepSize"));
-            if (has_attr(n, "stopTime"))
-                md.default_stop = parse_double(attr(n, "stopTime"));
-        } else if (is(n, "ModelVariables")) {
+        if (detail::read_common_element(n, md))
+            continue;
+        if (is(n, "ModelVariables")) {
             for (xmlNode* v = n->children; v; v = v->next) {
                 if (!is(v, "ScalarVariable"))
                     continue;
@@ -105,6 +97,10 @@ description read_description(const std::string& path) {
                     s.type = reinterpret_cast<const char*>(t->name);
                     if (has_attr(t, "start"))
                         s.start = attr(t, "start");
+                    if (has_attr(t, "min"))
+                        s.min = attr(t, "min");
+                    if (has_attr(t, "max"))
+                        s.max = attr(t, "max");
                 }
                 md.variables.push_back(s);
             }
@@ -114,7 +110,9 @@ description read_description(const std::string& path) {
     return md;
 }
 
-void extract(const std::string& fmu, const std::string& dir) {
+} // namespace
+
+void extract_fmu(const std::string& fmu, const std::string& dir) {
     int err = 0;
     zip_t* z = zip_open(fmu.c_str(), ZIP_RDONLY, &err);
     if (z == nullptr)
@@ -148,64 +146,63 @@ void extract(const std::string& fmu, const std::string& dir) {
     zip_close(z);
 }
 
-template <class T> void sym(void* h, const char* name, T*& out) {
-    out = reinterpret_cast<T*>(dlsym(h, name));
-    if (out == nullptr)
-        throw std::runtime_error(std::string("missing symbol ") + name);
-}
-
-} // namespace
-
-loaded_fmu::loaded_fmu(const fmu_under_test& f) {
+std::string make_temp_dir() {
     char tmpl[] = "/tmp/flm-protocol-XXXXXX";
     if (mkdtemp(tmpl) == nullptr)
         throw std::runtime_error("mkdtemp failed");
-    dir_ = tmpl;
-    extract(f.fmu_path, dir_);
-    md_ = read_description(dir_ + "/modelDescription.xml");
-    const std::string so = dir_ + "/binaries/linux64/" + md_.model_identifier + ".so";
+    return tmpl;
+}
+
+void* open_binary(const std::string& so) {
     int flags = RTLD_NOW | RTLD_LOCAL;
 #ifdef FLM_PROTOCOL_NODELETE
     flags |= RTLD_NODELETE; // leak reports keep their symbols after dlclose
 #endif
-    handle_ = dlopen(so.c_str(), flags);
-    if (handle_ == nullptr)
+    void* handle = dlopen(so.c_str(), flags);
+    if (handle == nullptr)
         throw std::runtime_error(std::string("dlopen failed: ") + dlerror());
+    return handle;
+}
+
+loaded_fmu::loaded_fmu(const fmu_under_test& f) : dir_(make_temp_dir()) {
+    extract_fmu(f.fmu_path, dir_);
+    md_ = read_description(dir_ + "/modelDescription.xml");
+    handle_ = open_binary(dir_ + "/binaries/linux64/" + md_.model_identifier + ".so");
     void* h = handle_;
-    sym(h, "fmi2GetTypesPlatform", api_.GetTypesPlatform);
-    sym(h, "fmi2GetVersion", api_.GetVersion);
-    sym(h, "fmi2SetDebugLogging", api_.SetDebugLogging);
-    sym(h, "fmi2Instantiate", api_.Instantiate);
-    sym(h, "fmi2FreeInstance", api_.FreeInstance);
-    sym(h, "fmi2SetupExperiment", api_.SetupExperiment);
-    sym(h, "fmi2EnterInitializationMode", api_.EnterInitializationMode);
-    sym(h, "fmi2ExitInitializationMode", api_.ExitInitializationMode);
-    sym(h, "fmi2Terminate", api_.Terminate);
-    sym(h, "fmi2Reset", api_.Reset);
-    sym(h, "fmi2GetReal", api_.GetReal);
-    sym(h, "fmi2GetInteger", api_.GetInteger);
-    sym(h, "fmi2GetBoolean", api_.GetBoolean);
-    sym(h, "fmi2GetString", api_.GetString);
-    sym(h, "fmi2SetReal", api_.SetReal);
-    sym(h, "fmi2SetInteger", api_.SetInteger);
-    sym(h, "fmi2SetBoolean", api_.SetBoolean);
-    sym(h, "fmi2SetString", api_.SetString);
-    sym(h, "fmi2GetFMUstate", api_.GetFMUstate);
-    sym(h, "fmi2SetFMUstate", api_.SetFMUstate);
-    sym(h, "fmi2FreeFMUstate", api_.FreeFMUstate);
-    sym(h, "fmi2SerializedFMUstateSize", api_.SerializedFMUstateSize);
-    sym(h, "fmi2SerializeFMUstate", api_.SerializeFMUstate);
-    sym(h, "fmi2DeSerializeFMUstate", api_.DeSerializeFMUstate);
-    sym(h, "fmi2GetDirectionalDerivative", api_.GetDirectionalDerivative);
-    sym(h, "fmi2SetRealInputDerivatives", api_.SetRealInputDerivatives);
-    sym(h, "fmi2GetRealOutputDerivatives", api_.GetRealOutputDerivatives);
-    sym(h, "fmi2DoStep", api_.DoStep);
-    sym(h, "fmi2CancelStep", api_.CancelStep);
-    sym(h, "fmi2GetStatus", api_.GetStatus);
-    sym(h, "fmi2GetRealStatus", api_.GetRealStatus);
-    sym(h, "fmi2GetIntegerStatus", api_.GetIntegerStatus);
-    sym(h, "fmi2GetBooleanStatus", api_.GetBooleanStatus);
-    sym(h, "fmi2GetStringStatus", api_.GetStringStatus);
+    detail::load_symbol(h, "fmi2GetTypesPlatform", api_.GetTypesPlatform);
+    detail::load_symbol(h, "fmi2GetVersion", api_.GetVersion);
+    detail::load_symbol(h, "fmi2SetDebugLogging", api_.SetDebugLogging);
+    detail::load_symbol(h, "fmi2Instantiate", api_.Instantiate);
+    detail::load_symbol(h, "fmi2FreeInstance", api_.FreeInstance);
+    detail::load_symbol(h, "fmi2SetupExperiment", api_.SetupExperiment);
+    detail::load_symbol(h, "fmi2EnterInitializationMode", api_.EnterInitializationMode);
+    detail::load_symbol(h, "fmi2ExitInitializationMode", api_.ExitInitializationMode);
+    detail::load_symbol(h, "fmi2Terminate", api_.Terminate);
+    detail::load_symbol(h, "fmi2Reset", api_.Reset);
+    detail::load_symbol(h, "fmi2GetReal", api_.GetReal);
+    detail::load_symbol(h, "fmi2GetInteger", api_.GetInteger);
+    detail::load_symbol(h, "fmi2GetBoolean", api_.GetBoolean);
+    detail::load_symbol(h, "fmi2GetString", api_.GetString);
+    detail::load_symbol(h, "fmi2SetReal", api_.SetReal);
+    detail::load_symbol(h, "fmi2SetInteger", api_.SetInteger);
+    detail::load_symbol(h, "fmi2SetBoolean", api_.SetBoolean);
+    detail::load_symbol(h, "fmi2SetString", api_.SetString);
+    detail::load_symbol(h, "fmi2GetFMUstate", api_.GetFMUstate);
+    detail::load_symbol(h, "fmi2SetFMUstate", api_.SetFMUstate);
+    detail::load_symbol(h, "fmi2FreeFMUstate", api_.FreeFMUstate);
+    detail::load_symbol(h, "fmi2SerializedFMUstateSize", api_.SerializedFMUstateSize);
+    detail::load_symbol(h, "fmi2SerializeFMUstate", api_.SerializeFMUstate);
+    detail::load_symbol(h, "fmi2DeSerializeFMUstate", api_.DeSerializeFMUstate);
+    detail::load_symbol(h, "fmi2GetDirectionalDerivative", api_.GetDirectionalDerivative);
+    detail::load_symbol(h, "fmi2SetRealInputDerivatives", api_.SetRealInputDerivatives);
+    detail::load_symbol(h, "fmi2GetRealOutputDerivatives", api_.GetRealOutputDerivatives);
+    detail::load_symbol(h, "fmi2DoStep", api_.DoStep);
+    detail::load_symbol(h, "fmi2CancelStep", api_.CancelStep);
+    detail::load_symbol(h, "fmi2GetStatus", api_.GetStatus);
+    detail::load_symbol(h, "fmi2GetRealStatus", api_.GetRealStatus);
+    detail::load_symbol(h, "fmi2GetIntegerStatus", api_.GetIntegerStatus);
+    detail::load_symbol(h, "fmi2GetBooleanStatus", api_.GetBooleanStatus);
+    detail::load_symbol(h, "fmi2GetStringStatus", api_.GetStringStatus);
 }
 
 loaded_fmu::~loaded_fmu() {

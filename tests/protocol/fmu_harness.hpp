@@ -26,8 +26,17 @@ inline void PrintTo(const fmu_under_test& f, std::ostream* os) {
     *os << f.id;
 }
 
-/// The FMU list that CMake writes for this build (one per flm_add_fmu).
+/// The FMU list that CMake writes for this build (one per flm_add_fmu): the FMI 2.0 archives.
 std::vector<fmu_under_test> built_fmus();
+/// The FMI 3.0 twins of the same FMUs (build/fmus/fmi3/<id>.fmu), same ids and hints.
+std::vector<fmu_under_test> built_fmus3();
+
+/// Unzips an .fmu into `dir`, refusing absolute and ".." entry names.
+void extract_fmu(const std::string& fmu, const std::string& dir);
+/// A new private folder under /tmp.
+std::string make_temp_dir();
+/// dlopen of an FMU binary (RTLD_LOCAL, so that two FMUs keep their own symbols).
+void* open_binary(const std::string& so);
 
 struct scalar {
     std::string name;
@@ -37,6 +46,7 @@ struct scalar {
     std::string variability;
     std::string initial;
     std::optional<std::string> start;
+    std::optional<std::string> min, max; ///< attributes of Real/Float64 and Integer/Int32 variables
 };
 
 struct description {
@@ -110,6 +120,7 @@ private:
 /// One cached load per FMU per test process.
 loaded_fmu& load(const fmu_under_test& f);
 
+/// FMI 3.0 messages are recorded with the fmi2Status of the same value (OK..Fatal are 0..4 in both).
 struct log_record {
     fmi2Status status;
     std::string category;

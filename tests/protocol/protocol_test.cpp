@@ -1,6 +1,7 @@
 // The protocol suite: one parameterised set of checks run over every FMU the build makes,
 // on the real unzipped artifact.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -19,6 +20,7 @@
 
 #include "call_sequence_table.hpp"
 #include "fmu_harness.hpp"
+#include "fmu_state_bytes.hpp"
 
 namespace flm::protocol {
 namespace {
@@ -787,6 +789,171 @@ TEST_P(protocol, corrupted_serialized_state_is_refused) {
         }
         f().FreeInstance(x);
     }
+}
+
+// The FMU-state restore follows the setters' rules: a payload with a valid header that puts a
+// non-finite or out-of-range value into any variable is refused (by fmi2DeSerializeFMUstate or,
+// at the latest, by fmi2SetFMUstate), the error names the variable, and the instance keeps its
+// values. (A crafted state once set V_max, J_link or disturbance_time of the plant to NaN and the
+// following steps returned fmi2OK.)
+TEST_P(protocol, restored_values_follow_the_setters_rules) {
+    if (!md().capability("canSerializeFMUstate"))
+        GTEST_SKIP() << "canSerializeFMUstate is false";
+    log_sink sink;
+    fmi2Component c = instantiate(sink);
+    drive(c, fmu_state::initialization_mode);
+    apply_hints(c, true, true);
+    ASSERT_EQ(f().ExitInitializationMode(c), fmi2OK);
+    run(c, 3);
+    fmi2FMUstate s = nullptr;
+    ASSERT_EQ(f().GetFMUstate(c, &s), fmi2OK);
+    size_t n = 0;
+    ASSERT_EQ(f().SerializedFMUstateSize(c, s, &n), fmi2OK);
+    std::vector<fmi2Byte> good(n);
+    ASSERT_EQ(f().SerializeFMUstate(c, s, good.data(), n), fmi2OK);
+    ASSERT_EQ(f().FreeFMUstate(c, &s), fmi2OK);
+    const auto reals = of("Real");
+    auto values = [&] {
+        std::vector<double> out;
+        for (const auto* v : reals) {
+            double x = 0.0;
+            EXPECT_EQ(f().GetReal(c, &v->vr, 1, &x), fmi2OK) << v->name;
+            out.push_back(x);
+        }
+        return out;
+    };
+    const std::vector<double> before = values();
+
+    int crafted = 0;
+    auto refused = [&](const std::vector<fmi2Byte>& bytes, const std::string& name, const std::string& what) {
+        SCOPED_TRACE(name + " = " + what);
+        sink.clear();
+        fmi2FMUstate st = nullptr;
+        fmi2Status status = f().DeSerializeFMUstate(c, bytes.data(), bytes.size(), &st);
+        if (status == fmi2OK) {
+            status = f().SetFMUstate(c, st);
+            f().FreeFMUstate(c, &st);
+        }
+        EXPECT_EQ(status, fmi2Error);
+        EXPECT_TRUE(sink.has_error_mentioning("'" + name + "'")) << "no logged error naming " << name;
+        const std::vector<double> after = values();
+        EXPECT_TRUE(std::memcmp(after.data(), before.data(), after.size() * sizeof(double)) == 0)
+            << "a refused restore changed the instance";
+        ++crafted;
+    };
+    for (const auto& slot : state_slots(good, md())) {
+        const scalar& v = *slot.variable;
+        auto bytes = good;
+        if (v.type == "Real") {
+            for (const double bad :
+                 {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()}) {
+                write_at(bytes, slot.offset, bad);
+                refused(bytes, v.name, std::to_string(bad));
+            }
+        }
+        if ((v.type == "Real" || v.type == "Integer") && v.min) {
+            const double below = parse_double(*v.min) - 1.0;
+            if (v.type == "Real")
+                write_at(bytes, slot.offset, below);
+            else
+                write_at(bytes, slot.offset, static_cast<std::uint32_t>(static_cast<int>(below)));
+            refused(bytes, v.name, "min - 1");
+        }
+        if ((v.type == "Real" || v.type == "Integer") && v.max) {
+            const double above = parse_double(*v.max) + 1.0;
+            if (v.type == "Real")
+                write_at(bytes, slot.offset, above);
+            else
+                write_at(bytes, slot.offset, static_cast<std::uint32_t>(static_cast<int>(above)));
+            refused(bytes, v.name, "max + 1");
+        }
+        if (v.type == "Boolean") {
+            write_at(bytes, slot.offset, std::uint32_t{2});
+            refused(bytes, v.name, "2");
+        }
+    }
+    EXPECT_GT(crafted, 0);
+    RecordProperty("crafted_states", crafted);
+    f().FreeInstance(c);
+}
+
+// All or nothing: a state whose framework part is valid but whose model part is not (one byte
+// too many) changes nothing, although its variables differ from the instance's.
+TEST_P(protocol, refused_restore_changes_nothing) {
+    if (!md().capability("canSerializeFMUstate"))
+        GTEST_SKIP() << "canSerializeFMUstate is false";
+    const scalar* v = settable_real();
+    if (v == nullptr)
+        GTEST_SKIP() << "no Real input or tunable parameter";
+    log_sink sink;
+    fmi2Component c = instantiate(sink);
+    drive(c, fmu_state::step_complete);
+    fmi2FMUstate s = nullptr;
+    ASSERT_EQ(f().GetFMUstate(c, &s), fmi2OK);
+    size_t n = 0;
+    ASSERT_EQ(f().SerializedFMUstateSize(c, s, &n), fmi2OK);
+    std::vector<fmi2Byte> bytes(n);
+    ASSERT_EQ(f().SerializeFMUstate(c, s, bytes.data(), n), fmi2OK);
+    f().FreeFMUstate(c, &s);
+    for (const auto& slot : state_slots(bytes, md())) {
+        if (slot.variable == v)
+            write_at(bytes, slot.offset, 0.125); // a different, valid value
+    }
+    bytes.push_back(0);
+    const std::size_t size_at = 8 + 4 + 8 + md().guid.size();
+    write_at(bytes, size_at, read_u64(bytes, size_at) + 1);
+    double x0 = 0.0;
+    ASSERT_EQ(f().GetReal(c, &v->vr, 1, &x0), fmi2OK);
+    ASSERT_NE(x0, 0.125);
+    fmi2FMUstate st = nullptr;
+    ASSERT_EQ(f().DeSerializeFMUstate(c, bytes.data(), bytes.size(), &st), fmi2OK);
+    EXPECT_EQ(f().SetFMUstate(c, st), fmi2Error);
+    EXPECT_TRUE(sink.has_error_mentioning("trailing"));
+    double x1 = 0.0;
+    EXPECT_EQ(f().GetReal(c, &v->vr, 1, &x1), fmi2OK);
+    EXPECT_EQ(x1, x0);
+    f().FreeFMUstate(c, &st);
+    f().FreeInstance(c);
+}
+
+// Each FMU has its own instance tag: a component of another FMU is refused, is not freed, and
+// keeps working in its own FMU. (All FMUs once shared one tag, and flm_pd's fmi2GetReal returned
+// a plant's K_g as "V_m" with fmi2OK.)
+TEST_P(protocol, components_of_other_fmus_are_refused) {
+    const auto all = built_fmus();
+    const auto other_it =
+        std::find_if(all.begin(), all.end(), [&](const fmu_under_test& o) { return o.id != GetParam().id; });
+    if (other_it == all.end())
+        GTEST_SKIP() << "only one FMU in this build";
+    loaded_fmu& other = load(*other_it);
+    log_sink sink_other;
+    fmi2CallbackFunctions cb = callbacks(&sink_other);
+    fmi2Component foreign = other.fmi().Instantiate("foreign", fmi2CoSimulation, other.md().guid.c_str(),
+                                                    nullptr, &cb, fmi2False, fmi2False);
+    ASSERT_NE(foreign, nullptr);
+    ASSERT_EQ(other.fmi().SetupExperiment(foreign, fmi2False, 0, 0, fmi2False, 0), fmi2OK);
+    ASSERT_EQ(other.fmi().EnterInitializationMode(foreign), fmi2OK);
+    ASSERT_EQ(other.fmi().ExitInitializationMode(foreign),
+              fmi2OK); // getters, setters and steps allowed there
+
+    const scalar* real = first_of(other.md(), "Real");
+    ASSERT_NE(real, nullptr);
+    fmi2Real x = 0.0;
+    EXPECT_EQ(f().GetReal(foreign, &real->vr, 1, &x), fmi2Error);
+    EXPECT_EQ(f().SetReal(foreign, &real->vr, 1, &x), fmi2Error);
+    EXPECT_EQ(f().DoStep(foreign, 0.0, md().default_step, fmi2True), fmi2Error);
+    fmi2FMUstate s = nullptr;
+    EXPECT_EQ(f().GetFMUstate(foreign, &s), fmi2Error);
+    EXPECT_EQ(f().SetDebugLogging(foreign, fmi2True, 0, nullptr), fmi2Error);
+    EXPECT_EQ(f().Terminate(foreign), fmi2Error);
+    EXPECT_EQ(f().Reset(foreign), fmi2Error);
+    f().FreeInstance(foreign); // a no-op for a component that is not this FMU's
+
+    EXPECT_EQ(other.fmi().GetReal(foreign, &real->vr, 1, &x), fmi2OK) << "the foreign component was damaged";
+    EXPECT_EQ(other.fmi().DoStep(foreign, 0.0, other.md().default_step, fmi2True), fmi2OK);
+    for (const auto& r : sink_other.records)
+        EXPECT_LT(r.status, fmi2Error) << r.message;
+    other.fmi().FreeInstance(foreign);
 }
 
 TEST_P(protocol, percent_in_a_message_arrives_intact) {

@@ -1,7 +1,8 @@
-// The real artifact build/fmus/flm_test_lag.fmu (STYLE 6.2.6): the zip holds exactly the three
-// expected entries; its modelDescription.xml, parsed back with libxml2, equals the compiled table
-// of the same model (linked here from flm_test_lag_model); it is valid against the FMI 2.0 XSD;
-// and the describe tool gives byte-identical XML on every run, identical to the zipped one.
+// The real artifacts build/fmus/flm_test_lag.fmu and build/fmus/fmi3/flm_test_lag.fmu (STYLE
+// 6.2.6): each zip holds exactly the three expected entries, the same binary; the FMI 2.0
+// modelDescription.xml, parsed back with libxml2, equals the compiled table of the same model
+// (linked here from flm_test_lag_model); both are valid against their XSD; and the describe tool
+// gives byte-identical XML on every run, identical to the zipped ones.
 
 #include <bit>
 #include <cstdint>
@@ -40,6 +41,8 @@ using flm_test::child;
 using flm_test::children;
 
 const std::string fmu_path = FLM_TEST_LAG_FMU;
+const std::string fmu3_path = FLM_TEST_LAG_FMU3;
+const std::string schema3_path = FLM_FMI3_SCHEMA;
 const std::string staged_so = FLM_TEST_LAG_SO;
 const std::string describe_tool = FLM_TEST_LAG_DESCRIBE;
 const std::string schema_path = FLM_FMI2_SCHEMA;
@@ -53,9 +56,9 @@ using zip_ptr = std::unique_ptr<zip_t, zip_closer>;
 // ZIP_RDONLY as the master opens FMUs. Not ZIP_CHECKCONS: libzip then rejects the archive that
 // `cmake -E tar --format=zip` writes (error 21, "inconsistent": its local "UT" extra fields carry
 // more timestamps than the central ones, as Info-ZIP does), although `unzip -t` accepts it.
-zip_ptr open_fmu() {
+zip_ptr open_fmu(const std::string& path = fmu_path) {
     int err = 0;
-    zip_t* z = zip_open(fmu_path.c_str(), ZIP_RDONLY, &err);
+    zip_t* z = zip_open(path.c_str(), ZIP_RDONLY, &err);
     return zip_ptr(z);
 }
 
@@ -248,8 +251,8 @@ TEST(Artifact, ZippedXmlIsValidAgainstTheFmi2Schema) {
 }
 
 /// Runs the describe tool, returns its exit status (or -1 if it could not be started).
-int run_describe(const fs::path& xml_out) {
-    std::vector<std::string> args = {describe_tool, "--xml",         xml_out.string(),
+int run_describe(const fs::path& xml_out, const char* option = "--xml") {
+    std::vector<std::string> args = {describe_tool, option,          xml_out.string(),
                                      "--version",   project_version, "--model-identifier",
                                      "flm_test_lag"};
     std::vector<char*> argv;
@@ -279,6 +282,74 @@ TEST(Artifact, TwoBuildsGiveByteIdenticalXml) {
     ASSERT_FALSE(xa.empty());
     EXPECT_TRUE(xa == xb) << "two runs of the describe tool differ";
     EXPECT_TRUE(xa == zipped_xml()) << "the describe tool's XML differs from the zipped modelDescription.xml";
+}
+
+// ---- the FMI 3.0 twin ----------------------------------------------------------------------
+
+std::set<std::string> entry_names(zip_t* z) {
+    std::set<std::string> names;
+    const zip_int64_t n = zip_get_num_entries(z, 0);
+    for (zip_int64_t i = 0; i < n; ++i)
+        names.insert(zip_get_name(z, static_cast<zip_uint64_t>(i), 0));
+    return names;
+}
+
+TEST(Artifact, Fmi3ZipHoldsExactlyTheThreeEntriesAndTheSameBinary) {
+    ASSERT_TRUE(fs::exists(fmu3_path)) << fmu3_path << " not built";
+    const auto z = open_fmu(fmu3_path);
+    ASSERT_TRUE(z) << "libzip cannot open " << fmu3_path;
+    EXPECT_EQ(entry_names(z.get()),
+              (std::set<std::string>{"modelDescription.xml", "binaries/x86_64-linux/flm_test_lag.so",
+                                     "documentation/index.html"}));
+    const auto so = read_entry(z.get(), "binaries/x86_64-linux/flm_test_lag.so");
+    ASSERT_TRUE(so);
+    EXPECT_TRUE(*so == read_file(staged_so)) << "the FMI 3.0 archive holds another binary than " << staged_so;
+    const auto z2 = open_fmu();
+    ASSERT_TRUE(z2);
+    EXPECT_EQ(read_entry(z2.get(), "documentation/index.html"),
+              read_entry(z.get(), "documentation/index.html"));
+}
+
+TEST(Artifact, Fmi3ZippedXmlIsTheDescribedOneValidAndCarriesTheToken) {
+    const auto z = open_fmu(fmu3_path);
+    ASSERT_TRUE(z);
+    const auto xml = read_entry(z.get(), "modelDescription.xml");
+    ASSERT_TRUE(xml);
+    const auto doc = flm_test::parse_xml(*xml);
+    ASSERT_TRUE(doc);
+    xmlNode* root = xmlDocGetRootElement(doc.get());
+    compiled c;
+    EXPECT_EQ(attr(root, "fmiVersion"), "3.0");
+    EXPECT_EQ(attr(root, "instantiationToken"),
+              flm::fmu::interface_guid(c.info, c.table(), flm::fmu::fmi_standard::fmi3));
+    EXPECT_EQ(attr(child(root, "CoSimulation"), "modelIdentifier"), "flm_test_lag");
+
+    const fs::path dir =
+        fs::temp_directory_path() / std::string("flm_md_artifact3_").append(std::to_string(::getpid()));
+    fs::create_directories(dir);
+    ASSERT_EQ(run_describe(dir / "a.xml", "--fmi3-xml"), 0) << describe_tool;
+    const std::string described = read_file(dir / "a.xml");
+    fs::remove_all(dir);
+    EXPECT_TRUE(described == *xml) << "the describe tool's FMI 3.0 XML differs from the zipped one";
+
+    if (!fs::exists(schema3_path)) {
+        const char* ci = std::getenv("CI");
+        if (ci != nullptr && std::string(ci) == "true")
+            FAIL() << "CI=true but the FMI 3.0 schema is missing: " << schema3_path;
+        GTEST_SKIP() << "FMI 3.0 schema not found at " << schema3_path << "; XSD validation skipped";
+    }
+    EXPECT_EQ(flm_test::xsd_errors(schema3_path, doc.get()), "");
+}
+
+TEST(Artifact, DocumentationNamesBothTokens) {
+    const auto z = open_fmu();
+    ASSERT_TRUE(z);
+    const auto html = read_entry(z.get(), "documentation/index.html");
+    ASSERT_TRUE(html);
+    compiled c;
+    EXPECT_NE(html->find(flm::fmu::interface_guid(c.info, c.table(), flm::fmu::fmi_standard::fmi3)),
+              std::string::npos);
+    EXPECT_NE(html->find("FMI 3.0"), std::string::npos);
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 // attribute gives a different one, and the format is {8-4-4-4-12} lower-case hex.
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <set>
 #include <string>
@@ -292,6 +293,45 @@ TEST(Guid, FieldBoundariesDoNotCollide) {
     const auto info = flm_test::small_info();
     EXPECT_NE(flm::fmu::canonical_interface(info, a), flm::fmu::canonical_interface(info, b));
     EXPECT_NE(flm::fmu::interface_guid(info, a), flm::fmu::interface_guid(info, b));
+}
+
+} // namespace
+
+namespace {
+
+using flm::fmu::fmi_standard;
+
+// The FMI 3.0 instantiationToken follows the same scheme but differs from the FMI 2.0 GUID of the
+// same table, so that an FMU state or an instance of one interface cannot pass for the other's.
+TEST(Guid, EachStandardHasItsOwnToken) {
+    open_model m;
+    declare(m);
+    const auto info = flm_test::small_info();
+    const std::string v2 = flm::fmu::interface_guid(info, m.variables(), fmi_standard::fmi2);
+    const std::string v3 = flm::fmu::interface_guid(info, m.variables(), fmi_standard::fmi3);
+    EXPECT_TRUE(is_guid_format(v3)) << v3;
+    EXPECT_NE(v2, v3);
+    EXPECT_EQ(v2, reference_guid()) << "the FMI 2.0 GUID is the default and did not change";
+    open_model other;
+    declare(other);
+    spec(other, "T").max = 11.0;
+    EXPECT_NE(flm::fmu::interface_guid(info, other.variables(), fmi_standard::fmi3), v3);
+}
+
+TEST(Guid, InstanceTagsAreNonZeroAndFollowTheGuid) {
+    open_model m;
+    declare(m);
+    const auto info = flm_test::small_info();
+    const std::string v2 = flm::fmu::interface_guid(info, m.variables(), fmi_standard::fmi2);
+    const std::string v3 = flm::fmu::interface_guid(info, m.variables(), fmi_standard::fmi3);
+    EXPECT_NE(flm::fmu::instance_tag(v2), 0U);
+    EXPECT_NE(flm::fmu::instance_tag(""), 0U);
+    EXPECT_EQ(flm::fmu::instance_tag(v2), flm::fmu::instance_tag(std::string(v2)));
+    EXPECT_NE(flm::fmu::instance_tag(v2), flm::fmu::instance_tag(v3));
+    std::set<std::uint64_t> tags;
+    for (int k = 0; k < 1000; ++k)
+        tags.insert(flm::fmu::instance_tag("{guid-" + std::to_string(k) + "}"));
+    EXPECT_EQ(tags.size(), 1000U) << "instance tags of different GUIDs collide";
 }
 
 } // namespace

@@ -34,8 +34,9 @@ typedef void (*fmi3IntermediateUpdateCallback)(fmi3InstanceEnvironment instanceE
                                                fmi3Float64 intermediateUpdateTime,
                                                fmi3Boolean intermediateVariableSetRequested,
                                                fmi3Boolean intermediateVariableGetAllowed,
-                                               fmi3Boolean intermediateStepFinished, fmi3Boolean canReturnEarly,
-                                               fmi3Boolean* earlyReturnRequested, fmi3Float64* earlyReturnTime);
+                                               fmi3Boolean intermediateStepFinished,
+                                               fmi3Boolean canReturnEarly, fmi3Boolean* earlyReturnRequested,
+                                               fmi3Float64* earlyReturnTime);
 typedef void (*fmi3LockPreemptionCallback)(void);
 typedef void (*fmi3UnlockPreemptionCallback)(void);
 
@@ -73,7 +74,7 @@ typedef fmi3Status fmi3ResetTYPE(fmi3Instance);
 /* Common functions: getting and setting values. nValues counts array elements. */
 #define FLM_FMI3_GETTER(T)                                                                                   \
     typedef fmi3Status fmi3Get##T##TYPE(fmi3Instance, const fmi3ValueReference valueReferences[],            \
-                                        size_t nValueReferences, fmi3##T values[], size_t nValues);        \
+                                        size_t nValueReferences, fmi3##T values[], size_t nValues);          \
     typedef fmi3Status fmi3Set##T##TYPE(fmi3Instance, const fmi3ValueReference valueReferences[],            \
                                         size_t nValueReferences, const fmi3##T values[], size_t nValues);
 FLM_FMI3_GETTER(Float32)
@@ -93,8 +94,8 @@ typedef fmi3Status fmi3GetBinaryTYPE(fmi3Instance, const fmi3ValueReference valu
                                      size_t nValueReferences, size_t valueSizes[], fmi3Binary values[],
                                      size_t nValues);
 typedef fmi3Status fmi3SetBinaryTYPE(fmi3Instance, const fmi3ValueReference valueReferences[],
-                                     size_t nValueReferences, const size_t valueSizes[], const fmi3Binary values[],
-                                     size_t nValues);
+                                     size_t nValueReferences, const size_t valueSizes[],
+                                     const fmi3Binary values[], size_t nValues);
 typedef fmi3Status fmi3GetClockTYPE(fmi3Instance, const fmi3ValueReference valueReferences[],
                                     size_t nValueReferences, fmi3Clock values[]);
 typedef fmi3Status fmi3SetClockTYPE(fmi3Instance, const fmi3ValueReference valueReferences[],
@@ -107,7 +108,8 @@ typedef fmi3Status fmi3GetVariableDependenciesTYPE(fmi3Instance, fmi3ValueRefere
                                                    size_t elementIndicesOfDependent[],
                                                    fmi3ValueReference independents[],
                                                    size_t elementIndicesOfIndependents[],
-                                                   fmi3DependencyKind dependencyKinds[], size_t nDependencies);
+                                                   fmi3DependencyKind dependencyKinds[],
+                                                   size_t nDependencies);
 
 /* Common functions: FMU state */
 typedef fmi3Status fmi3GetFMUStateTYPE(fmi3Instance, fmi3FMUState* FMUState);
@@ -160,12 +162,14 @@ typedef fmi3Status fmi3UpdateDiscreteStatesTYPE(fmi3Instance, fmi3Boolean* discr
                                                 fmi3Boolean* terminateSimulation,
                                                 fmi3Boolean* nominalsOfContinuousStatesChanged,
                                                 fmi3Boolean* valuesOfContinuousStatesChanged,
-                                                fmi3Boolean* nextEventTimeDefined, fmi3Float64* nextEventTime);
+                                                fmi3Boolean* nextEventTimeDefined,
+                                                fmi3Float64* nextEventTime);
 
 /* Model Exchange (declared for completeness of the ABI; flm-fmu exports none of these) */
 typedef fmi3Status fmi3EnterContinuousTimeModeTYPE(fmi3Instance);
 typedef fmi3Status fmi3CompletedIntegratorStepTYPE(fmi3Instance, fmi3Boolean noSetFMUStatePriorToCurrentPoint,
-                                                   fmi3Boolean* enterEventMode, fmi3Boolean* terminateSimulation);
+                                                   fmi3Boolean* enterEventMode,
+                                                   fmi3Boolean* terminateSimulation);
 typedef fmi3Status fmi3SetTimeTYPE(fmi3Instance, fmi3Float64 time);
 typedef fmi3Status fmi3SetContinuousStatesTYPE(fmi3Instance, const fmi3Float64 continuousStates[],
                                                size_t nContinuousStates);
@@ -186,7 +190,8 @@ typedef fmi3Status fmi3GetOutputDerivativesTYPE(fmi3Instance, const fmi3ValueRef
                                                 size_t nValueReferences, const fmi3Int32 orders[],
                                                 fmi3Float64 values[], size_t nValues);
 typedef fmi3Status fmi3DoStepTYPE(fmi3Instance, fmi3Float64 currentCommunicationPoint,
-                                  fmi3Float64 communicationStepSize, fmi3Boolean noSetFMUStatePriorToCurrentPoint,
+                                  fmi3Float64 communicationStepSize,
+                                  fmi3Boolean noSetFMUStatePriorToCurrentPoint,
                                   fmi3Boolean* eventHandlingNeeded, fmi3Boolean* terminateSimulation,
                                   fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime);
 
