@@ -1,12 +1,13 @@
 # flm_fmi3_package(NAME <modelIdentifier> DESCRIBE <describe tool target> DOCUMENTATION <index.html>
-#                  [FILES <archive path> <source file> ...])
+#                  [NOTICES <files...> NOTICE_NAMES <names...>] [FILES <archive path> <source file> ...])
 #
 # The FMI 3.0 co-simulation twin of an FMU that flm_add_fmu builds, from the same model and the
 # same binary (it exports the fmi2* and the fmi3* functions):
 #   build/fmus/fmi3/<NAME>.fmu = modelDescription.xml (FMI 3.0) + binaries/x86_64-linux/<NAME>.so
-#                                + documentation/index.html [+ FILES]
+#                                + documentation/index.html + documentation/licenses/<NOTICE_NAMES>
+#                                [+ FILES]
 # The XML comes from the describe tool (--fmi3-xml) and is validated against the official FMI 3.0
-# XSD when FLM_SHARED_DIR has it. FILES adds entries (e.g. another platform's binary, licences).
+# XSD when FLM_SHARED_DIR has it. The licences are those of the FMI 2.0 archive; FILES adds entries.
 
 # Zips `FILES` (pairs of archive path and source file) into OUTPUT with fixed times and no extra
 # fields, so that two builds give the same bytes (Info-ZIP; libzip's ZIP_CHECKCONS accepts it).
@@ -38,7 +39,7 @@ function(flm_zip_fmu)
 endfunction()
 
 function(flm_fmi3_package)
-  cmake_parse_arguments(F "" "NAME;DESCRIBE;DOCUMENTATION" "FILES" ${ARGN})
+  cmake_parse_arguments(F "" "NAME;DESCRIBE;DOCUMENTATION" "NOTICES;NOTICE_NAMES;FILES" ${ARGN})
   set(id ${F_NAME})
   set(xml ${PROJECT_BINARY_DIR}/fmu_staging/fmi3/${id}/modelDescription.xml)
   get_filename_component(xml_dir ${xml} DIRECTORY)
@@ -54,13 +55,21 @@ function(flm_fmi3_package)
     DEPENDS ${F_DESCRIBE} flm_xsd_validate
     COMMENT "Generating the FMI 3.0 modelDescription.xml for ${id}")
 
+  set(licenses "")
+  foreach(file name IN ZIP_LISTS F_NOTICES F_NOTICE_NAMES)
+    list(APPEND licenses documentation/licenses/${name} ${file})
+  endforeach()
   set(fmu ${FLM_FMU_OUTPUT_DIR}/fmi3/${id}.fmu)
   flm_zip_fmu(OUTPUT ${fmu} STAGE ${PROJECT_BINARY_DIR}/fmu_pack/fmi3/${id}
     FILES modelDescription.xml ${xml}
           binaries/x86_64-linux/${id}.so $<TARGET_FILE:${id}>
           documentation/index.html ${F_DOCUMENTATION}
+          ${licenses}
           ${F_FILES}
-    DEPENDS ${id} ${xml} ${F_DOCUMENTATION}
+    DEPENDS ${id} ${xml} ${F_DOCUMENTATION} ${F_NOTICES}
     COMMENT "Packaging fmi3/${id}.fmu")
   add_custom_target(${id}_fmu3 ALL DEPENDS ${fmu})
+  if(TARGET flm_fmus)
+    add_dependencies(flm_fmus ${id}_fmu3)
+  endif()
 endfunction()

@@ -2,13 +2,13 @@
 // NULL or foreign components, calls in the wrong state and every exception become statuses
 // here, so nothing ever unwinds into the importer.
 
-#include <cctype>
 #include <string>
 #include <type_traits>
 
 #include <fmi2/fmi2Functions.h>
 
 #include "call_state.hpp"
+#include "flm/fmu/file_uri.hpp"
 #include "instance.hpp"
 
 using flm::fmu::fmi_standard;
@@ -37,34 +37,6 @@ fmi2Status unsupported(fmi2Component c, const char* fn, unsigned phases, const c
     return guard(c, fn, phases, [&](instance&) -> status { throw flm::fmu::error(why); });
 }
 
-// fmuResourceLocation is a URI; the models read local files only.
-std::string decode_file_uri(const char* uri) {
-    if (uri == nullptr || *uri == '\0')
-        return {};
-    std::string s(uri);
-    std::string path;
-    if (s.rfind("file:///", 0) == 0) {
-        path = s.substr(7);
-    } else if (s.rfind("file://localhost/", 0) == 0) {
-        path = s.substr(16);
-    } else if (s.rfind("file:/", 0) == 0) {
-        path = s.substr(5);
-    } else {
-        return {}; // not a local file URI: the models here need no resources
-    }
-    std::string out;
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        if (path[i] == '%' && i + 2 < path.size() && std::isxdigit(static_cast<unsigned char>(path[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(path[i + 2]))) {
-            out += static_cast<char>(std::stoi(path.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            out += path[i];
-        }
-    }
-    return out;
-}
-
 } // namespace
 
 extern "C" {
@@ -88,7 +60,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         request.function = "fmi2Instantiate";
         request.name = instanceName;
         request.token = fmuGUID;
-        request.resource_dir = decode_file_uri(fmuResourceLocation);
+        request.resource_dir = flm::fmu::local_path_of_file_uri(fmuResourceLocation); // "" for non-file URIs
         request.logging_on = loggingOn != fmi2False;
         const fmi2CallbackLogger logger = functions->logger;
         const fmi2ComponentEnvironment env = functions->componentEnvironment;

@@ -90,6 +90,10 @@ void write_root_attributes(xml_out& o, const std::string& fmi_version, const cha
     o.attr("description", info.description);
     o.attr("author", std::string("flm-fmu"));
     o.attr("version", gen.version);
+    if (!gen.copyright.empty())
+        o.attr("copyright", gen.copyright);
+    if (!gen.license.empty())
+        o.attr("license", gen.license);
     o.attr("generationTool", gen.generation_tool);
     o.attr("variableNamingConvention", std::string("structured"));
 }

@@ -20,6 +20,12 @@ std::string index_list(const variable_table& table, const std::vector<std::strin
 
 } // namespace
 
+generation_info flm_generation_info(const std::string& version) {
+    return {version, "flm-fmu " + version, "Copyright (c) 2025, the flm-fmu authors",
+            "BSD-2-Clause (documentation/licenses/LICENSE.txt); notices of the libraries linked into the "
+            "binaries in documentation/licenses/"};
+}
+
 std::string write_model_description(const model_info& info, const variable_table& table,
                                     const generation_info& gen) {
     table.validate();

@@ -23,7 +23,7 @@ set(list3_file ${CMAKE_CURRENT_BINARY_DIR}/protocol_fmus3.txt)
 file(GENERATE OUTPUT ${list3_file} CONTENT "${list3_content}")
 
 # The test-side loader, shared by the suite and the model-specific behaviour tests.
-add_library(flm_test_harness STATIC fmu_harness.cpp fmu3_harness.cpp)
+add_library(flm_test_harness STATIC fmu_harness.cpp fmu_loader_posix.cpp fmu3_harness.cpp)
 target_include_directories(flm_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flm_test_harness PUBLIC flm_fmi2_headers flm_fmi3_headers GTest::gtest LibXml2::LibXml2
                       PkgConfig::LIBZIP Threads::Threads ${CMAKE_DL_LIBS} PRIVATE flm_warnings)

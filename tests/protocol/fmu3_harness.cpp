@@ -1,9 +1,11 @@
 #include "fmu3_harness.hpp"
 
+#include <dlfcn.h>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 #include <libxml/parser.h>
 
@@ -41,10 +43,7 @@ description read_description3(const std::string& path) {
             s.initial = attr(v, "initial");
             if (has_attr(v, "start"))
                 s.start = attr(v, "start");
-            if (has_attr(v, "min"))
-                s.min = attr(v, "min");
-            if (has_attr(v, "max"))
-                s.max = attr(v, "max");
+            detail::read_bounds(v, s);
             for (xmlNode* c = v->children; c; c = c->next) {
                 if (is(c, "Start"))
                     s.start = attr(c, "value");
@@ -59,11 +58,17 @@ description read_description3(const std::string& path) {
 } // namespace
 
 loaded_fmu3::loaded_fmu3(const fmu_under_test& f) : dir_(make_temp_dir()) {
-    extract_fmu(f.fmu_path, dir_);
+    extract(f.fmu_path, dir_);
     md_ = read_description3(dir_ + "/modelDescription.xml");
     handle_ = open_binary(binary_path());
     void* h = handle_;
-#define FLM_LOAD3(name) detail::load_symbol(h, "fmi3" #name, api_.name);
+    auto sym = [h](const char* name, auto*& out) {
+        void* p = dlsym(h, name);
+        if (p == nullptr)
+            throw std::runtime_error(std::string("missing symbol ") + name);
+        out = reinterpret_cast<std::remove_reference_t<decltype(out)>>(p);
+    };
+#define FLM_LOAD3(name) sym("fmi3" #name, api_.name);
     FLM_LOAD3(GetVersion)
     FLM_LOAD3(SetDebugLogging)
     FLM_LOAD3(InstantiateModelExchange)

@@ -1,10 +1,8 @@
 #pragma once
-// What the FMI 2.0 and FMI 3.0 loaders of the test harness share: libxml2 attribute reading,
-// the <CoSimulation> and <DefaultExperiment> elements (alike in both standards), and dlsym.
+// What the host's FMI 2.0 and FMI 3.0 loaders of the test harness share: libxml2 attribute
+// reading, the <CoSimulation> and <DefaultExperiment> elements (alike in both standards), bounds.
 
 #include <cstring>
-#include <dlfcn.h>
-#include <stdexcept>
 #include <string>
 
 #include <libxml/tree.h>
@@ -49,10 +47,12 @@ inline bool read_common_element(xmlNode* n, description& md) {
     return false;
 }
 
-template <class T> void load_symbol(void* h, const char* name, T*& out) {
-    out = reinterpret_cast<T*>(dlsym(h, name));
-    if (out == nullptr)
-        throw std::runtime_error(std::string("missing symbol ") + name);
+/// min and max of a Real/Float64 or Integer/Int32 element.
+inline void read_bounds(xmlNode* n, scalar& s) {
+    if (has_attr(n, "min"))
+        s.min = attr(n, "min");
+    if (has_attr(n, "max"))
+        s.max = attr(n, "max");
 }
 
 } // namespace flm::protocol::detail

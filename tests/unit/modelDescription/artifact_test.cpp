@@ -1,5 +1,5 @@
 // The real artifacts build/fmus/flm_test_lag.fmu and build/fmus/fmi3/flm_test_lag.fmu (STYLE
-// 6.2.6): each zip holds exactly the three expected entries, the same binary; the FMI 2.0
+// 6.2.6): each zip holds exactly the four expected entries, the same binary and licence; the FMI 2.0
 // modelDescription.xml, parsed back with libxml2, equals the compiled table of the same model
 // (linked here from flm_test_lag_model); both are valid against their XSD; and the describe tool
 // gives byte-identical XML on every run, identical to the zipped ones.
@@ -114,7 +114,8 @@ std::string start_text(const flm::fmu::binding& b) {
     }
 }
 
-TEST(Artifact, ZipHoldsExactlyTheThreeEntries) {
+// flm_test_lag links no third-party code: its only notice is the project's own licence.
+TEST(Artifact, ZipHoldsExactlyTheFourEntries) {
     ASSERT_TRUE(fs::exists(fmu_path)) << fmu_path << " not built";
     const auto z = open_fmu();
     ASSERT_TRUE(z) << "libzip cannot open " << fmu_path;
@@ -122,9 +123,10 @@ TEST(Artifact, ZipHoldsExactlyTheThreeEntries) {
     const zip_int64_t n = zip_get_num_entries(z.get(), 0);
     for (zip_int64_t i = 0; i < n; ++i)
         names.insert(zip_get_name(z.get(), static_cast<zip_uint64_t>(i), 0));
-    EXPECT_EQ(names, (std::set<std::string>{"modelDescription.xml", "binaries/linux64/flm_test_lag.so",
-                                            "documentation/index.html"}));
-    EXPECT_EQ(n, 3);
+    EXPECT_EQ(names,
+              (std::set<std::string>{"modelDescription.xml", "binaries/linux64/flm_test_lag.so",
+                                     "documentation/index.html", "documentation/licenses/LICENSE.txt"}));
+    EXPECT_EQ(n, 4);
 }
 
 TEST(Artifact, ZippedBinaryIsTheStagedBinary) {
@@ -294,13 +296,13 @@ std::set<std::string> entry_names(zip_t* z) {
     return names;
 }
 
-TEST(Artifact, Fmi3ZipHoldsExactlyTheThreeEntriesAndTheSameBinary) {
+TEST(Artifact, Fmi3ZipHoldsExactlyTheFourEntriesTheSameBinaryAndLicence) {
     ASSERT_TRUE(fs::exists(fmu3_path)) << fmu3_path << " not built";
     const auto z = open_fmu(fmu3_path);
     ASSERT_TRUE(z) << "libzip cannot open " << fmu3_path;
     EXPECT_EQ(entry_names(z.get()),
               (std::set<std::string>{"modelDescription.xml", "binaries/x86_64-linux/flm_test_lag.so",
-                                     "documentation/index.html"}));
+                                     "documentation/index.html", "documentation/licenses/LICENSE.txt"}));
     const auto so = read_entry(z.get(), "binaries/x86_64-linux/flm_test_lag.so");
     ASSERT_TRUE(so);
     EXPECT_TRUE(*so == read_file(staged_so)) << "the FMI 3.0 archive holds another binary than " << staged_so;

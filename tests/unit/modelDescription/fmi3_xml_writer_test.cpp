@@ -30,7 +30,7 @@ using flm_test::child;
 using flm_test::children;
 using flm_test::open_model;
 
-const flm::fmu::generation_info gen{"0.1.0", "flm-fmu 0.1.0"};
+const flm::fmu::generation_info gen{"0.1.0", "flm-fmu 0.1.0", "", ""}; // no copyright or licence attributes
 
 std::string write3(const open_model& m, const flm::fmu::model_info& info = flm_test::small_info()) {
     return flm::fmu::write_fmi3_model_description(info, m.variables(), gen);
@@ -94,6 +94,21 @@ TEST(Fmi3XmlWriter, RootCarriesTheFmi3TokenAndNoTimestamp) {
     EXPECT_FALSE(attr(root, "generationDateAndTime"));
     EXPECT_FALSE(attr(root, "numberOfEventIndicators")) << "an FMI 2.0 attribute";
     EXPECT_EQ(attr(root, "variableNamingConvention"), "structured");
+}
+
+TEST(Fmi3XmlWriter, CopyrightAndLicenseAsInFmi2) {
+    open_model m;
+    const auto gen_flm = flm::fmu::flm_generation_info("9.8.7");
+    const auto d2 = flm_test::parse_xml(
+        flm::fmu::write_model_description(flm_test::small_info(), m.variables(), gen_flm));
+    const auto d3 = flm_test::parse_xml(
+        flm::fmu::write_fmi3_model_description(flm_test::small_info(), m.variables(), gen_flm));
+    ASSERT_TRUE(d2 && d3);
+    for (const char* a : {"copyright", "license", "version", "generationTool", "author"}) {
+        EXPECT_TRUE(attr(root_of(d3), a)) << a;
+        EXPECT_EQ(attr(root_of(d3), a), attr(root_of(d2), a)) << a;
+    }
+    EXPECT_FALSE(attr(root_of(flm_test::parse_xml(write3(m))), "copyright"));
 }
 
 TEST(Fmi3XmlWriter, CoSimulationFlagsSayWhatIsRefused) {

@@ -12,10 +12,14 @@
 extern "C" {
 #endif
 
+/* What marks a function as exported from the FMU's binary: the DLL export table on Windows, default
+ * visibility elsewhere (the binaries hide everything else). An importer may define it first. */
+#ifndef FMI3_Export
 #if defined(_WIN32)
 #define FMI3_Export __declspec(dllexport)
 #else
 #define FMI3_Export __attribute__((visibility("default")))
+#endif
 #endif
 
 #define fmi3Version "3.0"
