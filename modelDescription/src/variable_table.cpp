@@ -137,11 +137,16 @@ void variable_table::validate() const {
             throw declaration_error("variable '" + v.spec.name +
                                     "': start value contains a control character (XML 1.0 forbids it)");
         }
-        if (type_of(v.ref) == var_type::real) {
-            const double start = *std::get<double*>(v.ref);
-            if (start_required(v.spec.causality, v.spec.variability, v.spec.initial) &&
-                !std::isfinite(start)) {
-                throw declaration_error("variable '" + v.spec.name + "': start value is not finite");
+        const bool has_start = start_required(v.spec.causality, v.spec.variability, v.spec.initial);
+        if (type_of(v.ref) == var_type::real && has_start && !std::isfinite(*std::get<double*>(v.ref)))
+            throw declaration_error("variable '" + v.spec.name + "': start value is not finite");
+        // A start value outside [min, max] could be neither set nor restored from an FMU state.
+        if (has_start && (type_of(v.ref) == var_type::real || type_of(v.ref) == var_type::integer)) {
+            const double start = type_of(v.ref) == var_type::real ? *std::get<double*>(v.ref)
+                                                                  : static_cast<double>(*std::get<int*>(v.ref));
+            if ((v.spec.min && start < *v.spec.min) || (v.spec.max && start > *v.spec.max)) {
+                throw declaration_error("variable '" + v.spec.name + "': start value " + value_text(v.ref) +
+                                        " lies outside [min, max]");
             }
         }
     }

@@ -433,6 +433,23 @@ TEST(VariableTable, NonFiniteStartIsRejectedWhereAStartIsWritten) {
     expect_table_rejected(t, "u", "finite");
 }
 
+// A start value outside [min, max] could not be set, nor restored from an FMU state.
+TEST(VariableTable, StartOutsideMinMaxIsRejectedWhereAStartIsWritten) {
+    members m;
+    m.u = 2.0;
+    m.y = 5.0; // calculated output: no start, so no check
+    flm::fmu::variable_table t;
+    t.add("y", &m.y, causality::output, variability::continuous).max(1.0);
+    EXPECT_NO_THROW(t.validate());
+    t.add("u", &m.u, causality::input, variability::continuous).min(-1.0).max(1.0);
+    expect_table_rejected(t, "u", "outside");
+    m.u = 1.0;
+    EXPECT_NO_THROW(t.validate()) << "the bounds themselves are inside";
+    m.n = 0;
+    t.add("n", &m.n, causality::parameter, variability::fixed).min(1);
+    expect_table_rejected(t, "n", "outside");
+}
+
 TEST(VariableTable, EveryDeclarationRuleIsCheckedByValidate) {
     // Every illegal cell of the table must also be caught at the table level.
     for (const auto c : all_causalities) {
