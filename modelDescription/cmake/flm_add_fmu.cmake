@@ -54,7 +54,7 @@ function(flm_link_closure out)
   set(${out} ${seen} PARENT_SCOPE)
 endfunction()
 
-# The binary: only the fmi2* functions leave it; static SUNDIALS and the C++ runtime stay inside.
+# The binary: only the fmi2* and fmi3* functions leave it; static SUNDIALS and the C++ runtime stay inside.
 function(flm_fmu_binary id stage)
   add_library(${id} MODULE $<TARGET_OBJECTS:flm_fmu_entry>)
   target_link_libraries(${id} PRIVATE ${id}_objects)
@@ -168,4 +168,5 @@ function(flm_add_fmu)
   add_custom_target(${id}_fmu ALL DEPENDS ${fmu})
   add_dependencies(flm_fmus ${id}_fmu)
   set_property(GLOBAL PROPERTY FLM_FMU_NOTICES_${id} "${notice_names}")
+  flm_fmi3_package(NAME ${id} DESCRIBE ${id}_describe DOCUMENTATION ${html} NOTICES ${notices} NOTICE_NAMES ${notice_names})
 endfunction()

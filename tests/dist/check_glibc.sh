@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # check_glibc.sh FLOOR FMU...: every FMU's binaries/linux64/<id>.so needs no glibc symbol version
 # above FLOOR (e.g. 2.17) and no shared library beyond the C runtime (tests/protocol/check_binary.sh:
-# libc, libm, ld-linux; exports only fmi2*). Prints the highest GLIBC_x.y each binary needs and
-# the symbols that need more than the floor.
+# libc, libm, ld-linux; exports exactly the fmi2* and fmi3* sets). Prints the highest GLIBC_x.y each
+# binary needs and the symbols that need more than the floor.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 floor=$1

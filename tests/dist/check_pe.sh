@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # check_pe.sh FMU...: every FMU's binaries/win64/<id>.dll is a 64-bit (AMD64) PE DLL without a time
-# stamp that exports exactly the 34 FMI 2.0 common and co-simulation functions (the FMI2_Export
-# declarations of fmi2Functions.h) and imports only system DLLs: KERNEL32.dll, msvcrt.dll or the
-# UCRT's api-ms-win-crt-*.dll. Reads the tables with x86_64-w64-mingw32-objdump -p.
+# stamp that exports exactly the 34 FMI 2.0 and the 64 FMI 3.0 functions one binary serves (the
+# FMI2_Export and FMI3_Export declarations of fmi2Functions.h and fmi3Functions.h) and imports only
+# system DLLs: KERNEL32.dll, msvcrt.dll or the UCRT's api-ms-win-crt-*.dll. Reads the tables with x86_64-w64-mingw32-objdump -p.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 objdump=x86_64-w64-mingw32-objdump
@@ -11,9 +11,11 @@ if ! command -v "$objdump" >/dev/null; then
   [ "${CI:-}" = true ] && exit 1
   exit 77
 fi
-mapfile -t wanted < <(sed -n 's/^FMI2_Export fmi2[A-Za-z]*TYPE \(fmi2[A-Za-z]*\);$/\1/p' \
-  "$here/../../modelDescription/fmi2/include/fmi2/fmi2Functions.h" | LC_ALL=C sort)
-[ ${#wanted[@]} -eq 34 ] || { echo "FAIL: fmi2Functions.h declares ${#wanted[@]} functions, not 34"; exit 1; }
+mapfile -t wanted < <( (sed -n 's/^FMI2_Export fmi2[A-Za-z]*TYPE \(fmi2[A-Za-z]*\);$/\1/p' \
+  "$here/../../modelDescription/fmi2/include/fmi2/fmi2Functions.h"
+  sed -n 's/^FMI3_Export fmi3[A-Za-z0-9]*TYPE \(fmi3[A-Za-z0-9]*\);$/\1/p' \
+  "$here/../../modelDescription/fmi3/include/fmi3/fmi3Functions.h") | LC_ALL=C sort)
+[ ${#wanted[@]} -eq 98 ] || { echo "FAIL: the headers declare ${#wanted[@]} functions, not 34 + 64"; exit 1; }
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 failed=0
@@ -39,13 +41,13 @@ for fmu in "$@"; do
   mapfile -t exported < <(sed -n '/^\[Ordinal\/Name Pointer\] Table/,/^$/s/^\t\[ *[0-9]*\] //p' <<<"$table" |
     LC_ALL=C sort)
   if [ "${exported[*]}" != "${wanted[*]}" ]; then
-    problems+=("exports differ from the 34 FMI 2.0 functions: $(diff <(printf '%s\n' "${wanted[@]}") \
+    problems+=("exports differ from the 34 FMI 2.0 and 64 FMI 3.0 functions: $(diff <(printf '%s\n' "${wanted[@]}") \
       <(printf '%s\n' "${exported[@]}") | grep '^[<>]' | tr '\n' ' ')")
   fi
   if [ ${#problems[@]} -gt 0 ]; then
     printf 'FAIL: %s: %s\n' "$id.dll" "${problems[@]}"; failed=1
   else
-    echo "ok: $id.dll: PE32+ AMD64 DLL, ${#exported[@]} exports (the FMI 2.0 set), imports ${imports[*]}"
+    echo "ok: $id.dll: PE32+ AMD64 DLL, ${#exported[@]} exports (the FMI 2.0 and 3.0 sets), imports ${imports[*]}"
   fi
 done
 exit $failed

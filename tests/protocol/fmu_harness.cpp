@@ -11,15 +11,23 @@
 #include <stdexcept>
 #include <type_traits>
 
+// A tree that builds no FMI 3.0 twins (tests/dist) gives no list of them; built_fmus3() then
+// needs FLM_PROTOCOL_FMU3_LIST at run time.
+#ifndef FLM_PROTOCOL_FMU3_LIST
+#define FLM_PROTOCOL_FMU3_LIST ""
+#endif
+
 namespace flm::protocol {
 
-std::vector<fmu_under_test> built_fmus() {
+namespace {
+
+std::vector<fmu_under_test> read_fmu_list(const char* variable, const char* built) {
     std::vector<fmu_under_test> out;
-    const char* list = std::getenv("FLM_PROTOCOL_FMU_LIST");
-    std::ifstream f(list != nullptr && *list != '\0' ? list : FLM_PROTOCOL_FMU_LIST);
+    const char* list = std::getenv(variable);
+    const std::string path = list != nullptr && *list != '\0' ? list : built;
+    std::ifstream f(path);
     if (!f)
-        throw std::runtime_error(std::string("cannot read the FMU list ") +
-                                 (list ? list : FLM_PROTOCOL_FMU_LIST));
+        throw std::runtime_error("cannot read the FMU list " + path);
     std::string line;
     while (std::getline(f, line)) {
         if (line.empty())
@@ -36,6 +44,16 @@ std::vector<fmu_under_test> built_fmus() {
         out.push_back(t);
     }
     return out;
+}
+
+} // namespace
+
+std::vector<fmu_under_test> built_fmus() {
+    return read_fmu_list("FLM_PROTOCOL_FMU_LIST", FLM_PROTOCOL_FMU_LIST);
+}
+
+std::vector<fmu_under_test> built_fmus3() {
+    return read_fmu_list("FLM_PROTOCOL_FMU3_LIST", FLM_PROTOCOL_FMU3_LIST);
 }
 
 const scalar* description::find(const std::string& name) const {
@@ -167,6 +185,10 @@ void write_flat_description(const description& md, std::ostream& out) {
         if (v.start)
             out << " " << *v.start;
         out << "\n";
+        if (v.min)
+            out << "min " << v.vr << " " << *v.min << "\n";
+        if (v.max)
+            out << "max " << v.vr << " " << *v.max << "\n";
     }
 }
 
@@ -202,6 +224,13 @@ description read_flat_description(std::istream& in) {
                 s.start = start;
             }
             md.variables.push_back(s);
+        } else if (key == "min" || key == "max") { // a bound of the variable just read
+            fmi2ValueReference vr = 0;
+            std::string value;
+            ls >> vr >> value;
+            if (md.variables.empty() || md.variables.back().vr != vr)
+                throw std::runtime_error("flat description: bound of no variable '" + line + "'");
+            (key == "min" ? md.variables.back().min : md.variables.back().max) = value;
         } else if (!key.empty()) {
             throw std::runtime_error("flat description: unknown line '" + line + "'");
         }

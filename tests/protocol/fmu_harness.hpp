@@ -34,6 +34,9 @@ inline void PrintTo(const fmu_under_test& f, std::ostream* os) {
 /// The FMU list that CMake writes for this build (one per flm_add_fmu), or the file named by the
 /// environment variable FLM_PROTOCOL_FMU_LIST (the distribution tests: other FMUs, same suites).
 std::vector<fmu_under_test> built_fmus();
+/// The FMI 3.0 twins of the same FMUs (build/fmus/fmi3/<id>.fmu, same ids and hints), or the file
+/// named by FLM_PROTOCOL_FMU3_LIST.
+std::vector<fmu_under_test> built_fmus3();
 
 struct scalar {
     std::string name;
@@ -43,6 +46,7 @@ struct scalar {
     std::string variability;
     std::string initial;
     std::optional<std::string> start;
+    std::optional<std::string> min, max; ///< of Real/Float64 and Integer/Int32 variables
 };
 
 struct description {
@@ -119,6 +123,7 @@ private:
 /// One cached load per FMU per test process.
 loaded_fmu& load(const fmu_under_test& f);
 
+/// FMI 3.0 messages are recorded with the fmi2Status of the same value (OK..Fatal are 0..4 in both).
 struct log_record {
     fmi2Status status;
     std::string category;
@@ -157,6 +162,10 @@ description read_flat_description(std::istream& in);
 /// Host side only (libzip, libxml2): unpacks an .fmu into `dir`, reads a modelDescription.xml.
 void extract(const std::string& fmu, const std::string& dir);
 description read_description(const std::string& path);
+/// A new private folder under /tmp.
+std::string make_temp_dir();
+/// dlopen of an FMU binary (RTLD_LOCAL, so that two FMUs keep their own symbols).
+void* open_binary(const std::string& so);
 #endif
 
 } // namespace flm::protocol

@@ -1,6 +1,5 @@
 // The host's loader of the protocol suites: unzip (libzip), modelDescription.xml (libxml2), dlopen.
 
-#include <cstring>
 #include <dlfcn.h>
 #include <filesystem>
 #include <fstream>
@@ -12,30 +11,14 @@
 #include <zip.h>
 
 #include "fmu_harness.hpp"
+#include "harness_detail.hpp"
 
 namespace flm::protocol {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string attr(xmlNode* n, const char* name) {
-    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-    if (v == nullptr)
-        return {};
-    std::string s(reinterpret_cast<char*>(v));
-    xmlFree(v);
-    return s;
-}
-
-bool has_attr(xmlNode* n, const char* name) {
-    return xmlHasProp(n, reinterpret_cast<const xmlChar*>(name)) != nullptr;
-}
-
-bool is(xmlNode* n, const char* name) {
-    return n->type == XML_ELEMENT_NODE && std::strcmp(reinterpret_cast<const char*>(n->name), name) == 0;
-}
-
-} // namespace
+using detail::attr;
+using detail::has_attr;
+using detail::is;
 
 description read_description(const std::string& path) {
     xmlDoc* doc = xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET);
@@ -45,18 +28,9 @@ description read_description(const std::string& path) {
     xmlNode* root = xmlDocGetRootElement(doc);
     md.guid = attr(root, "guid");
     for (xmlNode* n = root->children; n; n = n->next) {
-        if (is(n, "CoSimulation")) {
-            for (xmlAttr* a = n->properties; a; a = a->next) {
-                md.cosim[reinterpret_cast<const char*>(a->name)] =
-                    attr(n, reinterpret_cast<const char*>(a->name));
-            }
-            md.model_identifier = md.cosim["modelIdentifier"];
-        } else if (is(n, "DefaultExperiment")) {
-            if (has_attr(n, "stepSize"))
-                md.default_step = parse_double(attr(n, "stepSize"));
-            if (has_attr(n, "stopTime"))
-                md.default_stop = parse_double(attr(n, "stopTime"));
-        } else if (is(n, "ModelVariables")) {
+        if (detail::read_common_element(n, md))
+            continue;
+        if (is(n, "ModelVariables")) {
             for (xmlNode* v = n->children; v; v = v->next) {
                 if (!is(v, "ScalarVariable"))
                     continue;
@@ -72,6 +46,7 @@ description read_description(const std::string& path) {
                     s.type = reinterpret_cast<const char*>(t->name);
                     if (has_attr(t, "start"))
                         s.start = attr(t, "start");
+                    detail::read_bounds(t, s);
                 }
                 md.variables.push_back(s);
             }
@@ -115,21 +90,28 @@ void extract(const std::string& fmu, const std::string& dir) {
     zip_close(z);
 }
 
-loaded_fmu::loaded_fmu(const fmu_under_test& f) {
+std::string make_temp_dir() {
     char tmpl[] = "/tmp/flm-protocol-XXXXXX";
     if (mkdtemp(tmpl) == nullptr)
         throw std::runtime_error("mkdtemp failed");
-    dir_ = tmpl;
-    extract(f.fmu_path, dir_);
-    md_ = read_description(dir_ + "/modelDescription.xml");
-    const std::string so = dir_ + "/binaries/linux64/" + md_.model_identifier + ".so";
+    return tmpl;
+}
+
+void* open_binary(const std::string& so) {
     int flags = RTLD_NOW | RTLD_LOCAL;
 #ifdef FLM_PROTOCOL_NODELETE
     flags |= RTLD_NODELETE; // leak reports keep their symbols after dlclose
 #endif
-    handle_ = dlopen(so.c_str(), flags);
-    if (handle_ == nullptr)
+    void* handle = dlopen(so.c_str(), flags);
+    if (handle == nullptr)
         throw std::runtime_error(std::string("dlopen failed: ") + dlerror());
+    return handle;
+}
+
+loaded_fmu::loaded_fmu(const fmu_under_test& f) : dir_(make_temp_dir()) {
+    extract(f.fmu_path, dir_);
+    md_ = read_description(dir_ + "/modelDescription.xml");
+    handle_ = open_binary(dir_ + "/binaries/linux64/" + md_.model_identifier + ".so");
     void* h = handle_;
     bind_api(api_, [h](const char* name) { return dlsym(h, name); });
 }
