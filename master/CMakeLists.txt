@@ -6,6 +6,9 @@ add_library(flm_master STATIC
   src/xml_document.cpp
   src/fmu_archive.cpp
   src/model_description.cpp
+  src/model_description_reader.cpp
+  src/model_description_rules.cpp
+  src/platform_binaries.cpp
   src/fmi2_library.cpp
   src/slave.cpp
   src/slave_protocol.cpp

@@ -1,5 +1,6 @@
 // `flm-cosim info MODEL.fmu`: reads the archive and modelDescription.xml only; no FMU code runs.
 
+#include <algorithm>
 #include <iostream>
 
 #include "flm/cli/arguments.hpp"
@@ -8,6 +9,7 @@
 #include "flm/master/fmu_archive.hpp"
 #include "flm/master/model_description.hpp"
 #include "flm/master/number_format.hpp"
+#include "flm/master/platform_binaries.hpp"
 
 namespace flm::cosim_app {
 
@@ -48,6 +50,43 @@ void print_table(const std::vector<std::vector<std::string>>& rows) {
     }
 }
 
+/// One row per binaries/<platform>/ folder: the model's binary and what its headers say. No code
+/// of the FMU is loaded; a linux binary's newest glibc symbol version is reported.
+void print_platforms(const std::filesystem::path& root, const std::string& id) {
+    const auto platforms = list_platform_binaries(root, id);
+    std::cout << "platforms (" << platforms.size() << ")\n";
+    for (const auto& p : platforms) {
+        const std::string folder = "binaries/" + p.platform + "/";
+        const std::string others =
+            p.other_files == 0 ? "" : ", " + std::to_string(p.other_files) + " other file" + (p.other_files == 1 ? "" : "s");
+        if (!p.known_platform) {
+            row(p.platform.c_str(), folder + ": not an FMI 2.0 platform" + others);
+            continue;
+        }
+        if (p.file.empty()) {
+            row(p.platform.c_str(), folder + ": no " + *binary_file_name(p.platform, id) + others);
+            continue;
+        }
+        std::string detail = folder + p.file.filename().string();
+        if (p.platform.rfind("darwin", 0) == 0) {
+            row(p.platform.c_str(), detail + others);
+            continue;
+        }
+        const binary_image img = read_binary_file(p.file);
+        detail += ": " + describe(img);
+        if (img.kind == binary_image::format::pe) {
+            const auto n = std::count_if(img.exports.begin(), img.exports.end(),
+                                         [](const std::string& e) { return e.rfind("fmi2", 0) == 0; });
+            detail += ", " + std::to_string(n) + " fmi2 functions exported";
+        }
+        if (img.kind == binary_image::format::elf) {
+            const auto* newest = newest_glibc(img);
+            detail += newest != nullptr ? ", needs " + newest->version : std::string(", no glibc version needs");
+        }
+        row(p.platform.c_str(), detail + others);
+    }
+}
+
 } // namespace
 
 int run_info(const std::vector<std::string>& argv) {
@@ -56,8 +95,10 @@ int run_info(const std::vector<std::string>& argv) {
     const std::string usage = "flm-cosim info MODEL.fmu";
     if (args.help) {
         std::cout << help_text(usage,
-                               "Prints the FMU's attributes, co-simulation capabilities, a table of its\n"
-                               "variables and its default experiment. Runs no FMU code.",
+                               "Prints the FMU's attributes, co-simulation capabilities, its default\n"
+                               "experiment, the platforms it carries binaries for (read from their\n"
+                               "headers: machine, exports, the glibc version a linux binary needs) and a\n"
+                               "table of its variables. Runs no FMU code.",
                                specs);
         return 0;
     }
@@ -103,6 +144,7 @@ int run_info(const std::vector<std::string>& argv) {
     row("stopTime", opt(md.experiment.stop_time));
     row("stepSize", opt(md.experiment.step_size));
     row("tolerance", opt(md.experiment.tolerance));
+    print_platforms(archive.root(), cs.model_identifier);
     if (!md.types.empty()) {
         std::cout << "types (" << md.types.size() << ")\n";
         for (const auto& t : md.types) {

@@ -1,12 +1,14 @@
 # `flm-cosim bench`: the master's overhead on the null FMU (memory and CSV recording),
-# peak memory of a long run, and the wall time of `flm-cosim paper`. flm_bench holds the
+# peak memory of a long run, the load time of a large modelDescription.xml, and the wall time of
+# `flm-cosim paper`. flm_bench holds the
 # measurements (also used by tests/bench); flm_bench_app is the subcommand.
 # Neither needs Google Benchmark: the FMU-step benchmarks are the programs of tests/bench.
 add_library(flm_bench STATIC
   src/null_loop.cpp
   src/long_run.cpp
   src/machine.cpp
-  src/paper_timing.cpp)
+  src/paper_timing.cpp
+  src/model_load.cpp)
 target_include_directories(flm_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_bench PUBLIC flm_master PRIVATE flm_warnings)
 target_compile_features(flm_bench PUBLIC cxx_std_20)

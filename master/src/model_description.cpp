@@ -1,20 +1,15 @@
 #include "flm/master/model_description.hpp"
 
+// The model-description structs: names of the enums, lookups, and the master's use of the reader
+// (model_description_reader.cpp).
+
 #include <algorithm>
-#include <charconv>
-#include <set>
-#include <sstream>
+#include <cstdint>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
-#include "xml_document.hpp"
 
 namespace flm::master {
-
-using detail::attribute;
-using detail::children;
-using detail::name_of;
-using detail::xml_document;
 
 const char* to_string(var_type t) noexcept {
     switch (t) {
@@ -90,18 +85,61 @@ std::string to_string(const value& v) {
     return std::visit(visitor{}, v);
 }
 
-const scalar_variable* model_description::find(const std::string& name) const {
-    for (const auto& v : variables)
-        if (v.name == name)
-            return &v;
-    return nullptr;
+void model_description::build_index() {
+    // Sorting (key, index) pairs: ties go by document order, and no comparison looks through an index.
+    const std::size_t n = variables.size();
+    std::vector<std::pair<std::string_view, std::size_t>> names(n);
+    std::vector<std::pair<std::uint64_t, std::size_t>> references(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        names[i] = {variables[i].name, i};
+        references[i] = {(std::uint64_t{static_cast<std::uint8_t>(value_class(variables[i].type))} << 32) |
+                             variables[i].vr,
+                         i};
+    }
+    std::sort(names.begin(), names.end());
+    std::sort(references.begin(), references.end());
+    by_name_.resize(n);
+    by_reference_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        by_name_[k] = names[k].second;
+        by_reference_[k] = references[k].second;
+    }
 }
 
-std::size_t model_description::index_of(const std::string& name) const {
+const scalar_variable* model_description::find(std::string_view name) const {
+    const std::size_t i = index_of(name);
+    return i == 0 ? nullptr : &variables[i - 1];
+}
+
+std::size_t model_description::index_of(std::string_view name) const {
+    if (by_name_.size() == variables.size()) {
+        auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name,
+                                   [&](std::size_t i, std::string_view n) { return variables[i].name < n; });
+        return it != by_name_.end() && variables[*it].name == name ? *it + 1 : 0;
+    }
     for (std::size_t i = 0; i < variables.size(); ++i)
         if (variables[i].name == name)
             return i + 1;
     return 0;
+}
+
+std::vector<std::size_t> model_description::aliases(std::size_t index) const {
+    std::vector<std::size_t> out;
+    if (index < 1 || index > variables.size())
+        return out;
+    auto key = [&](std::size_t i) { return std::pair(value_class(variables[i].type), variables[i].vr); };
+    const auto wanted = key(index - 1);
+    if (by_reference_.size() != variables.size()) {
+        for (std::size_t i = 0; i < variables.size(); ++i)
+            if (key(i) == wanted)
+                out.push_back(i + 1);
+        return out;
+    }
+    auto it = std::lower_bound(by_reference_.begin(), by_reference_.end(), wanted,
+                               [&](std::size_t i, const auto& k) { return key(i) < k; });
+    for (; it != by_reference_.end() && key(*it) == wanted; ++it)
+        out.push_back(*it + 1);
+    return out;
 }
 
 bool model_description::output_depends_on(std::size_t output_index, std::size_t input_index) const {
@@ -172,448 +210,30 @@ std::optional<initial_kind> initial_from_string(const std::string& s) {
 
 namespace {
 
-class parser {
+/// The master's use of the reader: the first fatal finding is an error, the rest is ignored.
+class first_fatal_finding final : public diagnostics_sink {
 public:
-    parser(const std::filesystem::path& file, const std::string& display)
-        : doc_(file, errc::bad_model_description, display) {}
-    parser(std::string_view text, const std::string& display)
-        : doc_(text, display, errc::bad_model_description, display) {}
-
-    model_description run();
+    explicit first_fatal_finding(std::string display) : display_(std::move(display)) {}
+    void report(const diagnostic& d) override {
+        if (d.fatal)
+            throw error(errc::bad_model_description,
+                        display_ + (d.line > 0 ? ":" + std::to_string(d.line) : std::string()) + ": " + d.message);
+    }
 
 private:
-    [[noreturn]] void fail(const xmlNode* n, const std::string& what) const { doc_.fail(n, what); }
-
-    std::string required(const xmlNode* n, const char* attr) const {
-        auto v = attribute(n, attr);
-        if (!v)
-            fail(n, "<" + name_of(n) + "> lacks the required attribute '" + attr + "'");
-        return *v;
-    }
-    std::string optional_text(const xmlNode* n, const char* attr) const {
-        return attribute(n, attr).value_or("");
-    }
-
-    std::optional<double> real_attr(const xmlNode* n, const char* attr) const {
-        auto v = attribute(n, attr);
-        if (!v)
-            return std::nullopt;
-        auto x = parse_real(*v);
-        if (!x)
-            fail(n, std::string("attribute '") + attr + "' is not a real number: '" + *v + "'");
-        return x;
-    }
-    std::optional<int> int_attr(const xmlNode* n, const char* attr) const {
-        auto v = attribute(n, attr);
-        if (!v)
-            return std::nullopt;
-        auto x = parse_int(*v);
-        if (!x)
-            fail(n, std::string("attribute '") + attr + "' is not an integer: '" + *v + "'");
-        return x;
-    }
-    bool bool_attr(const xmlNode* n, const char* attr, bool fallback) const {
-        auto v = attribute(n, attr);
-        if (!v)
-            return fallback;
-        auto x = parse_bool(*v);
-        if (!x)
-            fail(n, std::string("attribute '") + attr + "' is not a boolean: '" + *v + "'");
-        return *x;
-    }
-
-    void read_units(const xmlNode* n, model_description& md);
-    void read_types(const xmlNode* n, model_description& md);
-    void read_variables(const xmlNode* n, model_description& md);
-    scalar_variable read_variable(const xmlNode* n, const model_description& md);
-    std::vector<unknown> read_unknowns(const xmlNode* n, const model_description& md, bool outputs);
-    void read_co_simulation(const xmlNode* n, model_description& md);
-
-    xml_document doc_;
+    std::string display_;
 };
-
-model_description parser::run() {
-    const xmlNode* root = doc_.root();
-    if (name_of(root) != "fmiModelDescription")
-        fail(root, "root element is <" + name_of(root) + ">, expected <fmiModelDescription>");
-    model_description md;
-    md.file = doc_.file();
-    md.display_name = doc_.display();
-    md.fmi_version = required(root, "fmiVersion");
-    if (md.fmi_version != "2.0")
-        fail(root, "fmiVersion is '" + md.fmi_version + "'; only FMI 2.0 is supported");
-    md.model_name = required(root, "modelName");
-    md.guid = required(root, "guid");
-    md.description = optional_text(root, "description");
-    md.author = optional_text(root, "author");
-    md.version = optional_text(root, "version");
-    md.generation_tool = optional_text(root, "generationTool");
-    md.generation_date_and_time = optional_text(root, "generationDateAndTime");
-    md.variable_naming_convention = attribute(root, "variableNamingConvention").value_or("flat");
-    if (md.variable_naming_convention != "flat" && md.variable_naming_convention != "structured")
-        fail(root, "variableNamingConvention must be 'flat' or 'structured', not '" +
-                       md.variable_naming_convention + "'");
-    if (auto n = int_attr(root, "numberOfEventIndicators")) {
-        if (*n < 0)
-            fail(root, "numberOfEventIndicators is negative");
-        md.number_of_event_indicators = static_cast<std::uint32_t>(*n);
-    }
-
-    const xmlNode* co_sim = nullptr;
-    const xmlNode* variables = nullptr;
-    const xmlNode* structure = nullptr;
-    std::set<std::string> seen;
-    for (const xmlNode* c : children(root)) {
-        const std::string name = name_of(c);
-        static const std::set<std::string> once = {"UnitDefinitions",   "TypeDefinitions",   "LogCategories",
-                                                   "DefaultExperiment", "VendorAnnotations", "ModelVariables",
-                                                   "ModelStructure",    "CoSimulation",      "ModelExchange"};
-        if (once.count(name) != 0 && !seen.insert(name).second)
-            fail(c, "<" + name + "> appears more than once");
-        if (name == "UnitDefinitions")
-            read_units(c, md);
-        else if (name == "TypeDefinitions")
-            read_types(c, md);
-        else if (name == "ModelVariables")
-            variables = c;
-        else if (name == "ModelStructure")
-            structure = c;
-        else if (name == "CoSimulation")
-            co_sim = c;
-        else if (name == "DefaultExperiment") {
-            md.experiment.start_time = real_attr(c, "startTime");
-            md.experiment.stop_time = real_attr(c, "stopTime");
-            md.experiment.tolerance = real_attr(c, "tolerance");
-            md.experiment.step_size = real_attr(c, "stepSize");
-            if (md.experiment.step_size && !(*md.experiment.step_size > 0))
-                fail(c, "DefaultExperiment stepSize must be positive");
-        }
-    }
-    if (co_sim == nullptr)
-        fail(root, "no <CoSimulation> element: this is not a co-simulation FMU");
-    read_co_simulation(co_sim, md);
-    if (variables == nullptr)
-        fail(root, "no <ModelVariables> element");
-    read_variables(variables, md);
-    if (structure == nullptr)
-        fail(root, "no <ModelStructure> element");
-    for (const xmlNode* c : children(structure)) {
-        const std::string name = name_of(c);
-        if (name == "Outputs")
-            md.outputs = read_unknowns(c, md, true);
-        else if (name == "Derivatives")
-            md.derivatives = read_unknowns(c, md, false);
-        else if (name == "InitialUnknowns")
-            md.initial_unknowns = read_unknowns(c, md, false);
-        else
-            fail(c, "unexpected <" + name + "> in <ModelStructure>");
-    }
-    return md;
-}
-
-void parser::read_co_simulation(const xmlNode* n, model_description& md) {
-    auto& cs = md.co_simulation;
-    cs.model_identifier = required(n, "modelIdentifier");
-    const auto& id = cs.model_identifier;
-    if (id.empty() || id.find('/') != std::string::npos || id.find('\\') != std::string::npos || id == "." ||
-        id == ".." || id.find('\0') != std::string::npos)
-        fail(n, "modelIdentifier '" + id + "' is not a valid file name");
-    cs.needs_execution_tool = bool_attr(n, "needsExecutionTool", false);
-    cs.can_handle_variable_communication_step_size =
-        bool_attr(n, "canHandleVariableCommunicationStepSize", false);
-    cs.can_interpolate_inputs = bool_attr(n, "canInterpolateInputs", false);
-    cs.max_output_derivative_order = int_attr(n, "maxOutputDerivativeOrder").value_or(0);
-    cs.can_run_asynchronuously = bool_attr(n, "canRunAsynchronuously", false);
-    cs.can_be_instantiated_only_once_per_process = bool_attr(n, "canBeInstantiatedOnlyOncePerProcess", false);
-    cs.can_not_use_memory_management_functions = bool_attr(n, "canNotUseMemoryManagementFunctions", false);
-    cs.can_get_and_set_fmu_state = bool_attr(n, "canGetAndSetFMUstate", false);
-    cs.can_serialize_fmu_state = bool_attr(n, "canSerializeFMUstate", false);
-    cs.provides_directional_derivative = bool_attr(n, "providesDirectionalDerivative", false);
-}
-
-void parser::read_units(const xmlNode* n, model_description& md) {
-    for (const xmlNode* u : children(n)) {
-        if (name_of(u) != "Unit")
-            fail(u, "unexpected <" + name_of(u) + "> in <UnitDefinitions>");
-        unit_definition def;
-        def.name = required(u, "name");
-        for (const xmlNode* b : children(u)) {
-            if (name_of(b) != "BaseUnit")
-                continue; // DisplayUnit: not needed by the master
-            for (const char* key : {"kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset"})
-                if (auto x = real_attr(b, key))
-                    def.base_unit[key] = *x;
-        }
-        md.units.push_back(std::move(def));
-    }
-}
-
-void parser::read_types(const xmlNode* n, model_description& md) {
-    std::set<std::string> names;
-    for (const xmlNode* s : children(n)) {
-        if (name_of(s) != "SimpleType")
-            fail(s, "unexpected <" + name_of(s) + "> in <TypeDefinitions>");
-        type_definition t;
-        t.name = required(s, "name");
-        if (!names.insert(t.name).second)
-            fail(s, "duplicate SimpleType name '" + t.name + "'");
-        auto kids = children(s);
-        if (kids.size() != 1 || !var_type_from_element(name_of(kids.front())))
-            fail(s, "SimpleType '" + t.name +
-                        "' must contain exactly one of Real, Integer, Boolean, String, Enumeration");
-        const xmlNode* e = kids.front();
-        t.type = *var_type_from_element(name_of(e));
-        t.quantity = optional_text(e, "quantity");
-        t.unit = optional_text(e, "unit");
-        t.display_unit = optional_text(e, "displayUnit");
-        if (t.type == var_type::real) {
-            t.min = real_attr(e, "min");
-            t.max = real_attr(e, "max");
-        } else if (t.type == var_type::integer || t.type == var_type::enumeration) {
-            if (auto x = int_attr(e, "min"))
-                t.min = *x;
-            if (auto x = int_attr(e, "max"))
-                t.max = *x;
-        }
-        if (t.type == var_type::enumeration) {
-            std::set<std::string> item_names;
-            for (const xmlNode* item : children(e)) {
-                if (name_of(item) != "Item")
-                    fail(item, "unexpected <" + name_of(item) + "> in Enumeration '" + t.name + "'");
-                enumeration_item it;
-                it.name = required(item, "name");
-                auto v = int_attr(item, "value");
-                if (!v)
-                    fail(item, "<Item> lacks the required attribute 'value'");
-                it.value = *v;
-                it.description = optional_text(item, "description");
-                if (!item_names.insert(it.name).second)
-                    fail(item, "duplicate Item name '" + it.name + "' in Enumeration '" + t.name + "'");
-                t.items.push_back(std::move(it));
-            }
-            if (t.items.empty())
-                fail(e, "Enumeration '" + t.name + "' has no Item");
-        }
-        if (!t.unit.empty() && !md.units.empty() &&
-            std::none_of(md.units.begin(), md.units.end(),
-                         [&](const unit_definition& u) { return u.name == t.unit; }))
-            fail(e, "unit '" + t.unit + "' is not in <UnitDefinitions>");
-        md.types.push_back(std::move(t));
-    }
-}
-
-scalar_variable parser::read_variable(const xmlNode* n, const model_description& md) {
-    scalar_variable v;
-    v.line = xmlGetLineNo(n);
-    v.name = required(n, "name");
-    if (v.name.empty())
-        fail(n, "ScalarVariable with an empty name");
-    const std::string vr_text = required(n, "valueReference");
-    {
-        auto t = trim(vr_text);
-        std::uint32_t vr = 0;
-        auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), vr);
-        if (t.empty() || ec != std::errc{} || end != t.data() + t.size())
-            fail(n, "variable '" + v.name + "': valueReference '" + vr_text +
-                        "' is not an unsigned 32-bit integer");
-        v.vr = vr;
-    }
-    v.description = optional_text(n, "description");
-    if (auto c = attribute(n, "causality")) {
-        auto parsed = causality_from_string(*c);
-        if (!parsed)
-            fail(n, "variable '" + v.name + "': unknown causality '" + *c + "'");
-        v.causality_ = *parsed;
-    }
-    const xmlNode* type_node = nullptr;
-    for (const xmlNode* c : children(n)) {
-        if (name_of(c) == "Annotations")
-            continue;
-        if (type_node != nullptr || !var_type_from_element(name_of(c)))
-            fail(c, "variable '" + v.name +
-                        "': expected exactly one of Real, Integer, Boolean, String, Enumeration");
-        type_node = c;
-    }
-    if (type_node == nullptr)
-        fail(n, "variable '" + v.name + "': no type element (Real, Integer, Boolean, String, Enumeration)");
-    v.type = *var_type_from_element(name_of(type_node));
-
-    if (auto s = attribute(n, "variability")) {
-        auto parsed = variability_from_string(*s);
-        if (!parsed)
-            fail(n, "variable '" + v.name + "': unknown variability '" + *s + "'");
-        v.variability_ = *parsed;
-    } else if (v.type != var_type::real) {
-        v.variability_ = variability::discrete; // 'continuous' is only legal for Real
-    }
-    if (v.variability_ == variability::continuous && v.type != var_type::real)
-        fail(n, "variable '" + v.name + "': only Real variables can be continuous");
-
-    // Declared type: must exist and have the same base type; unit and bounds are inherited.
-    const type_definition* declared = nullptr;
-    if (auto dt = attribute(type_node, "declaredType")) {
-        v.declared_type = *dt;
-        for (const auto& t : md.types)
-            if (t.name == *dt)
-                declared = &t;
-        if (declared == nullptr)
-            fail(type_node,
-                 "variable '" + v.name + "': declaredType '" + *dt + "' is not in <TypeDefinitions>");
-        if (declared->type != v.type)
-            fail(type_node, "variable '" + v.name + "': declaredType '" + *dt + "' is " +
-                                to_string(declared->type) + ", the variable is " + to_string(v.type));
-        v.unit = declared->unit;
-        v.min = declared->min;
-        v.max = declared->max;
-    } else if (v.type == var_type::enumeration) {
-        fail(type_node, "variable '" + v.name + "': an Enumeration needs a declaredType");
-    }
-    if (auto u = attribute(type_node, "unit"))
-        v.unit = *u;
-    if (v.type == var_type::real) {
-        if (auto x = real_attr(type_node, "min"))
-            v.min = x;
-        if (auto x = real_attr(type_node, "max"))
-            v.max = x;
-    } else if (v.type == var_type::integer || v.type == var_type::enumeration) {
-        if (auto x = int_attr(type_node, "min"))
-            v.min = *x;
-        if (auto x = int_attr(type_node, "max"))
-            v.max = *x;
-    }
-    if (!v.unit.empty() && !md.units.empty() &&
-        std::none_of(md.units.begin(), md.units.end(),
-                     [&](const unit_definition& u) { return u.name == v.unit; }))
-        fail(type_node, "variable '" + v.name + "': unit '" + v.unit + "' is not in <UnitDefinitions>");
-
-    if (auto s = attribute(type_node, "start")) {
-        switch (v.type) {
-        case var_type::real:
-            v.start = *real_attr(type_node, "start");
-            break;
-        case var_type::integer:
-        case var_type::enumeration:
-            v.start = *int_attr(type_node, "start");
-            break;
-        case var_type::boolean:
-            v.start = bool_attr(type_node, "start", false);
-            break;
-        case var_type::string:
-            v.start = *s;
-            break;
-        }
-    }
-
-    // FMI 2.0 Table of causality x variability (section 2.2.7) and the defaults of 'initial'.
-    const auto c = v.causality_;
-    const auto var = v.variability_;
-    auto bad = [&](const char* why) {
-        fail(n, "variable '" + v.name + "': causality '" + to_string(c) + "' with variability '" +
-                    to_string(var) + "' is not allowed (" + why + ")");
-    };
-    if (var == variability::constant && c != causality::output && c != causality::local)
-        bad("constants are outputs or locals");
-    if ((c == causality::parameter || c == causality::calculated_parameter) && var != variability::fixed &&
-        var != variability::tunable)
-        bad("parameters are fixed or tunable");
-    if ((c == causality::input || c == causality::output) &&
-        (var == variability::fixed || var == variability::tunable))
-        bad("inputs and outputs are discrete or continuous");
-    if (c == causality::independent && (var != variability::continuous || v.type != var_type::real))
-        bad("the independent variable is a continuous Real");
-
-    initial_kind def = initial_kind::calculated;
-    if (var == variability::constant || c == causality::parameter)
-        def = initial_kind::exact;
-    if (c == causality::input || c == causality::independent)
-        def = initial_kind::none;
-    v.initial = def;
-    if (auto i = attribute(n, "initial")) {
-        const auto parsed = initial_from_string(*i);
-        if (!parsed)
-            fail(n, "variable '" + v.name + "': unknown initial '" + *i + "'");
-        v.initial = *parsed;
-        if (c == causality::input || c == causality::independent)
-            fail(n, "variable '" + v.name + "': inputs and the independent variable have no 'initial'");
-        if (c == causality::parameter && v.initial != initial_kind::exact)
-            fail(n, "variable '" + v.name + "': a parameter must have initial='exact'");
-    }
-    if (!v.start &&
-        (v.initial == initial_kind::exact || v.initial == initial_kind::approx || c == causality::input))
-        fail(type_node, "variable '" + v.name + "': a start value is required (causality '" + to_string(c) +
-                            "', initial '" + to_string(v.initial) + "')");
-    return v;
-}
-
-void parser::read_variables(const xmlNode* n, model_description& md) {
-    std::set<std::string> names;
-    for (const xmlNode* c : children(n)) {
-        if (name_of(c) != "ScalarVariable")
-            fail(c, "unexpected <" + name_of(c) + "> in <ModelVariables>");
-        scalar_variable v = read_variable(c, md);
-        if (!names.insert(v.name).second)
-            fail(c, "duplicate variable name '" + v.name + "'");
-        // Aliases: same value reference and the same fmi2 value class.
-        v.alias_of = md.variables.size() + 1;
-        for (std::size_t k = 0; k < md.variables.size(); ++k) {
-            const auto& other = md.variables[k];
-            if (other.vr != v.vr || !same_api_type(other.type, v.type))
-                continue;
-            if (other.type != v.type)
-                fail(c, "variable '" + v.name + "' shares valueReference " + std::to_string(v.vr) +
-                            " with '" + other.name + "' but is " + to_string(v.type) + ", not " +
-                            to_string(other.type));
-            if (v.variability_ == variability::constant && other.variability_ != variability::constant)
-                fail(c, "variable '" + v.name + "' is a constant alias of the non-constant '" + other.name +
-                            "'");
-            v.alias_of = other.alias_of;
-            break;
-        }
-        md.variables.push_back(std::move(v));
-    }
-}
-
-std::vector<unknown> parser::read_unknowns(const xmlNode* n, const model_description& md, bool outputs) {
-    std::vector<unknown> out;
-    const std::size_t count = md.variables.size();
-    for (const xmlNode* u : children(n)) {
-        if (name_of(u) != "Unknown")
-            fail(u, "unexpected <" + name_of(u) + "> in <" + name_of(n) + ">");
-        unknown item;
-        auto idx = int_attr(u, "index");
-        if (!idx)
-            fail(u, "<Unknown> lacks the required attribute 'index'");
-        if (*idx < 1 || static_cast<std::size_t>(*idx) > count)
-            fail(u, "index " + std::to_string(*idx) + " is outside 1.." + std::to_string(count) +
-                        " (ModelStructure indices are 1-based)");
-        item.index = static_cast<std::size_t>(*idx);
-        if (outputs && md.variables[item.index - 1].causality_ != causality::output)
-            fail(u, "<Outputs> lists '" + md.variables[item.index - 1].name + "', which is not an output");
-        if (auto deps = attribute(u, "dependencies")) {
-            std::vector<std::size_t> list;
-            std::istringstream in(*deps);
-            std::string tok;
-            while (in >> tok) {
-                auto d = parse_int(tok);
-                if (!d || *d < 1 || static_cast<std::size_t>(*d) > count)
-                    fail(u, "dependency '" + tok + "' is not an index in 1.." + std::to_string(count));
-                list.push_back(static_cast<std::size_t>(*d));
-            }
-            item.dependencies = std::move(list);
-        }
-        out.push_back(std::move(item));
-    }
-    return out;
-}
 
 } // namespace
 
 model_description parse_model_description(const std::filesystem::path& file, const std::string& display) {
-    return parser(file, display).run();
+    first_fatal_finding sink(display.empty() ? file.string() : display);
+    return read_model_description(file, display, sink);
 }
 
 model_description parse_model_description_text(std::string_view xml, const std::string& display) {
-    return parser(xml, display).run();
+    first_fatal_finding sink(display);
+    return read_model_description_text(xml, display, sink);
 }
 
 } // namespace flm::master

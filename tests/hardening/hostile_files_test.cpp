@@ -211,7 +211,7 @@ std::vector<hostile_case> cases() {
                                             entry("binaries/win64/guid_checker.dll",
                                                   "MZ\x90" + std::string(500, '\0'))});
                  },
-                 fmu_error("binaries/linux64/guid_checker.so: no such shared library"), true, "BI-001"});
+                 fmu_error("binaries/linux64/guid_checker.so: no such shared library"), true, "PL-002"});
     c.push_back({"garbage_so",
                  [](const case_dirs& d) {
                      write_libzip(d.fmu(), {entry("modelDescription.xml", good_xml),

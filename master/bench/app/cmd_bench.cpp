@@ -15,6 +15,7 @@
 
 #include "flm/bench/long_run.hpp"
 #include "flm/bench/machine.hpp"
+#include "flm/bench/model_load.hpp"
 #include "flm/bench/null_loop.hpp"
 #include "flm/bench/paper_timing.hpp"
 #include "flm/cli/arguments.hpp"
@@ -32,6 +33,8 @@ namespace {
 constexpr double overhead_target_ns = 100.0;  // target: at most 0.1 us per step
 constexpr double paper_target_s = 2.0;        // target: paper suite with --jobs 2 under 2 s
 constexpr long long memory_growth_kib = 4096; // "constant": less than 4 MiB more for 10x the steps
+constexpr double model_load_target_s = 2.0;   // target: 200,000 variables load in under 2 s
+constexpr double model_load_scaling = 2.5;    // O(n log n): twice the variables at most 2.5x the time
 
 fs::path self_exe() {
     std::error_code ec;
@@ -164,6 +167,9 @@ int run_bench(const std::vector<std::string>& argv) {
         {"steps", "N", "steps of each overhead run (default 1000000)"},
         {"repeat", "R", "overhead runs per figure; the median is reported (default 5)"},
         {"long-steps", "N", "steps of the long run; the short run has N/10 (default 10000000)"},
+        {"model-load-variables", "N",
+         "variables of the smaller generated modelDescription.xml whose load is timed; the larger has 2N "
+         "(default 100000)"},
         {"no-paper", nullptr, "skip the flm-cosim paper timing"},
         {"paper-jobs", "A,B,...", "--jobs values to time the paper suite with (default 1,2)"},
         {"paper-option", "OPTION",
@@ -179,7 +185,8 @@ int run_bench(const std::vector<std::string>& argv) {
             usage,
             "Measures the master's overhead per step (two null-FMU instances, 4 reals each way, recording\n"
             "every 20th step in memory; then to CSV), the peak memory of a long run (recording every\n"
-            "1000th step to CSV) against one ten times shorter, and the wall time of `flm-cosim paper\n"
+            "1000th step to CSV) against one ten times shorter, the load time of a generated\n"
+            "modelDescription.xml of 100,000 and 200,000 variables, and the wall time of `flm-cosim paper\n"
             "--no-figures` with --jobs 1 and 2. Prints a table with each target and whether it is met.\n"
             "Exit 0 when every measurement ran, whether or not the targets are met.",
             specs);
@@ -191,6 +198,7 @@ int run_bench(const std::vector<std::string>& argv) {
     const long long steps = whole_number(args, "steps", 1'000'000, 1);
     const int repeat = static_cast<int>(whole_number(args, "repeat", 5, 1));
     const long long long_steps = whole_number(args, "long-steps", 10'000'000, 10);
+    const auto load_variables = static_cast<std::size_t>(whole_number(args, "model-load-variables", 100'000, 10));
     std::vector<unsigned> paper_jobs = {1, 2};
     if (auto j = args.text("paper-jobs")) {
         paper_jobs.clear();
@@ -252,6 +260,25 @@ int run_bench(const std::vector<std::string>& argv) {
     rows.push_back(overhead_row(loop, csv_all, repeat, "CSV streaming every step", std::nullopt));
     fs::remove(csv.csv_file, ec);
 
+    // Loading a generated modelDescription.xml of N and 2N variables (reader and name lookups).
+    {
+        const auto smaller = bench::measure_model_load(load_variables, scratch.path() / "model.xml", repeat);
+        const auto larger = bench::measure_model_load(2 * load_variables, scratch.path() / "model.xml", repeat);
+        const double ratio = smaller.cpu_seconds > 0 ? larger.cpu_seconds / smaller.cpu_seconds : 0.0;
+        auto label = [](const bench::load_result& r) {
+            return "modelDescription.xml load, " + std::to_string(r.variables) + " variables";
+        };
+        rows.push_back({label(smaller), fmt("%.2f s CPU", smaller.cpu_seconds) + fmt(" (wall %.2f)", smaller.seconds),
+                        "-", "-"});
+        const bool at_200k = larger.variables == 200'000;
+        const bool met = ratio <= model_load_scaling && (!at_200k || larger.cpu_seconds < model_load_target_s);
+        rows.push_back({label(larger),
+                        fmt("%.2f s CPU", larger.cpu_seconds) + fmt(" (wall %.2f, ", larger.seconds) +
+                            fmt("%.2fx the smaller)", ratio),
+                        fmt("<= %.1fx", model_load_scaling) + (at_200k ? fmt(", < %.0f s", model_load_target_s) : ""),
+                        met ? "met" : "not met"});
+    }
+
     bool paper_failed = false;
     if (!args.flag("no-paper")) {
         for (unsigned jobs : paper_jobs) {
@@ -282,9 +309,11 @@ int run_bench(const std::vector<std::string>& argv) {
         "\nns/step: median CPU time of this thread per step over %d runs (wall-clock minimum beside it).\n"
         "paper: wall time of the child process, its CPU time (all threads) beside it; the target is on wall "
         "time.\n"
+        "modelDescription.xml load: median CPU time of this thread over %d loads (wall beside it); the targets "
+        "are on CPU time.\n"
         "FMU steps (plant, controllers): the Google Benchmark programs of tests/bench "
         "(bash tests/bench/run.sh runs everything).\n",
-        repeat);
+        repeat, repeat);
     if (paper_failed)
         throw error(errc::model_error, "flm-cosim paper failed; the table above is incomplete");
     return 0;

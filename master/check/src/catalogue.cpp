@@ -1,4 +1,9 @@
+// The catalogue: the archive rules, the master's model-description rules, then the capability,
+// binary, platform and run rules. FMI 2.0 = "Functional Mock-up Interface for Model Exchange and
+// Co-Simulation", version 2.0 (2014-07-25); section numbers are those of that document.
+
 #include <algorithm>
+#include <vector>
 
 #include "flm/check/check.hpp"
 
@@ -8,9 +13,7 @@ namespace {
 constexpr severity E = severity::error;
 constexpr severity W = severity::warning;
 
-// FMI 2.0 = "Functional Mock-up Interface for Model Exchange and Co-Simulation", version 2.0
-// (2014-07-25). Section numbers are those of that document.
-constexpr rule rules[] = {
+constexpr rule archive_rules[] = {
     {"AR-001", E, "the file is a readable zip archive", "FMI 2.0 §2.3 (an FMU is a zip file)"},
     {"AR-002", E,
      "entry names are relative paths with '/' separators and no '.', '..', empty or drive components",
@@ -25,112 +28,71 @@ constexpr rule rules[] = {
      "FMI 2.0 §2.3 (zip file format)"},
     {"AR-007", W,
      "top-level entries are those of the standard layout (modelDescription.xml, model.png, documentation, "
-     "sources, binaries, resources)",
-     "FMI 2.0 §2.3 (FMU distribution layout)"},
+     "sources, binaries, resources, extra)",
+     "FMI 2.0 §2.3 (FMU distribution layout; extra/ since FMI 2.0.2)"},
     {"AR-008", W,
      "folders under binaries/ are FMI 2.0 platform names (win32, win64, linux32, linux64, darwin32, "
      "darwin64)",
      "FMI 2.0 §2.3 (binaries/<platform>)"},
-    {"XS-001", E, "modelDescription.xml validates against fmi2ModelDescription.xsd (only with --schema)",
-     "FMI 2.0 §2.2 (FMI description schema)"},
-    {"MD-001", E, "modelDescription.xml is well-formed XML without a DOCTYPE (one finding, then stop)",
-     "FMI 2.0 §2.2 (XML, UTF-8)"},
-    {"MD-002", E, "the root element is fmiModelDescription with fmiVersion=\"2.0\"",
-     "FMI 2.0 §2.2.1 (fmiVersion)"},
-    {"MD-003", E, "guid is present and not empty", "FMI 2.0 §2.2.1 (guid)"},
-    {"MD-004", E,
-     "required attributes are present (modelName, name, valueReference, modelIdentifier, index, ...)",
-     "FMI 2.0 §2.2.1-2.2.8 (use=\"required\" attributes)"},
-    {"MD-005", E, "attribute values have their schema type (numbers, booleans, enumerated values)",
-     "FMI 2.0 §2.2 (attribute types of the schema)"},
-    {"MD-006", E, "a <CoSimulation> element is present", "FMI 2.0 §4.3.1 (CoSimulation)"},
-    {"MD-007", E,
-     "element structure: ModelVariables and ModelStructure present, at most one of each section, known "
-     "children, one type element per ScalarVariable",
-     "FMI 2.0 §2.2.1, §2.2.7"},
-    {"MD-008", E, "modelIdentifier is a valid C identifier (it names the binary and the function prefix)",
-     "FMI 2.0 §2.2.1 (modelIdentifier)"},
-    {"MD-009", E, "variable names are unique", "FMI 2.0 §2.2.7 (name)"},
-    {"MD-010", E, "names of Units, SimpleTypes and log Categories are unique", "FMI 2.0 §2.2.2-2.2.4"},
-    {"MD-011", E,
-     "variables sharing a value reference through one fmi2 type have the same base type and declaredType",
-     "FMI 2.0 §2.2.7 (valueReference, aliases)"},
-    {"MD-012", E,
-     "in an alias set at most one non-constant variable has a start value, so at most one alias is settable",
-     "FMI 2.0 §2.2.7 (valueReference, aliases)"},
-    {"MD-013", E, "an alias set is either all constant or has no constant member",
-     "FMI 2.0 §2.2.7 (aliases)"},
-    {"MD-014", E, "causality x variability is one of the legal combinations",
-     "FMI 2.0 §2.2.7 (table of causality/variability)"},
-    {"MD-015", E, "initial is legal for the causality and variability", "FMI 2.0 §2.2.7 (table of initial)"},
-    {"MD-016", E, "a start value is present when initial is exact or approx, for inputs and for constants",
-     "FMI 2.0 §2.2.7 (start)"},
-    {"MD-017", E, "no start value when initial is calculated or for the independent variable",
-     "FMI 2.0 §2.2.7 (start)"},
-    {"MD-018", E, "declaredType names a SimpleType of the same base type; an Enumeration has one",
-     "FMI 2.0 §2.2.3, §2.2.7 (declaredType)"},
-    {"MD-019", E, "unit and displayUnit are defined in <UnitDefinitions>",
-     "FMI 2.0 §2.2.2 (UnitDefinitions)"},
-    {"MD-020", E, "min <= max", "FMI 2.0 §2.2.3, §2.2.7 (min, max)"},
-    {"MD-021", E, "min <= start <= max", "FMI 2.0 §2.2.7 (start, min, max)"},
-    {"MD-022", E, "an Enumeration has items with unique names and values; a start value is one of them",
-     "FMI 2.0 §2.2.3 (Enumeration)"},
-    {"MD-023", E, "DefaultExperiment: startTime < stopTime, stepSize > 0, tolerance > 0",
-     "FMI 2.0 §2.2.5 (DefaultExperiment)"},
-    {"MD-024", E, "a derivative attribute is the index of a Real variable", "FMI 2.0 §2.2.7 (derivative)"},
-    {"MS-001", E, "every output variable is listed in <Outputs>", "FMI 2.0 §2.2.8 (Outputs)"},
-    {"MS-002", E, "<Outputs> lists only variables with causality output", "FMI 2.0 §2.2.8 (Outputs)"},
-    {"MS-003", E, "indices and dependencies are 1-based ScalarVariable indices in range",
-     "FMI 2.0 §2.2.8 (index)"},
-    {"MS-004", E,
-     "dependencies refer to knowns (inputs, continuous states, the independent variable; initial=exact in "
-     "InitialUnknowns)",
-     "FMI 2.0 §2.2.8 (dependencies)"},
-    {"MS-005", E, "dependenciesKind has as many valid entries as dependencies",
-     "FMI 2.0 §2.2.8 (dependenciesKind)"},
-    {"MS-006", E, "<Derivatives> lists Real variables that have a derivative attribute",
-     "FMI 2.0 §2.2.8 (Derivatives)"},
-    {"MS-007", E,
-     "<InitialUnknowns> lists exactly the outputs with initial approx/calculated, calculated parameters and "
-     "states/derivatives with approx/calculated",
-     "FMI 2.0 §2.2.8 (InitialUnknowns)"},
-    {"MS-008", E, "each list of <ModelStructure> is in ascending index order without duplicates",
-     "FMI 2.0 §2.2.8 (ordered lists)"},
-    {"MS-009", W, "<InitialUnknowns> is given when there are initial unknowns",
-     "FMI 2.0 §2.2.8 (InitialUnknowns)"},
-    {"CS-001", W, "canSerializeFMUstate implies canGetAndSetFMUstate",
-     "FMI 2.0 §2.1.8, §4.3.1 (capability flags)"},
+};
+
+constexpr rule binary_rules[] = {
     {"CS-002", E, "each capability flag set to true has its functions exported",
      "FMI 2.0 §4.3.1, §2.1.8-2.1.9, §4.2"},
-    {"BI-001", E, "binaries/linux64/<modelIdentifier>.so is present", "FMI 2.0 §2.3 (binaries/linux64)"},
-    {"BI-002", E, "the shared library loads (dlopen RTLD_NOW)", "FMI 2.0 §2.3 (binaries)"},
-    {"BI-003", E, "every function required of a co-simulation FMU is exported",
+    {"BI-001", E,
+     "the FMU carries a binary of its modelIdentifier for some platform (without a linux64 one the run stage "
+     "is skipped, a NOTE)",
+     "FMI 2.0 §2.3 (binaries/<platform>/<modelIdentifier>)"},
+    {"BI-002", E, "the linux64 shared library loads (dlopen RTLD_NOW)", "FMI 2.0 §2.3 (binaries)"},
+    {"BI-003", E, "every function required of a co-simulation FMU is exported by the linux64 library",
      "FMI 2.0 §2.1, §4.2 (required functions)"},
     {"BI-004", E, "fmi2GetVersion returns \"2.0\" and fmi2GetTypesPlatform \"default\"", "FMI 2.0 §2.1.4"},
+    {"PL-001", E,
+     "each platform folder under binaries/ holds the binary of the modelIdentifier (<id>.dll on win32/win64, "
+     "<id>.so on linux32/linux64, <id>.dylib on darwin32/darwin64)",
+     "FMI 2.0 §2.3 (binaries/<platform>/<modelIdentifier>.<extension>)"},
+    {"PL-002", E,
+     "a win64 binary is a PE32+ AMD64 DLL, a win32 one a PE32 i386 DLL, a linux32 one an ELF32 i386 shared "
+     "object (linux64: BI-002)",
+     "FMI 2.0 §2.3 (platform names: 32/64-bit Windows and Linux on Intel)"},
+    {"PL-003", E,
+     "a win32/win64 DLL exports the 34 functions of the FMI 2.0 common and co-simulation interface",
+     "FMI 2.0 §2.1, §4.2 (fmi2Functions.h: the binary exports the functions of the interface)"},
+    {"PL-004", E,
+     "with --glibc-floor VERSION: a linux32/linux64 binary needs no GLIBC symbol version newer than VERSION "
+     "(without the option the newest one is only noted)",
+     "FMI 2.0 §2.3 (binaries/linux64: runs on the target's glibc)"},
     {"RT-001", E, "fmi2Instantiate returns an instance", "FMI 2.0 §2.1.5 (fmi2Instantiate)"},
     {"RT-002", E,
      "fmi2SetupExperiment, fmi2EnterInitializationMode, fmi2ExitInitializationMode return fmi2OK",
      "FMI 2.0 §2.1.6"},
-    {"RT-003", E, "fmi2DoStep returns fmi2OK over the experiment", "FMI 2.0 §4.2.2 (fmi2DoStep)"},
+    {"RT-003", E,
+     "fmi2DoStep returns fmi2OK over the whole experiment (fmi2Discard with fmi2Terminated true ends it early)",
+     "FMI 2.0 §4.2.2 (fmi2DoStep, fmi2GetBooleanStatus)"},
     {"RT-004", E, "every output can be read (fmi2GetXXX returns fmi2OK) and Real outputs are finite",
      "FMI 2.0 §2.1.7, §4.2.1"},
     {"RT-005", E, "fmi2Terminate returns fmi2OK", "FMI 2.0 §2.1.6 (fmi2Terminate)"},
 };
-} // namespace
 
-const char* to_string(severity s) noexcept {
-    return s == severity::error ? "ERROR" : "WARNING";
+std::vector<rule> assemble() {
+    std::vector<rule> all(std::begin(archive_rules), std::end(archive_rules));
+    const auto md = master::model_description_rules();
+    all.insert(all.end(), md.begin(), md.end());
+    all.insert(all.end(), std::begin(binary_rules), std::end(binary_rules));
+    return all;
 }
 
+} // namespace
+
 std::span<const rule> catalogue() noexcept {
-    return rules;
+    static const std::vector<rule> all = assemble(); // built once, never changed
+    return all;
 }
 
 const rule* find_rule(std::string_view id) noexcept {
-    for (const auto& r : rules)
-        if (id == r.id)
-            return &r;
-    return nullptr;
+    const auto all = catalogue();
+    const auto it = std::find_if(all.begin(), all.end(), [&](const rule& r) { return id == r.id; });
+    return it == all.end() ? nullptr : &*it;
 }
 
 } // namespace flm::check

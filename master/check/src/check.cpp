@@ -11,6 +11,7 @@
 
 #include "flm/master/errors.hpp"
 #include "flm/master/fmu_archive.hpp"
+#include "flm/master/number_format.hpp"
 #include "internal.hpp"
 
 namespace flm::check {
@@ -99,8 +100,8 @@ void sink::add(const char* rule_id, std::string location, std::string message) {
     report_.findings.push_back({rule_id, level, sanitize(location), sanitize(message)});
 }
 
-std::size_t sink::count(const char* rule_id) const {
-    auto it = counts_.find(std::string_view(rule_id));
+std::size_t sink::count(std::string_view rule_id) const {
+    auto it = counts_.find(rule_id);
     return it == counts_.end() ? 0 : it->second;
 }
 
@@ -179,8 +180,9 @@ bool check_listing(const fs::path& file, sink& out) {
     bool safe = true;
     bool found_md = false;
     std::set<std::string> seen;
-    static const std::set<std::string> top_level = {
-        "modelDescription.xml", "model.png", "documentation", "sources", "binaries", "resources"};
+    static const std::set<std::string> top_level = {"modelDescription.xml", "model.png", "documentation",
+                                                    "sources",              "binaries",  "resources",
+                                                    "extra"};
     static const std::set<std::string> platforms = {"win32",   "win64",    "linux32",
                                                     "linux64", "darwin32", "darwin64"};
     std::set<std::string> warned_top;
@@ -265,7 +267,7 @@ report run_check(const fs::path& fmu_file, const options& opts) {
         return r;
     }
     if (!detail::check_listing(fmu_file, out)) {
-        r.skipped.emplace_back("model description, binary and run: the archive cannot be extracted safely");
+        out.note("model description, binary and run stages skipped: the archive cannot be extracted safely");
         return r;
     }
     std::unique_ptr<master::extracted_archive> archive;
@@ -273,24 +275,28 @@ report run_check(const fs::path& fmu_file, const options& opts) {
         archive = std::make_unique<master::extracted_archive>(fmu_file, "modelDescription.xml");
     } catch (const master::error& e) {
         out.add("AR-006", "", e.what());
-        r.skipped.emplace_back("model description, binary and run: the archive does not extract");
+        out.note("model description, binary and run stages skipped: the archive does not extract");
         return r;
     }
     const auto md = detail::check_model_description(archive->root() / "modelDescription.xml",
                                                     "modelDescription.xml", opts, out);
+    if (opts.stop_time) {
+        const double start = md.md.experiment.start_time.value_or(0.0);
+        if (!(*opts.stop_time > start))
+            throw master::error(master::errc::usage, "--stop-time " + master::format_real(*opts.stop_time) +
+                                                         " is not after the experiment's start time " +
+                                                         master::format_real(start));
+    }
     if (!opts.load_binary) {
-        r.skipped.emplace_back("binary and run: not requested");
+        out.note("binary and run stages skipped: not requested");
         return r;
     }
     if (!md.usable) {
-        r.skipped.emplace_back("binary and run: no usable <CoSimulation> modelIdentifier");
+        out.note("binary and run stages skipped: no usable <CoSimulation> modelIdentifier");
         return r;
     }
     // The FMU's code runs only when its description is sound: a master would refuse it anyway.
-    const bool run = !out.any_blocking_error();
-    detail::check_binary_and_run(archive->root(), md.md, run, opts, out);
-    if (!run)
-        r.skipped.emplace_back("run: skipped because of the errors above");
+    detail::check_binary_and_run(archive->root(), md.md, !out.any_blocking_error(), opts, out);
     return r;
 }
 

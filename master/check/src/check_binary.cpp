@@ -1,7 +1,9 @@
-// Binary (BI-), capability-function (CS-002) and short-run (RT-) rules. The FMU's code runs in
-// this process: a crash of the FMU is out of scope, but every fmi2 status becomes a finding.
+// Platform (PL-), binary (BI-), capability-function (CS-002) and run (RT-) rules. The binaries of
+// every platform are read from their headers only; the linux64 one is loaded and run in this
+// process: a crash of the FMU is out of scope, but every fmi2 status becomes a finding.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdarg>
 #include <cstdlib>
@@ -12,6 +14,7 @@
 #include "flm/master/errors.hpp"
 #include "flm/master/fmi2_library.hpp"
 #include "flm/master/number_format.hpp"
+#include "flm/master/platform_binaries.hpp"
 #include "flm/master/slave.hpp"
 #include "internal.hpp"
 
@@ -22,6 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using master::format_real;
 
+/// Required of every co-simulation FMU and called by the run: BI-003 on linux64.
 const char* const required_functions[] = {"fmi2GetTypesPlatform",
                                           "fmi2GetVersion",
                                           "fmi2SetDebugLogging",
@@ -41,6 +45,23 @@ const char* const required_functions[] = {"fmi2GetTypesPlatform",
                                           "fmi2SetBoolean",
                                           "fmi2SetString",
                                           "fmi2DoStep"};
+
+/// The rest of fmi2Functions.h for co-simulation: with the above, the 34 a DLL exports (PL-003).
+const char* const other_functions[] = {"fmi2GetFMUstate",
+                                       "fmi2SetFMUstate",
+                                       "fmi2FreeFMUstate",
+                                       "fmi2SerializedFMUstateSize",
+                                       "fmi2SerializeFMUstate",
+                                       "fmi2DeSerializeFMUstate",
+                                       "fmi2GetDirectionalDerivative",
+                                       "fmi2SetRealInputDerivatives",
+                                       "fmi2GetRealOutputDerivatives",
+                                       "fmi2CancelStep",
+                                       "fmi2GetStatus",
+                                       "fmi2GetRealStatus",
+                                       "fmi2GetIntegerStatus",
+                                       "fmi2GetBooleanStatus",
+                                       "fmi2GetStringStatus"};
 
 struct dl_closer {
     void operator()(void* h) const noexcept { dlclose(h); }
@@ -65,6 +86,114 @@ void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2Str
     }
 }
 
+std::string list(const std::vector<std::string>& items, std::size_t shown) {
+    std::string out;
+    for (std::size_t k = 0; k < items.size() && k < shown; ++k)
+        out += (k == 0 ? "" : ", ") + items[k];
+    if (items.size() > shown)
+        out += ", ... (" + std::to_string(items.size()) + " in all)";
+    return out;
+}
+
+std::string version_text(std::pair<int, int> v) {
+    return std::to_string(v.first) + "." + std::to_string(v.second);
+}
+
+// --- Platforms: every binaries/<platform>/ folder, from the headers of its binary ---
+
+/// PL-002 for the formats this checker can tell from the headers (linux64 is loaded instead).
+void check_format(const std::string& platform, const std::string& rel, const master::binary_image& img,
+                  sink& out) {
+    using format = master::binary_image::format;
+    struct expected {
+        const char* platform;
+        format kind;
+        bool is_64bit;
+        std::uint16_t machine;
+        const char* text;
+    };
+    static constexpr expected table[] = {
+        {"win64", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
+        {"win32", format::pe, false, 0x14c, "a PE32 i386 DLL"},
+        {"linux32", format::elf, false, 3, "an ELF32 i386 shared object"},
+    };
+    for (const auto& e : table) {
+        if (platform != e.platform)
+            continue;
+        if (img.kind != e.kind || img.is_64bit != e.is_64bit || img.machine != e.machine || !img.shared_library)
+            out.add("PL-002", rel, "is " + describe(img) + "; " + platform + " needs " + e.text);
+    }
+}
+
+/// The platform stage. Returns the linux64 binary, when the FMU has one.
+std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
+                                        sink& out) {
+    std::optional<fs::path> host;
+    std::vector<std::string> carried;
+    for (const auto& p : master::list_platform_binaries(root, id)) {
+        if (!p.known_platform)
+            continue; // AR-008 said so
+        const std::string folder = "binaries/" + p.platform + "/";
+        const std::string expected = *master::binary_file_name(p.platform, id);
+        if (p.file.empty()) {
+            out.add("PL-001", folder,
+                    "no " + expected + " (modelIdentifier '" + id + "')" +
+                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) + " other file" +
+                                                 (p.other_files == 1 ? "" : "s")
+                                           : std::string()));
+            continue;
+        }
+        carried.push_back(p.platform);
+        const std::string rel = folder + expected;
+        if (p.platform == master::host_platform)
+            host = p.file;
+        if (p.platform.rfind("darwin", 0) == 0)
+            continue; // Mach-O: not read
+        const master::binary_image img = master::read_binary_file(p.file);
+        check_format(p.platform, rel, img, out);
+        if (img.kind == master::binary_image::format::pe) {
+            std::vector<std::string> missing;
+            auto need = [&](const char* f) {
+                if (std::find(img.exports.begin(), img.exports.end(), f) == img.exports.end())
+                    missing.emplace_back(f);
+            };
+            std::for_each(std::begin(required_functions), std::end(required_functions), need);
+            std::for_each(std::begin(other_functions), std::end(other_functions), need);
+            if (!missing.empty())
+                out.add("PL-003", rel, std::to_string(missing.size()) + " of the 34 FMI 2.0 functions are not exported: " +
+                                           list(missing, 12));
+        }
+        if (img.kind == master::binary_image::format::elf) {
+            const auto* newest = master::newest_glibc(img);
+            if (newest != nullptr)
+                out.note(rel + " needs " + newest->version + " (its newest glibc symbol version)");
+            else if (!img.has_version_table)
+                out.note(rel + " has no symbol version table: the glibc it needs is unknown");
+            if (opts.glibc_floor && newest != nullptr &&
+                *master::glibc_version(newest->version) > *opts.glibc_floor) {
+                const auto above = master::symbols_above_glibc(img, *opts.glibc_floor);
+                out.add("PL-004", rel,
+                        "needs " + newest->version + ", newer than the floor " + version_text(*opts.glibc_floor) +
+                            ": " + list(above, 20));
+            }
+        }
+    }
+    if (!host) {
+        if (carried.empty()) {
+            out.add("BI-001", "binaries/",
+                    "no binary of modelIdentifier '" + id + "' for any platform (binaries/linux64/" + id +
+                        ".so, binaries/win64/" + id + ".dll, ...)");
+            out.note("run stage skipped: no binary");
+        } else {
+            out.note("run stage skipped: no " + std::string(master::host_platform) + " binary (the FMU carries " +
+                     list(carried, 6) + ")");
+        }
+    }
+    return host;
+}
+
+// --- The run: the whole DefaultExperiment (or --stop-time), bounded by --max-steps, --timeout ---
+
 class run {
 public:
     run(const fs::path& root, const master::model_description& md, const master::fmi2_functions& fn,
@@ -80,19 +209,22 @@ private:
             return true;
         std::string msg =
             std::string(function) + " returned " + master::fmi2_status_name(s) + " at t=" + format_real(t);
-        if (s != fmi2OK && s != fmi2Warning && s != fmi2Discard && s != fmi2Error && s != fmi2Fatal &&
-            s != fmi2Pending)
+        if (s != fmi2Discard && s != fmi2Error && s != fmi2Fatal && s != fmi2Pending)
             msg =
                 std::string(function) + " returned the invalid status " + std::to_string(static_cast<int>(s));
+        fail(rule_id, function, msg, s == fmi2Fatal);
+        return false;
+    }
+    void fail(const char* rule_id, const char* function, std::string msg, bool fatal = false) {
         if (!log_.last_error.empty())
             msg += ": " + log_.last_error;
         log_.last_error.clear();
         out_.add(rule_id, function, msg);
         errored_ = true;
-        if (s == fmi2Fatal)
-            fatal_ = true;
-        return false;
+        fatal_ = fatal_ || fatal;
     }
+    /// After fmi2Discard: whether the FMU asked to stop (fmi2GetBooleanStatus(fmi2Terminated)).
+    bool asked_to_stop(double t);
     bool read_outputs(double t);
 
     const fs::path& root_;
@@ -118,8 +250,7 @@ bool run::read_outputs(double t) {
             if (!status("RT-004", "fmi2GetReal", fn_.getReal(c_, &vr, 1, &x), t))
                 return false;
             if (!std::isfinite(x)) {
-                out_.add("RT-004", "fmi2GetReal",
-                         "output '" + v.name + "' is " + format_real(x) + " at t=" + format_real(t));
+                fail("RT-004", "fmi2GetReal", "output '" + v.name + "' is " + format_real(x) + " at t=" + format_real(t));
                 return false;
             }
             break;
@@ -142,7 +273,7 @@ bool run::read_outputs(double t) {
             if (!status("RT-004", "fmi2GetString", fn_.getString(c_, &vr, 1, &x), t))
                 return false;
             if (x == nullptr) {
-                out_.add("RT-004", "fmi2GetString", "returned a NULL string" + where);
+                fail("RT-004", "fmi2GetString", "returned a NULL string" + where);
                 return false;
             }
             break;
@@ -152,38 +283,62 @@ bool run::read_outputs(double t) {
     return true;
 }
 
+bool run::asked_to_stop(double t) {
+    const std::string at = "fmi2DoStep returned fmi2Discard at t=" + format_real(t);
+    if (fn_.getBooleanStatus == nullptr) {
+        fail("RT-003", "fmi2DoStep", at + " and fmi2GetBooleanStatus is not exported to say whether it terminated");
+        return false;
+    }
+    const std::string discard_log = log_.last_error;
+    log_.last_error.clear();
+    fmi2Boolean terminated = fmi2False;
+    const fmi2Status s = fn_.getBooleanStatus(c_, fmi2Terminated, &terminated);
+    if (s != fmi2OK && s != fmi2Warning) {
+        fail("RT-003", "fmi2GetBooleanStatus",
+             at + "; fmi2GetBooleanStatus(fmi2Terminated) returned " + master::fmi2_status_name(s));
+        return false;
+    }
+    if (terminated != fmi2True) {
+        log_.last_error = discard_log;
+        fail("RT-003", "fmi2DoStep", at + " without fmi2Terminated (no variable-step retry here)");
+        return false;
+    }
+    return true;
+}
+
 void run::go() {
-    // Times: the default experiment, a few steps of it, or --stop-time / --step-size.
+    // Times: the DefaultExperiment or --stop-time / --step-size.
     const auto& e = md_.experiment;
     const double start = e.start_time.value_or(0.0);
-    const double de_stop = e.stop_time.value_or(start + 1.0);
-    const double stop = opts_.stop_time.value_or(de_stop);
-    const double h = opts_.step_size ? *opts_.step_size
-                     : e.step_size   ? *e.step_size
-                                     : (de_stop - start) / 100.0;
-    if (!(h > 0) || !std::isfinite(h) || !(stop > start)) {
-        out_.skip("run: no usable experiment (start " + format_real(start) + ", stop " + format_real(stop) +
-                  ", step " + format_real(h) + ")");
+    const double stop = opts_.stop_time.value_or(e.stop_time.value_or(start + 1.0));
+    const double h = opts_.step_size ? *opts_.step_size : e.step_size ? *e.step_size : (stop - start) / 100.0;
+    if (!(h > 0) || !std::isfinite(h) || !(stop > start) || !std::isfinite(stop)) {
+        out_.note("run stage skipped: no usable experiment (start " + format_real(start) + ", stop " +
+                  format_real(stop) + ", step " + format_real(h) + ")");
         return;
     }
+    // An integer number of steps when (stop - start)/h is one up to rounding; else one more,
+    // shorter, last step if the FMU can vary its step, or the whole steps that fit.
     const double span = (stop - start) / h;
-    // An integer number of steps when (stop - start)/h is one up to rounding, else one more
-    // (shorter) last step.
     const double nearest = std::round(span);
-    const double whole = std::abs(span - nearest) <= 1e-9 * std::max(1.0, span) ? nearest : std::ceil(span);
-    std::size_t steps = whole >= 1e7 ? std::size_t{10000000} : static_cast<std::size_t>(whole);
-    if (steps == 0)
-        steps = 1;
-    if (!opts_.stop_time)
-        steps = std::min(steps, opts_.default_steps);
+    const bool on_grid = std::abs(span - nearest) <= 1e-9 * std::max(1.0, span);
+    const bool shorten = !on_grid && md_.co_simulation.can_handle_variable_communication_step_size;
+    const double whole = on_grid ? nearest : shorten ? std::ceil(span) : std::floor(span);
+    const bool too_many = whole > static_cast<double>(opts_.max_steps);
+    const std::size_t steps = too_many ? opts_.max_steps : static_cast<std::size_t>(whole);
+
+    auto& summary = out_.result().run.emplace();
+    summary.start_time = start;
+    summary.stop_time = stop;
+    summary.end_time = start;
+    summary.ended = "error";
 
     const fmi2CallbackFunctions callbacks{logger, std::calloc, std::free, nullptr, &log_};
     const std::string uri = master::file_uri(fs::absolute(root_ / "resources"));
     c_ = fn_.instantiate("check", fmi2CoSimulation, md_.guid.c_str(), uri.c_str(), &callbacks, fmi2False,
                          fmi2False);
     if (c_ == nullptr) {
-        out_.add("RT-001", "fmi2Instantiate",
-                 "returned NULL" + (log_.last_error.empty() ? std::string() : ": " + log_.last_error));
+        fail("RT-001", "fmi2Instantiate", "returned NULL");
         return;
     }
     bool ok = status("RT-002", "fmi2SetupExperiment",
@@ -192,25 +347,67 @@ void run::go() {
                      start);
     ok = ok && status("RT-002", "fmi2EnterInitializationMode", fn_.enterInitializationMode(c_), start);
     ok = ok && status("RT-002", "fmi2ExitInitializationMode", fn_.exitInitializationMode(c_), start);
-    bool initialised = ok;
+    const bool initialised = ok;
     ok = ok && read_outputs(start);
+    const auto began = std::chrono::steady_clock::now();
+    bool stopped_by_fmu = false;
+    std::optional<std::string> limit;
     for (std::size_t k = 0; ok && k < steps; ++k) {
+        if (opts_.timeout &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() > *opts_.timeout) {
+            limit = "--timeout";
+            break;
+        }
         const double t = start + static_cast<double>(k) * h;
-        const double step = k + 1 == steps && opts_.stop_time ? std::min(h, stop - t) : h;
+        const double step = k + 1 == steps && shorten && !too_many ? stop - t : h;
         const fmi2Status s = fn_.doStep(c_, t, step, fmi2True);
         if (s == fmi2Pending) {
-            out_.add("RT-003", "fmi2DoStep",
-                     "returned fmi2Pending at t=" + format_real(t) +
-                         ", but the checker's fmi2DoStep is synchronous");
-            errored_ = true;
+            fail("RT-003", "fmi2DoStep",
+                 "returned fmi2Pending at t=" + format_real(t) + ", but the checker's fmi2DoStep is synchronous");
+            break;
+        }
+        if (s == fmi2Discard) {
+            if (!asked_to_stop(t))
+                break;
+            // The FMU asked to stop: a clean end of the run at t, as fmusim and FMPy end it.
+            stopped_by_fmu = true;
+            summary.end_time = t;
+            ok = read_outputs(t);
             break;
         }
         ok = status("RT-003", "fmi2DoStep", s, t) && read_outputs(t + step);
+        if (ok) {
+            summary.steps = k + 1;
+            summary.end_time = t + step;
+        }
+    }
+    if (ok && !stopped_by_fmu && !limit && too_many)
+        limit = "--max-steps";
+    if (!errored_) {
+        summary.completed = !limit;
+        summary.ended = stopped_by_fmu ? "the FMU asked to stop" : limit ? *limit : "stop time";
+        if (stopped_by_fmu)
+            out_.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(start) + ".." +
+                      format_real(stop) +
+                      ": the FMU asked to stop (fmi2DoStep returned fmi2Discard with fmi2Terminated true)");
+        else if (limit == "--timeout")
+            out_.note("run stage stopped by --timeout " + format_real(*opts_.timeout) + " s at t=" +
+                      format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
+                      " steps, before the stop time " + format_real(stop) + ": the rest was not run");
+        else if (limit == "--max-steps")
+            out_.note("run stage stopped by --max-steps " + std::to_string(opts_.max_steps) + " at t=" +
+                      format_real(summary.end_time) + ", before the stop time " + format_real(stop) +
+                      " (" + format_real(whole) + " steps): the rest was not run");
+        else if (!on_grid && !shorten)
+            out_.note("run stage ended at t=" + format_real(summary.end_time) + ", the last whole step before the stop time " +
+                      format_real(stop) + " (the FMU cannot shorten a step)");
     }
     if (fatal_)
         return; // fmi2Fatal: no further call is allowed, not even fmi2FreeInstance
     if (initialised && !errored_)
-        status("RT-005", "fmi2Terminate", fn_.terminate(c_), stop);
+        status("RT-005", "fmi2Terminate", fn_.terminate(c_), summary.end_time);
+    if (errored_)
+        summary.completed = false;
     fn_.freeInstance(c_);
 }
 
@@ -219,17 +416,12 @@ void run::go() {
 void check_binary_and_run(const fs::path& root, const master::model_description& md, bool run_it,
                           const options& opts, sink& out) {
     const auto& cs = md.co_simulation;
-    const std::string rel = "binaries/linux64/" + cs.model_identifier + ".so";
-    const fs::path so = root / "binaries" / "linux64" / (cs.model_identifier + ".so");
-    std::error_code ec;
-    if (!fs::is_regular_file(so, ec)) {
-        out.add("BI-001", rel,
-                "no shared library for linux64 (modelIdentifier '" + cs.model_identifier + "')");
-        out.skip("run: no binary");
+    const auto so = check_platforms(root, cs.model_identifier, opts, out);
+    if (!so)
         return;
-    }
+    const std::string rel = "binaries/linux64/" + cs.model_identifier + ".so";
     dlerror();
-    std::unique_ptr<void, dl_closer> handle(dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL));
+    std::unique_ptr<void, dl_closer> handle(dlopen(so->c_str(), RTLD_NOW | RTLD_LOCAL));
     if (!handle) {
         const char* why = dlerror();
         std::string text = why != nullptr ? why : "unknown reason";
@@ -237,7 +429,7 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
         if (auto pos = text.find(rel); pos != std::string::npos)
             text = text.substr(pos);
         out.add("BI-002", rel, "cannot be loaded: " + text);
-        out.skip("run: the binary does not load");
+        out.note("run stage skipped: the binary does not load");
         return;
     }
     bool complete = true;
@@ -291,15 +483,17 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
             complete = false;
         }
     }
-    if (!run_it)
+    if (!run_it) {
+        out.note("run stage skipped: the errors above");
         return;
+    }
     if (!complete) {
-        out.skip("run: the binary is incomplete");
+        out.note("run stage skipped: the binary is incomplete");
         return;
     }
     // The master's library layer resolves the same functions into its table.
     try {
-        const master::fmi2_library lib(so, md);
+        const master::fmi2_library lib(*so, md);
         run(root, md, lib.functions(), opts, out).go();
     } catch (const master::error& e) {
         out.add("BI-003", rel, e.what());

@@ -1,6 +1,9 @@
 // Text and JSON reports, and the catalogue as Markdown.
 
+#include <cmath>
+
 #include "flm/check/check.hpp"
+#include "flm/master/number_format.hpp"
 #include "internal.hpp"
 
 namespace flm::check {
@@ -26,6 +29,11 @@ std::string json_string(const std::string& s) {
     return out + "\"";
 }
 
+/// A finite number in the shortest round-trip form; JSON has no NaN or infinity (null instead).
+std::string json_number(double x) {
+    return std::isfinite(x) ? master::format_real(x) : "null";
+}
+
 std::string line_of(const finding& f) {
     std::string line = std::string(to_string(f.level)) + " " + f.rule_id + " ";
     if (!f.location.empty())
@@ -38,8 +46,8 @@ std::string line_of(const finding& f) {
 void write_text(std::ostream& out, const report& r) {
     for (const auto& f : r.findings)
         out << line_of(f) << "\n";
-    for (const auto& s : r.skipped)
-        out << "NOTE skipped " << s << "\n";
+    for (const auto& n : r.notes)
+        out << "NOTE " << n << "\n";
     out << detail::sanitize(r.file.filename().string()) << ": " << r.errors() << " error"
         << (r.errors() == 1 ? "" : "s") << ", " << r.warnings() << " warning"
         << (r.warnings() == 1 ? "" : "s") << " (" << catalogue().size() << " rules)"
@@ -57,10 +65,20 @@ void write_json(std::ostream& out, const report& r) {
             << ",\"rule\":" << json_string(rl != nullptr ? rl->title : "")
             << ",\"standard\":" << json_string(rl != nullptr ? rl->standard : "") << "}";
     }
-    out << "],\"skipped\":[";
-    for (std::size_t i = 0; i < r.skipped.size(); ++i)
-        out << (i != 0 ? "," : "") << json_string(r.skipped[i]);
-    out << "],\"errors\":" << r.errors() << ",\"warnings\":" << r.warnings()
+    out << "],\"notes\":[";
+    for (std::size_t i = 0; i < r.notes.size(); ++i)
+        out << (i != 0 ? "," : "") << json_string(r.notes[i]);
+    out << "],\"run\":";
+    if (r.run) {
+        const auto& run = *r.run;
+        out << "{\"completed\":" << (run.completed ? "true" : "false") << ",\"ended\":" << json_string(run.ended)
+            << ",\"steps\":" << run.steps << ",\"start_time\":" << json_number(run.start_time)
+            << ",\"stop_time\":" << json_number(run.stop_time) << ",\"end_time\":" << json_number(run.end_time)
+            << "}";
+    } else {
+        out << "null";
+    }
+    out << ",\"errors\":" << r.errors() << ",\"warnings\":" << r.warnings()
         << ",\"clean\":" << (r.clean() ? "true" : "false") << "}\n";
 }
 

@@ -1,7 +1,7 @@
 # Tests of flm_check (`flm-cosim check`): one generated broken fixture per rule (label unit), our
 # FMUs and the foreign-style fixtures clean, and the CLI (label e2e).
 set(check_ids check_good check_no_dostep check_bad_version check_null_instance check_fail_init
-    check_fail_step check_nan_output check_fail_terminate)
+    check_fail_step check_fail_late check_nan_output check_fail_terminate check_discard check_stop_at_9 check_counter)
 set(check_lib_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
 set(check_libs)
 foreach(id ${check_ids})
@@ -39,9 +39,10 @@ set(check_definitions
   FLM_FMU_DIR="${FLM_CHECK_TEST_FMU_DIR}"
   FLM_SCHEMA_DIR="${check_schema_dir}"
   FLM_CHECK_FMUS="${check_fmu_list}"
-  FLM_MASTER_README="${PROJECT_SOURCE_DIR}/master/README.md")
+  FLM_MASTER_README="${PROJECT_SOURCE_DIR}/master/README.md"
+  FLM_CHECK_README="${PROJECT_SOURCE_DIR}/master/check/README.md")
 
-add_executable(flm_check_tests check_rules_test.cpp)
+add_executable(flm_check_tests check_rules_test.cpp platform_test.cpp)
 target_include_directories(flm_check_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/master)
 target_link_libraries(flm_check_tests PRIVATE flm_check GTest::gtest_main flm_warnings)
 target_compile_definitions(flm_check_tests PRIVATE ${check_definitions}

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
 
+#include "binary_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -73,9 +75,38 @@ TEST_F(check_cli, clean_fmu_exits_0_with_a_summary) {
     const auto f = make("good.fmu", xml("check_good"), "check_good");
     const auto r = cosim("check " + f.string() + " --schema " FLM_SCHEMA_DIR);
     EXPECT_EQ(r.code, 0) << r.out;
-    EXPECT_EQ(r.out.rfind("good.fmu: 0 errors, 0 warnings (", 0), 0u) << r.out;
+    // One NOTE (the glibc the binary needs), then the summary.
+    EXPECT_EQ(r.out.rfind("NOTE binaries/linux64/check_good.so needs GLIBC_", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("\ngood.fmu: 0 errors, 0 warnings ("), std::string::npos) << r.out;
     EXPECT_NE(r.out.find(" rules): clean\n"), std::string::npos) << r.out;
-    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
+}
+
+TEST_F(check_cli, without_schema_a_note_says_the_xsd_rules_were_skipped) {
+    const auto f = make("good.fmu", xml("check_good"), "check_good");
+    auto r = cosim("check " + f.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("NOTE XSD validation (XS-001) skipped: no --schema DIR\n"), std::string::npos) << r.out;
+    r = cosim("check " + f.string() + " --format json");
+    EXPECT_NE(r.out.find("\"notes\":[\"XSD validation (XS-001) skipped: no --schema DIR\","), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("\"run\":{\"completed\":true,\"ended\":\"stop time\",\"steps\":10,\"start_time\":0,"
+                         "\"stop_time\":1,\"end_time\":1}"),
+              std::string::npos)
+        << r.out;
+}
+
+TEST_F(check_cli, limits_and_floors_on_the_command_line) {
+    const auto f = make("good.fmu", xml("check_good"), "check_good");
+    auto r = cosim("check " + f.string() + " --max-steps 4");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("NOTE run stage stopped by --max-steps 4 at t=0.4, before the stop time 1"),
+              std::string::npos)
+        << r.out;
+    r = cosim("check " + f.string() + " --glibc-floor 2.0");
+    EXPECT_EQ(r.code, 5) << r.out;
+    EXPECT_NE(r.out.find("ERROR PL-004 binaries/linux64/check_good.so: needs GLIBC_"), std::string::npos) << r.out;
+    EXPECT_EQ(cosim("check " + f.string() + " --glibc-floor 2.1000").code, 0);
 }
 
 TEST_F(check_cli, violations_exit_5_one_line_each) {
@@ -111,9 +142,17 @@ TEST_F(check_cli, usage_and_input_errors) {
     EXPECT_EQ(cosim("check a.fmu b.fmu").code, 2);
     EXPECT_EQ(cosim("check x.fmu --format xml").code, 2);
     EXPECT_EQ(cosim("check x.fmu --step-size -1").code, 2);
+    EXPECT_EQ(cosim("check x.fmu --max-steps 0").code, 2);
+    EXPECT_EQ(cosim("check x.fmu --max-steps 1.5").code, 2);
+    EXPECT_EQ(cosim("check x.fmu --timeout 0").code, 2);
+    EXPECT_EQ(cosim("check x.fmu --glibc-floor latest").code, 2);
     const auto f = make("good.fmu", xml("check_good"), "check_good");
     EXPECT_EQ(cosim("check " + f.string() + " --schema " + dir_.string()).code, 2);
     EXPECT_EQ(cosim("check " + (dir_ / "missing.fmu").string()).code, 3);
+    const auto stop = cosim("check " + f.string() + " --stop-time -1");
+    EXPECT_EQ(stop.code, 2) << stop.out;
+    EXPECT_NE(stop.out.find("--stop-time -1 is not after the experiment's start time 0"), std::string::npos)
+        << stop.out;
     const auto help = cosim("check --help");
     EXPECT_EQ(help.code, 0);
     EXPECT_NE(help.out.find("usage: flm-cosim check MODEL.fmu"), std::string::npos) << help.out;
@@ -122,20 +161,48 @@ TEST_F(check_cli, usage_and_input_errors) {
     EXPECT_NE(list.out.find("| `MD-012` | error |"), std::string::npos) << list.out;
 }
 
+TEST_F(check_cli, info_lists_the_platforms_an_fmu_carries) {
+    const auto f = dir_ / "two.fmu";
+    write_zip(f, {{"modelDescription.xml", xml("check_good")},
+                  {"binaries/linux64/check_good.so", read_file(fs::path(FLM_CHECK_LIB_DIR) / "check_good.so"), 0100755},
+                  {"binaries/win64/check_good.dll",
+                   flm::check::test::pe_dll(true, 0x8664, flm::check::test::fmi2_functions())},
+                  {"binaries/win32/readme.txt", "no binary here"}});
+    const auto r = cosim("info " + f.string());
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("platforms (3)\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("binaries/linux64/check_good.so: ELF64 x86-64 shared object, needs GLIBC_"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("binaries/win32/: no check_good.dll, 1 other file"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("binaries/win64/check_good.dll: PE32+ AMD64 DLL, 34 fmi2 functions exported"),
+              std::string::npos)
+        << r.out;
+}
+
+/// FLM_CHECK_FMU_DIR from the environment (e.g. build-dist/fmus), else this build's FMUs; with
+/// FLM_CHECK_GLIBC_FLOOR, also --glibc-floor.
 TEST_F(check_cli, our_fmus_exit_0) {
+    const char* env_dir = std::getenv("FLM_CHECK_FMU_DIR");
+    const fs::path fmus = env_dir != nullptr && *env_dir != '\0' ? fs::path(env_dir) : fs::path(FLM_FMU_DIR);
+    const char* floor = std::getenv("FLM_CHECK_GLIBC_FLOOR");
+    const std::string floor_option = floor != nullptr && *floor != '\0' ? std::string(" --glibc-floor ") + floor : "";
     std::stringstream in(FLM_CHECK_FMUS);
     std::string id;
     std::size_t n = 0;
     while (std::getline(in, id, ',')) {
-        const fs::path file = fs::path(FLM_FMU_DIR) / (id + ".fmu");
+        const fs::path file = fmus / (id + ".fmu");
         if (!fs::exists(file))
             continue;
         ++n;
-        const auto r = cosim("check " + file.string() + " --schema " FLM_SCHEMA_DIR);
+        const auto r = cosim("check " + file.string() + " --schema " FLM_SCHEMA_DIR + floor_option);
         EXPECT_EQ(r.code, 0) << id << ": " << r.out;
     }
-    if (n == 0)
+    if (n == 0) {
+        if (env_dir != nullptr)
+            FAIL() << "no FMUs in FLM_CHECK_FMU_DIR=" << fmus;
         GTEST_SKIP() << "no FMUs built";
+    }
 }
 
 } // namespace

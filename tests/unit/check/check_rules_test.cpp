@@ -1,8 +1,9 @@
 // flm_check: every rule of the catalogue has a broken fixture, generated here from a good
 // modelDescription.xml (or archive, or binary), that trips exactly that rule; the good fixture,
-// our FMUs and the master's foreign-style fixtures report no error.
+// fixtures with the traits of the standard's Reference FMUs, our FMUs and the master's
+// foreign-style fixtures report no error and complete their run stage.
 
-#include <chrono>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <set>
@@ -10,8 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include "binary_fixtures.hpp"
 #include "flm/check/check.hpp"
 #include "flm/master/errors.hpp"
+#include "flm/master/platform_binaries.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -21,6 +24,7 @@ using flm::master::test::read_file;
 using flm::master::test::write_file;
 using flm::master::test::write_zip;
 using flm::master::test::zip_entry;
+namespace bin = flm::check::test;
 
 // A good co-simulation model description that exercises every section the rules look at:
 // units with a display unit, a Real and an Enumeration type, an independent variable, an input, a
@@ -276,9 +280,9 @@ const std::vector<std::pair<std::string, std::function<std::string()>>> xml_muta
                         "<Unknown index=\"10\" dependencies=\"0\"/>");
      }},
     {"MS-004",
-     [] {
+     [] { // y_alias (7) is a local, neither a known nor a parameter
          return replace(good_xml, "dependencies=\"2 4\" dependenciesKind",
-                        "dependencies=\"2 3\" dependenciesKind");
+                        "dependencies=\"2 7\" dependenciesKind");
      }},
     {"MS-005",
      [] {
@@ -305,6 +309,11 @@ const std::vector<std::pair<std::string, std::function<std::string()>>> xml_muta
              "<InitialUnknowns><Unknown index=\"5\"/><Unknown index=\"6\"/><Unknown index=\"9\"/><Unknown "
              "index=\"10\" dependencies=\"3\"/></InitialUnknowns>",
              "");
+     }},
+    {"MS-010",
+     [] { // der_x depends on the fixed parameter k (3), as BouncingBall's der(v) on g
+         return replace(good_xml, "<Unknown index=\"5\" dependencies=\"2 4\"/>",
+                        "<Unknown index=\"5\" dependencies=\"2 3 4\"/>");
      }},
     {"CS-001",
      [] {
@@ -407,6 +416,33 @@ std::vector<broken> broken_fixtures() {
         const std::string lib = id;
         out.push_back({rule, [lib](check_rules& t) { return t.fmu(xml_for(lib), lib); }, full});
     }
+    // Platforms: a good linux64 binary (so the run completes) beside the broken other one.
+    out.push_back({"PL-001",
+                   [](check_rules& t) {
+                       return t.fmu(xml_for("check_good"), "check_good",
+                                    {{"binaries/win64/other_name.dll", bin::pe_dll(true, 0x8664, bin::fmi2_functions())}});
+                   },
+                   full});
+    out.push_back({"PL-002",
+                   [](check_rules& t) { // a 32-bit DLL in win64
+                       return t.fmu(xml_for("check_good"), "check_good",
+                                    {{"binaries/win64/check_good.dll", bin::pe_dll(false, 0x14c, bin::fmi2_functions())}});
+                   },
+                   full});
+    out.push_back({"PL-003",
+                   [](check_rules& t) {
+                       auto exports = bin::fmi2_functions();
+                       exports.pop_back(); // fmi2GetStringStatus
+                       return t.fmu(xml_for("check_good"), "check_good",
+                                    {{"binaries/win64/check_good.dll", bin::pe_dll(true, 0x8664, exports)}});
+                   },
+                   full});
+    {
+        // Every library of this host needs at least GLIBC_2.2.5 (x86-64's first version).
+        flm::check::options floor;
+        floor.glibc_floor = std::pair(2, 0);
+        out.push_back({"PL-004", [](check_rules& t) { return t.fmu(xml_for("check_good"), "check_good"); }, floor});
+    }
     return out;
 }
 
@@ -427,11 +463,21 @@ TEST_F(check_rules, catalogue_has_stable_unique_ids_and_references) {
 }
 
 TEST_F(check_rules, readme_lists_the_catalogue) {
-    const std::string readme = read_file(FLM_MASTER_README);
+    const std::string readme = read_file(FLM_CHECK_README);
     std::ostringstream table;
     flm::check::write_catalogue_markdown(table);
-    EXPECT_NE(readme.find("## flm-cosim check"), std::string::npos);
+    EXPECT_NE(readme.find("# flm-cosim check"), std::string::npos);
     EXPECT_NE(readme.find(table.str()), std::string::npos) << "regenerate with flm-cosim check --list-rules";
+    // The master's README keeps a link to it.
+    EXPECT_NE(read_file(FLM_MASTER_README).find("check/README.md"), std::string::npos);
+}
+
+TEST_F(check_rules, the_catalogue_holds_the_readers_rules_with_their_severity) {
+    for (const auto& r : flm::master::model_description_rules()) {
+        const auto* c = flm::check::find_rule(r.id);
+        ASSERT_NE(c, nullptr) << r.id;
+        EXPECT_EQ(c->level, r.level) << r.id;
+    }
 }
 
 TEST_F(check_rules, every_rule_has_a_broken_fixture) {
@@ -454,17 +500,181 @@ TEST_F(check_rules, each_broken_fixture_trips_exactly_its_rule) {
     }
 }
 
+bool completed(const flm::check::report& r) {
+    return r.run && r.run->completed;
+}
+
+std::size_t notes_with(const flm::check::report& r, const std::string& text) {
+    std::size_t n = 0;
+    for (const auto& note : r.notes)
+        n += note.find(text) != std::string::npos ? 1 : 0;
+    return n;
+}
+
 TEST_F(check_rules, good_fixture_is_clean_statically_with_schema_and_when_run) {
     const auto file = fmu(xml_for("check_good"), "check_good");
     auto r = flm::check::run_check(file);
     EXPECT_TRUE(r.findings.empty()) << dump(r);
-    EXPECT_TRUE(r.skipped.empty()) << dump(r);
+    ASSERT_TRUE(completed(r)) << dump(r);
+    EXPECT_EQ(r.run->steps, 10u); // the whole DefaultExperiment: 0..1 s in steps of 0.1 s
+    EXPECT_EQ(r.run->end_time, 1.0);
+    EXPECT_EQ(r.run->ended, "stop time");
+    // Without --schema a NOTE says so; the glibc the binary needs is noted.
+    EXPECT_EQ(notes_with(r, "XSD validation (XS-001) skipped"), 1u) << dump(r);
+    EXPECT_EQ(notes_with(r, "binaries/linux64/check_good.so needs GLIBC_"), 1u) << dump(r);
+    EXPECT_EQ(r.notes.size(), 2u) << dump(r);
     flm::check::options o;
     o.schema_dir = FLM_SCHEMA_DIR;
     o.stop_time = 1.0;
     o.step_size = 0.01;
     r = flm::check::run_check(file, o);
     EXPECT_TRUE(r.findings.empty()) << dump(r);
+    EXPECT_EQ(notes_with(r, "XSD"), 0u) << dump(r);
+    ASSERT_TRUE(completed(r)) << dump(r);
+    EXPECT_EQ(r.run->steps, 100u);
+}
+
+// --- The run stage: the whole experiment, its limits, and the FMU asking to stop ---
+
+std::string ten_seconds(const std::string& id, const std::string& step = "0.5") {
+    return replace(xml_for(id), "stopTime=\"1\" stepSize=\"0.1\"", "stopTime=\"10\" stepSize=\"" + step + "\"");
+}
+
+TEST_F(check_rules, a_step_failing_late_in_the_experiment_is_an_error) {
+    // fmi2DoStep fails from t = 5 of 0..10 s: beyond the first 10 steps, where the run stage used
+    // to stop, so the FMU passed as clean.
+    const auto r = flm::check::run_check(fmu(ten_seconds("check_fail_late"), "check_fail_late"));
+    EXPECT_EQ(ids(r), std::set<std::string>{"RT-003"}) << dump(r);
+    EXPECT_NE(dump(r).find("fmi2DoStep returned fmi2Error at t=5: step at t=5 fails"), std::string::npos) << dump(r);
+    ASSERT_TRUE(r.run.has_value());
+    EXPECT_FALSE(r.run->completed);
+    EXPECT_EQ(r.run->steps, 10u);
+    EXPECT_EQ(r.run->end_time, 5.0);
+}
+
+TEST_F(check_rules, max_steps_and_timeout_stop_the_run_and_say_so) {
+    const auto file = fmu(xml_for("check_good"), "check_good");
+    flm::check::options o;
+    o.max_steps = 3;
+    auto r = flm::check::run_check(file, o);
+    EXPECT_TRUE(r.clean()) << dump(r);
+    ASSERT_TRUE(r.run.has_value());
+    EXPECT_FALSE(r.run->completed);
+    EXPECT_EQ(r.run->ended, "--max-steps");
+    EXPECT_EQ(r.run->steps, 3u);
+    EXPECT_EQ(notes_with(r, "run stage stopped by --max-steps 3 at t=0.30000000000000004, before the stop time 1"),
+              1u)
+        << dump(r);
+    o = {};
+    o.timeout = 1e-9; // checked between steps: the run ends after at most one
+    r = flm::check::run_check(file, o);
+    ASSERT_TRUE(r.run.has_value());
+    EXPECT_FALSE(r.run->completed);
+    EXPECT_EQ(r.run->ended, "--timeout");
+    EXPECT_LE(r.run->steps, 1u);
+    EXPECT_EQ(notes_with(r, "run stage stopped by --timeout 1e-09 s"), 1u) << dump(r);
+}
+
+TEST_F(check_rules, a_stop_time_not_after_the_start_is_a_usage_error) {
+    flm::check::options o;
+    o.stop_time = -1.0;
+    try {
+        flm::check::run_check(fmu(xml_for("check_good"), "check_good"), o);
+        FAIL() << "no error";
+    } catch (const flm::master::error& e) {
+        EXPECT_EQ(e.code(), flm::master::errc::usage);
+        EXPECT_NE(std::string(e.what()).find("--stop-time -1 is not after the experiment's start time 0"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST_F(check_rules, discard_without_terminated_is_an_error) {
+    const auto r = flm::check::run_check(fmu(xml_for("check_discard"), "check_discard"));
+    EXPECT_EQ(ids(r), std::set<std::string>{"RT-003"}) << dump(r);
+    EXPECT_NE(dump(r).find("fmi2DoStep returned fmi2Discard at t=0.30000000000000004 without fmi2Terminated"),
+              std::string::npos)
+        << dump(r);
+    EXPECT_FALSE(completed(r));
+}
+
+// --- Traits of the standard's Reference FMUs: 0 errors and a completed run stage each ---
+
+const std::string types_xml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="types" guid="{c0ffee00-0000-4000-8000-000000000002}">
+  <CoSimulation modelIdentifier="check_good"/>
+  <TypeDefinitions>
+    <SimpleType name="Option"><Enumeration><Item name="first" value="1"/><Item name="second" value="2"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <DefaultExperiment startTime="0" stopTime="2" stepSize="0.5"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous"><Real/></ScalarVariable>
+    <ScalarVariable name="int_in" valueReference="1" causality="input" variability="discrete"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="int_out" valueReference="2" causality="output" variability="discrete"><Integer/></ScalarVariable>
+    <ScalarVariable name="bool_in" valueReference="1" causality="input" variability="discrete"><Boolean start="false"/></ScalarVariable>
+    <ScalarVariable name="bool_out" valueReference="2" causality="output" variability="discrete"><Boolean/></ScalarVariable>
+    <ScalarVariable name="string_param" valueReference="1" causality="parameter" variability="fixed"><String start="text"/></ScalarVariable>
+    <ScalarVariable name="string_out" valueReference="3" causality="output" variability="discrete"><String/></ScalarVariable>
+    <ScalarVariable name="enum_in" valueReference="5" causality="input" variability="discrete"><Enumeration declaredType="Option" start="1"/></ScalarVariable>
+    <ScalarVariable name="enum_out" valueReference="6" causality="output" variability="discrete"><Enumeration declaredType="Option"/></ScalarVariable>
+    <ScalarVariable name="real_in" valueReference="1" causality="input" variability="continuous"><Real start="0"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs><Unknown index="3" dependencies="2"/><Unknown index="5" dependencies="4"/><Unknown index="7" dependencies=""/><Unknown index="9" dependencies="8"/></Outputs>
+    <InitialUnknowns><Unknown index="3" dependencies="2"/><Unknown index="5" dependencies="4"/><Unknown index="7" dependencies="6"/><Unknown index="9" dependencies="8"/></InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
+)";
+
+// Stair's counter: an Integer output with initial="exact" that the model steps up once a second.
+const std::string counter_xml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="counter" guid="{c0ffee00-0000-4000-8000-000000000003}">
+  <CoSimulation modelIdentifier="check_counter"/>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.2"/>
+  <ModelVariables>
+    <ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous"><Real/></ScalarVariable>
+    <ScalarVariable name="counter" valueReference="7" causality="output" variability="discrete" initial="exact"><Integer start="1"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2"/></Outputs></ModelStructure>
+</fmiModelDescription>
+)";
+
+TEST_F(check_rules, reference_fmu_traits_pass_with_a_completed_run) {
+    struct trait {
+        const char* name;
+        fs::path file;
+        std::set<std::string> warnings;
+    };
+    const std::vector<trait> traits = {
+        {"a <Derivatives> dependency on a fixed parameter (BouncingBall)",
+         fmu(replace(xml_for("check_good"), "<Unknown index=\"5\" dependencies=\"2 4\"/>",
+                     "<Unknown index=\"5\" dependencies=\"2 3 4\"/>"),
+             "check_good"),
+         {"MS-010"}},
+        {"an extra/ folder (FMI 2.0.2)", fmu(xml_for("check_good"), "check_good", {{"extra/org.example/notes.txt", "x"}}),
+         {}},
+        {"a model asking to stop at t = 9 with fmi2Discard and fmi2Terminated (Stair)",
+         fmu(ten_seconds("check_stop_at_9", "1"), "check_stop_at_9"), {}},
+        {"String, Boolean, Integer and Enumeration variables (Feedthrough)", fmu(types_xml, "check_good"), {}},
+        {"an event-like Integer counter (Stair)", fmu(counter_xml, "check_counter"), {}},
+    };
+    flm::check::options with_schema;
+    with_schema.schema_dir = FLM_SCHEMA_DIR;
+    for (const auto& t : traits) {
+        SCOPED_TRACE(t.name);
+        for (const auto& o : {flm::check::options{}, with_schema}) {
+            const auto r = flm::check::run_check(t.file, o);
+            EXPECT_EQ(r.errors(), 0u) << dump(r);
+            EXPECT_EQ(ids(r), t.warnings) << dump(r);
+            EXPECT_TRUE(completed(r)) << dump(r);
+        }
+    }
+    const auto stair = flm::check::run_check(traits[2].file);
+    ASSERT_TRUE(stair.run.has_value());
+    EXPECT_EQ(stair.run->ended, "the FMU asked to stop");
+    EXPECT_EQ(stair.run->end_time, 9.0);
+    EXPECT_EQ(stair.run->steps, 9u);
+    EXPECT_EQ(notes_with(stair, "run stage ended at t=9 of 0..10: the FMU asked to stop"), 1u) << dump(stair);
 }
 
 TEST_F(check_rules, collects_every_model_description_violation_not_the_first) {
@@ -476,7 +686,8 @@ TEST_F(check_rules, collects_every_model_description_violation_not_the_first) {
     const auto r = flm::check::run_check(fmu(xml, "check_good"));
     EXPECT_EQ(ids(r), (std::set<std::string>{"MD-002", "MD-018", "MD-019", "MS-001"})) << dump(r);
     // The FMU's code is not run when its description is broken.
-    EXPECT_FALSE(r.skipped.empty());
+    EXPECT_FALSE(r.run.has_value());
+    EXPECT_EQ(notes_with(r, "run stage skipped: the errors above"), 1u) << dump(r);
 }
 
 TEST_F(check_rules, findings_name_the_variable_and_the_line) {
@@ -612,20 +823,41 @@ std::vector<std::string> split(const std::string& list) {
     return out;
 }
 
+/// The FMUs checked: FLM_CHECK_FMU_DIR from the environment (e.g. build-dist/fmus, the
+/// distribution FMUs with linux64 and win64 binaries), else this build's.
+fs::path fmu_dir() {
+    const char* dir = std::getenv("FLM_CHECK_FMU_DIR");
+    return dir != nullptr && *dir != '\0' ? fs::path(dir) : fs::path(FLM_FMU_DIR);
+}
+
+/// FLM_CHECK_GLIBC_FLOOR from the environment (e.g. 2.28 for the distribution FMUs), or none.
+flm::check::options fmu_options() {
+    flm::check::options o;
+    if (const char* floor = std::getenv("FLM_CHECK_GLIBC_FLOOR"); floor != nullptr && *floor != '\0') {
+        o.glibc_floor = flm::master::glibc_version(floor);
+        if (!o.glibc_floor)
+            ADD_FAILURE() << "FLM_CHECK_GLIBC_FLOOR='" << floor << "' is not a version like 2.28";
+    }
+    return o;
+}
+
 TEST_F(check_rules, our_fmus_are_clean) {
     std::size_t checked = 0;
     for (const auto& id : split(FLM_CHECK_FMUS)) {
-        const fs::path file = fs::path(FLM_FMU_DIR) / (id + ".fmu");
+        const fs::path file = fmu_dir() / (id + ".fmu");
         if (!fs::exists(file))
             continue;
         SCOPED_TRACE(id);
         ++checked;
-        const auto r = flm::check::run_check(file);
+        const auto r = flm::check::run_check(file, fmu_options());
         EXPECT_TRUE(r.findings.empty()) << dump(r);
-        EXPECT_TRUE(r.skipped.empty()) << dump(r);
+        EXPECT_TRUE(completed(r)) << dump(r);
     }
-    if (checked == 0)
-        GTEST_SKIP() << "no FMUs in " << FLM_FMU_DIR;
+    if (checked == 0) {
+        if (std::getenv("FLM_CHECK_FMU_DIR") != nullptr)
+            FAIL() << "no FMUs in FLM_CHECK_FMU_DIR=" << fmu_dir();
+        GTEST_SKIP() << "no FMUs in " << fmu_dir();
+    }
 }
 
 #ifdef FLM_HAVE_MASTER_FIXTURES
@@ -634,7 +866,7 @@ TEST_F(check_rules, foreign_style_fixtures_pass_clean) {
         SCOPED_TRACE(id);
         const auto r = flm::check::run_check(flm::master::test::fixture(std::string(id) + ".fmu"));
         EXPECT_TRUE(r.findings.empty()) << dump(r);
-        EXPECT_TRUE(r.skipped.empty()) << dump(r);
+        EXPECT_TRUE(completed(r)) << dump(r);
     }
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-// Model-description layer: modelDescription.xml (FMI 2.0) → plain structs.
+// Model-description layer: modelDescription.xml (FMI 2.0) → plain structs, by one reader that
+// reports every finding to a diagnostics sink (diagnostics.hpp). The master stops at the first
+// fatal one (parse_model_description); `flm-cosim check` lists them all.
 
 #include <cstdint>
 #include <filesystem>
@@ -10,7 +12,13 @@
 #include <variant>
 #include <vector>
 
+#include "flm/master/diagnostics.hpp"
+
 namespace flm::master {
+
+namespace detail {
+struct model_description_access; // the reader's use of the sorted indices
+} // namespace detail
 
 /// Base type of a variable. Enumeration values travel through fmi2Get/SetInteger.
 enum class var_type { real, integer, boolean, string, enumeration };
@@ -31,11 +39,11 @@ std::optional<variability> variability_from_string(const std::string& text);
 std::optional<initial_kind> initial_from_string(const std::string& text);
 
 /// The fmi2 value class a type travels through: enumeration and integer share one.
+inline var_type value_class(var_type t) noexcept {
+    return t == var_type::enumeration ? var_type::integer : t;
+}
 inline bool same_api_type(var_type a, var_type b) noexcept {
-    auto api = [](var_type t) {
-        return t == var_type::enumeration ? var_type::integer : t;
-    };
-    return api(a) == api(b);
+    return value_class(a) == value_class(b);
 }
 
 /// A value of any FMI 2.0 type (enumeration values are ints).
@@ -81,6 +89,8 @@ struct scalar_variable {
     long line = 0; ///< line in modelDescription.xml
     std::size_t alias_of =
         0; ///< 1-based index of the first variable with the same type and VR (itself if none)
+    /// Real with a derivative attribute: the 1-based index of the variable it is the derivative of.
+    std::optional<std::size_t> derivative_of;
 };
 
 /// One entry of <Outputs>, <Derivatives> or <InitialUnknowns>.
@@ -132,24 +142,70 @@ struct model_description {
     std::vector<unknown> initial_unknowns;
     default_experiment experiment;
 
-    /// Variable by name, or nullptr.
-    const scalar_variable* find(const std::string& name) const;
-    /// 1-based index of a variable by name, or 0.
-    std::size_t index_of(const std::string& name) const;
+    /// Variable by name, or nullptr. O(log n) after build_index(), else a linear search.
+    const scalar_variable* find(std::string_view name) const;
+    /// 1-based index of a variable by name, or 0. O(log n) after build_index().
+    std::size_t index_of(std::string_view name) const;
+    /// 1-based indices of the variables that share variable `index`'s value reference and fmi2
+    /// value class (its aliases, itself included), in document order. O(log n + aliases) after
+    /// build_index(); `index` out of range gives an empty list.
+    std::vector<std::size_t> aliases(std::size_t index) const;
+    /// Sorts the lookup tables of find, index_of and aliases. The reader calls it; code that
+    /// changes `variables` afterwards calls it again (until then the lookups search linearly only
+    /// if the number of variables changed, so a renamed variable would be missed).
+    void build_index();
     /// True if output `output_index` (1-based) depends directly on input `input_index` (1-based):
     /// listed in its dependencies, or no dependencies attribute (full dependency), or the output is
     /// missing from <ModelStructure>.
     bool output_depends_on(std::size_t output_index, std::size_t input_index) const;
+
+private:
+    friend struct detail::model_description_access;
+    std::vector<std::size_t> by_name_;      ///< 0-based indices sorted by name
+    std::vector<std::size_t> by_reference_; ///< 0-based indices sorted by (value class, vr, index)
 };
 
-/// Parses a modelDescription.xml. Throws error(bad_model_description) with "file:line: problem"
-/// for malformed XML, any DOCTYPE, missing required attributes, invalid enumerations, duplicate
-/// names, aliases of different types, unresolved declaredType, bad ModelStructure indices and a
-/// missing <CoSimulation> element.
+/// Bounds of the reader. libxml2's own limits on one attribute or text (10 MB, "huge input") are
+/// lifted with XML_PARSE_HUGE for a modelDescription.xml (an attribute listing 10^6 dependencies
+/// is legitimate); these bounds take their place, so memory stays within a few times the file's
+/// size. A description beyond them is refused (MD-001, fatal).
+struct model_description_limits {
+    std::size_t max_bytes = std::size_t{256} << 20;    ///< the file (256 MiB)
+    std::size_t max_elements = 8'000'000;              ///< XML elements, about 2.5 million variables
+    std::size_t max_attributes = 32'000'000;           ///< XML attributes
+    std::size_t max_dependencies = std::size_t{1} << 25; ///< indices in all dependencies lists (32 Mi)
+};
+
+struct reader_options {
+    /// Also validate against this fmi2ModelDescription.xsd (XS-001 findings; libxml2's schema
+    /// validator needs libxml2's own tree, so this costs a second, slower parse). A schema that
+    /// cannot be read or parsed throws error(usage).
+    std::optional<std::filesystem::path> schema;
+    model_description_limits limits;
+};
+
+/// Reads a modelDescription.xml and reports every violation of model_description_rules() to
+/// `sink`, in document order (at most one MD-001 finding, after which nothing else is read).
+/// Returns what could be read: unknown values keep their defaults, so a description with fatal
+/// findings must not be used to run an FMU. The FMI version is read first; only "2.0" is known
+/// (another version is an MD-002 finding and the rest is read as FMI 2.0). Throws only what
+/// `sink` throws, error(usage) for a bad `options.schema`, and std::bad_alloc.
 /// `display` names the file in messages (e.g. "plant.fmu/modelDescription.xml"); default `file`.
+model_description read_model_description(const std::filesystem::path& file, const std::string& display,
+                                         diagnostics_sink& sink, const reader_options& options = {});
+/// The same from XML text in memory.
+model_description read_model_description_text(std::string_view xml, const std::string& display,
+                                              diagnostics_sink& sink, const reader_options& options = {});
+
+/// The master's reader: read_model_description stopping at the first fatal finding, thrown as
+/// error(bad_model_description) "file:line: problem" (malformed XML, any DOCTYPE, missing
+/// required attributes, invalid values, duplicate names, aliases of different types, unresolved
+/// declaredType, bad ModelStructure indices, a missing <CoSimulation> element, ...). Findings that
+/// are not fatal (e.g. an output missing from <Outputs>) are ignored: `check` reports them.
+/// `display` names the file in messages; default `file`.
 model_description parse_model_description(const std::filesystem::path& file, const std::string& display = {});
-/// The same from XML text in memory (the file reader's parser; used by the fuzz target and by
-/// callers that already hold the bytes). `display` names the text in messages.
+/// The same from XML text in memory (used by the fuzz target and by callers that already hold the
+/// bytes). `display` names the text in messages.
 model_description parse_model_description_text(std::string_view xml, const std::string& display);
 
 /// Text form of a value ("1.5", "3", "true", the string itself).

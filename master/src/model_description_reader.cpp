@@ -1,0 +1,1172 @@
+// The model-description reader: modelDescription.xml (FMI 2.0) → model_description, every
+// violation of model_description_rules() reported to a sink. The XML is read safely into a
+// compact tree (xml_tree: no DTD, no network); then every element is walked. Each finding says
+// whether it is fatal: whether the master, an importer that runs anyone's FMU, must refuse the
+// description (a value it cannot read, a name it cannot resolve) or can live with it (an output
+// missing from <Outputs>, a start value outside [min, max]), which only `check` reports.
+//
+// Every step is O(n log n) or better in the number of variables and dependencies.
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <concepts>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+#include <libxml/xmlschemas.h>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/model_description.hpp"
+#include "flm/master/number_format.hpp"
+#include "xml_document.hpp"
+
+namespace flm::master {
+
+/// The reader finds duplicate names and alias sets in the lookup tables build_index() sorted.
+struct detail::model_description_access {
+    static const std::vector<std::size_t>& by_name(const model_description& md) { return md.by_name_; }
+    static const std::vector<std::size_t>& by_reference(const model_description& md) { return md.by_reference_; }
+};
+
+namespace {
+
+using detail::model_description_access;
+using detail::xml_element;
+
+const rule& rule_by_id(std::string_view id) {
+    for (const auto& r : model_description_rules())
+        if (id == r.id)
+            return r;
+    throw std::logic_error("model-description reader: no rule " + std::string(id));
+}
+
+std::optional<std::uint32_t> parse_u32(std::string_view text) {
+    const auto t = trim(text);
+    std::uint32_t v = 0;
+    auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || ec != std::errc{} || end != t.data() + t.size())
+        return std::nullopt;
+    return v;
+}
+
+bool c_identifier(std::string_view s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
+        return false;
+    return std::all_of(s.begin(), s.end(),
+                       [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+/// What the master needs of a modelIdentifier: it names binaries/<platform>/<id>.so.
+bool file_name(std::string_view s) {
+    return !s.empty() && s != "." && s != ".." && s.find_first_of(std::string_view("/\\\0", 3)) == s.npos;
+}
+
+std::string text(std::string_view s) {
+    return std::string(s);
+}
+
+// How a finding names its subject ("variable 'x'"): text, or a callable that makes it, so that the
+// name is only built when there is a finding (a description of 10^5 valid variables makes none).
+std::string str(const std::string& s) {
+    return s;
+}
+std::string str(const char* s) {
+    return s;
+}
+template <class F>
+    requires std::invocable<const F&>
+std::string str(const F& f) {
+    return f();
+}
+
+/// Splits a blank-separated list without copying.
+template <class F> void for_each_token(std::string_view list, F&& f) {
+    std::size_t i = 0;
+    while (i < list.size()) {
+        while (i < list.size() && std::isspace(static_cast<unsigned char>(list[i])))
+            ++i;
+        std::size_t j = i;
+        while (j < list.size() && !std::isspace(static_cast<unsigned char>(list[j])))
+            ++j;
+        if (j > i && !f(list.substr(i, j - i)))
+            return;
+        i = j;
+    }
+}
+
+struct simple_type_facts {
+    var_type type = var_type::real;
+    std::optional<double> min, max;
+    std::set<long long> item_values;
+    std::size_t index = 0; ///< into model_description::types
+};
+
+/// What the walker learns about a variable beyond scalar_variable: where it is, and which of its
+/// values were read (a value that was not keeps its default and is not judged again).
+struct variable_facts {
+    xml_element node, type_node;
+    bool vr_ok = false;
+    bool type_ok = false;
+    bool has_start = false;
+    std::optional<double> start_number;
+    /// Effective initial (default applied) once causality, variability and initial are legal.
+    std::optional<initial_kind> initial;
+};
+
+class fmi2_reader {
+public:
+    fmi2_reader(const detail::xml_tree& tree, model_description& md, diagnostics_sink& sink,
+                const model_description_limits& limits)
+        : tree_(tree), md_(md), sink_(sink), limits_(limits) {}
+
+    void run();
+
+private:
+    void add(const char* id, xml_element at, std::string message, bool fatal) {
+        diagnostic d;
+        d.violated = &rule_by_id(id);
+        d.line = at ? at.line() : 0;
+        d.message = std::move(message);
+        d.fatal = fatal;
+        sink_.report(d);
+    }
+
+    // Attribute readers: a missing required attribute is MD-004, a value of the wrong type MD-005.
+    template <class W>
+    std::optional<std::string_view> required(xml_element n, const char* attr, const W& what,
+                                             bool fatal = true) {
+        auto v = n.attribute(attr);
+        if (!v)
+            add("MD-004", n, str(what) + " lacks the required attribute '" + attr + "'", fatal);
+        return v;
+    }
+    template <class W>
+    std::optional<double> real_attr(xml_element n, const char* attr, const W& what, bool fatal) {
+        auto v = n.attribute(attr);
+        if (!v)
+            return std::nullopt;
+        auto x = parse_real(*v);
+        if (!x)
+            add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' is not a real number", fatal);
+        return x;
+    }
+    template <class W>
+    std::optional<int> int_attr(xml_element n, const char* attr, const W& what, bool fatal) {
+        auto v = n.attribute(attr);
+        if (!v)
+            return std::nullopt;
+        auto x = parse_int(*v);
+        if (!x)
+            add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' is not an integer", fatal);
+        return x;
+    }
+    template <class W>
+    std::optional<std::uint32_t> u32_attr(xml_element n, const char* attr, const W& what, bool fatal) {
+        auto v = n.attribute(attr);
+        if (!v)
+            return std::nullopt;
+        auto x = parse_u32(*v);
+        if (!x)
+            add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' is not an unsigned 32-bit integer", fatal);
+        return x;
+    }
+    template <class W>
+    bool bool_attr(xml_element n, const char* attr, const W& what, bool fatal) {
+        auto v = n.attribute(attr);
+        if (!v)
+            return false;
+        auto x = parse_bool(*v);
+        if (!x)
+            add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' is not a boolean", fatal);
+        return x.value_or(false);
+    }
+    /// min, max of a Real (a real number) or an Integer/Enumeration (an integer).
+    template <class W>
+    std::optional<double> bound_attr(xml_element n, var_type t, const char* attr, const W& what) {
+        if (t == var_type::real)
+            return real_attr(n, attr, what, true);
+        if (t == var_type::integer || t == var_type::enumeration)
+            if (auto x = int_attr(n, attr, what, true))
+                return *x;
+        return std::nullopt;
+    }
+    std::string optional_text(xml_element n, const char* attr) const { return text(n.attribute(attr).value_or("")); }
+
+    void root_attributes(xml_element root);
+    void co_simulation(xml_element n);
+    void units(xml_element n);
+    void types(xml_element n);
+    void log_categories(xml_element n);
+    void default_experiment(xml_element n);
+    void variables(xml_element n);
+    void read_variable(xml_element n);
+    void derivatives();
+    template <class W> void check_unit(xml_element n, const W& who);
+    void aliases();
+    void structure(xml_element n);
+    std::vector<unknown> unknowns(xml_element list, const std::string& list_name, const std::vector<char>& knowns,
+                                  bool initial);
+    bool parameter_like(std::size_t index) const {
+        const auto& v = md_.variables[index - 1];
+        return v.causality_ == causality::parameter || v.causality_ == causality::calculated_parameter ||
+               v.variability_ == variability::constant || v.variability_ == variability::fixed ||
+               v.variability_ == variability::tunable;
+    }
+
+    const detail::xml_tree& tree_;
+    model_description& md_;
+    diagnostics_sink& sink_;
+    const model_description_limits& limits_;
+    std::map<std::string, std::set<std::string>, std::less<>> units_; ///< unit -> display units
+    std::map<std::string, simple_type_facts, std::less<>> types_;
+    std::vector<variable_facts> facts_; ///< parallel to md_.variables
+    std::size_t dependencies_ = 0;      ///< indices read from all dependencies lists
+    bool over_dependency_limit_ = false;
+};
+
+void fmi2_reader::run() {
+    const xml_element root = tree_.root();
+    if (root.name() != "fmiModelDescription") {
+        add("MD-002", root, "the root element is <" + text(root.name()) + ">, not <fmiModelDescription>", true);
+        return;
+    }
+    root_attributes(root);
+
+    static constexpr std::array<std::string_view, 9> sections = {
+        "UnitDefinitions", "TypeDefinitions", "LogCategories", "DefaultExperiment", "VendorAnnotations",
+        "ModelVariables",  "ModelStructure",  "CoSimulation",  "ModelExchange"};
+    std::array<xml_element, sections.size()> first{};
+    for (const xml_element c : root.children()) {
+        const auto it = std::find(sections.begin(), sections.end(), c.name());
+        if (it == sections.end()) {
+            add("MD-007", c, "unexpected element <" + text(c.name()) + "> in <fmiModelDescription>", false);
+            continue;
+        }
+        auto& slot = first[static_cast<std::size_t>(it - sections.begin())];
+        if (slot) {
+            add("MD-007", c, "<" + text(c.name()) + "> appears more than once", true);
+            continue;
+        }
+        slot = c;
+    }
+    auto get = [&](std::string_view name) {
+        return first[static_cast<std::size_t>(std::find(sections.begin(), sections.end(), name) - sections.begin())];
+    };
+    if (const xml_element cs = get("CoSimulation"))
+        co_simulation(cs);
+    else
+        add("MD-006", root, "no <CoSimulation> element: not a co-simulation FMU", true);
+    if (const xml_element u = get("UnitDefinitions"))
+        units(u);
+    if (const xml_element t = get("TypeDefinitions"))
+        types(t);
+    if (const xml_element l = get("LogCategories"))
+        log_categories(l);
+    if (const xml_element d = get("DefaultExperiment"))
+        default_experiment(d);
+    if (const xml_element v = get("ModelVariables"))
+        variables(v);
+    else
+        add("MD-007", root, "no <ModelVariables> element", true);
+    if (const xml_element s = get("ModelStructure"))
+        structure(s);
+    else
+        add("MD-007", root, "no <ModelStructure> element", true);
+}
+
+void fmi2_reader::root_attributes(xml_element root) {
+    const std::string what = "<fmiModelDescription>";
+    if (auto v = required(root, "fmiVersion", what)) {
+        md_.fmi_version = text(*v);
+        if (*v != "2.0")
+            add("MD-002", root, "fmiVersion is '" + text(*v) + "', not '2.0'", true);
+    }
+    if (auto v = required(root, "modelName", what))
+        md_.model_name = text(*v);
+    if (auto guid = root.attribute("guid")) {
+        md_.guid = text(*guid);
+        if (trim(*guid).empty())
+            add("MD-003", root, "guid is empty", false);
+    } else {
+        add("MD-003", root, what + " lacks the required attribute 'guid'", true);
+    }
+    md_.description = optional_text(root, "description");
+    md_.author = optional_text(root, "author");
+    md_.version = optional_text(root, "version");
+    md_.generation_tool = optional_text(root, "generationTool");
+    md_.generation_date_and_time = optional_text(root, "generationDateAndTime");
+    if (auto v = root.attribute("variableNamingConvention")) {
+        md_.variable_naming_convention = text(*v);
+        if (*v != "flat" && *v != "structured")
+            add("MD-005", root, "variableNamingConvention='" + text(*v) + "' is neither 'flat' nor 'structured'",
+                true);
+    }
+    md_.number_of_event_indicators = u32_attr(root, "numberOfEventIndicators", what, true);
+}
+
+void fmi2_reader::co_simulation(xml_element n) {
+    auto& cs = md_.co_simulation;
+    const std::string what = "<CoSimulation>";
+    if (auto id = required(n, "modelIdentifier", what)) {
+        if (!file_name(*id))
+            add("MD-008", n, "modelIdentifier '" + text(*id) + "' is not a valid file name, nor a C identifier",
+                true);
+        else if (!c_identifier(*id))
+            add("MD-008", n, "modelIdentifier '" + text(*id) + "' is not a valid C identifier", false);
+        if (file_name(*id))
+            cs.model_identifier = text(*id);
+    }
+    cs.needs_execution_tool = bool_attr(n, "needsExecutionTool", what, true);
+    cs.can_handle_variable_communication_step_size =
+        bool_attr(n, "canHandleVariableCommunicationStepSize", what, true);
+    cs.can_interpolate_inputs = bool_attr(n, "canInterpolateInputs", what, true);
+    cs.max_output_derivative_order = static_cast<int>(
+        std::min<std::uint32_t>(u32_attr(n, "maxOutputDerivativeOrder", what, true).value_or(0), 1000));
+    cs.can_run_asynchronuously = bool_attr(n, "canRunAsynchronuously", what, true);
+    cs.can_be_instantiated_only_once_per_process = bool_attr(n, "canBeInstantiatedOnlyOncePerProcess", what, true);
+    cs.can_not_use_memory_management_functions = bool_attr(n, "canNotUseMemoryManagementFunctions", what, true);
+    cs.can_get_and_set_fmu_state = bool_attr(n, "canGetAndSetFMUstate", what, true);
+    cs.can_serialize_fmu_state = bool_attr(n, "canSerializeFMUstate", what, true);
+    cs.provides_directional_derivative = bool_attr(n, "providesDirectionalDerivative", what, true);
+    if (cs.can_serialize_fmu_state && !cs.can_get_and_set_fmu_state)
+        add("CS-001", n, "canSerializeFMUstate is true but canGetAndSetFMUstate is false", false);
+}
+
+void fmi2_reader::units(xml_element n) {
+    for (const xml_element u : n.children()) {
+        if (u.name() != "Unit") {
+            add("MD-007", u, "unexpected <" + text(u.name()) + "> in <UnitDefinitions>", true);
+            continue;
+        }
+        auto name = required(u, "name", "<Unit>");
+        if (!name)
+            continue;
+        if (units_.count(*name) != 0)
+            add("MD-010", u, "duplicate Unit name '" + text(*name) + "'", false);
+        auto& displays = units_[text(*name)];
+        unit_definition def;
+        def.name = text(*name);
+        for (const xml_element b : u.children()) {
+            const std::string what = "Unit '" + def.name + "' <" + text(b.name()) + ">";
+            if (b.name() == "BaseUnit") {
+                // Exponents are integers; the master reads them as numbers and refuses only what
+                // is not even a real number.
+                for (const char* key : {"kg", "m", "s", "A", "K", "mol", "cd", "rad"}) {
+                    auto v = b.attribute(key);
+                    if (!v)
+                        continue;
+                    const auto x = parse_real(*v);
+                    if (!parse_int(*v))
+                        add("MD-005", b, what + ": " + key + "='" + text(*v) + "' is not an integer", !x);
+                    if (x)
+                        def.base_unit[key] = *x;
+                }
+                for (const char* key : {"factor", "offset"})
+                    if (auto x = real_attr(b, key, what, true))
+                        def.base_unit[key] = *x;
+            } else if (b.name() == "DisplayUnit") {
+                if (auto d = required(b, "name", what, false)) {
+                    if (!displays.insert(text(*d)).second)
+                        add("MD-010", b, "duplicate DisplayUnit '" + text(*d) + "' in Unit '" + def.name + "'",
+                            false);
+                }
+                real_attr(b, "factor", what, false);
+                real_attr(b, "offset", what, false);
+            } else {
+                add("MD-007", b, "unexpected <" + text(b.name()) + "> in Unit '" + def.name + "'", false);
+            }
+        }
+        md_.units.push_back(std::move(def));
+    }
+}
+
+template <class W> void fmi2_reader::check_unit(xml_element n, const W& who) {
+    auto unit = n.attribute("unit");
+    // The master refuses an undefined unit only when the file defines units at all.
+    if (unit && units_.count(*unit) == 0)
+        add("MD-019", n, str(who) + ": unit '" + text(*unit) + "' is not defined in <UnitDefinitions>", !units_.empty());
+    if (auto d = n.attribute("displayUnit")) {
+        if (!unit)
+            return; // a displayUnit of the declared type's unit: checked there
+        auto it = units_.find(*unit);
+        if (it != units_.end() && it->second.count(text(*d)) == 0)
+            add("MD-019", n,
+                str(who) + ": displayUnit '" + text(*d) + "' is not a DisplayUnit of unit '" + text(*unit) + "'", false);
+    }
+}
+
+void fmi2_reader::types(xml_element n) {
+    for (const xml_element s : n.children()) {
+        if (s.name() != "SimpleType") {
+            add("MD-007", s, "unexpected <" + text(s.name()) + "> in <TypeDefinitions>", true);
+            continue;
+        }
+        auto name = required(s, "name", "<SimpleType>");
+        if (!name)
+            continue;
+        const std::string who = "SimpleType '" + text(*name) + "'";
+        if (types_.count(*name) != 0) {
+            add("MD-010", s, "duplicate SimpleType name '" + text(*name) + "'", true);
+            continue;
+        }
+        const xml_element e = s.child_count() == 1 ? *s.children().begin() : xml_element();
+        if (!e || !var_type_from_element(text(e.name()))) {
+            add("MD-007", s, who + " must contain exactly one of Real, Integer, Boolean, String, Enumeration", true);
+            continue;
+        }
+        type_definition t;
+        t.name = text(*name);
+        t.type = *var_type_from_element(text(e.name()));
+        t.quantity = optional_text(e, "quantity");
+        t.unit = optional_text(e, "unit");
+        t.display_unit = optional_text(e, "displayUnit");
+        check_unit(e, who);
+        simple_type_facts facts;
+        facts.type = t.type;
+        facts.index = md_.types.size();
+        t.min = facts.min = bound_attr(e, t.type, "min", who);
+        t.max = facts.max = bound_attr(e, t.type, "max", who);
+        if (t.min && t.max && *t.min > *t.max)
+            add("MD-020", e, who + ": min " + format_real(*t.min) + " > max " + format_real(*t.max), false);
+        if (t.type == var_type::enumeration) {
+            std::set<std::string, std::less<>> item_names;
+            for (const xml_element item : e.children()) {
+                if (item.name() != "Item") {
+                    add("MD-007", item, "unexpected <" + text(item.name()) + "> in Enumeration " + who, true);
+                    continue;
+                }
+                auto iname = required(item, "name", "<Item> of " + who);
+                auto ivalue = required(item, "value", "<Item> of " + who);
+                if (!ivalue)
+                    continue;
+                auto v = parse_int(*ivalue);
+                if (!v) {
+                    add("MD-005", item, who + ": Item value='" + text(*ivalue) + "' is not an integer", true);
+                    continue;
+                }
+                if (iname && !item_names.insert(text(*iname)).second)
+                    add("MD-022", item, who + ": duplicate Item name '" + text(*iname) + "'", true);
+                if (!facts.item_values.insert(*v).second)
+                    add("MD-022", item, who + ": duplicate Item value " + std::to_string(*v), false);
+                t.items.push_back({text(iname.value_or("")), *v, optional_text(item, "description")});
+            }
+            if (t.items.empty())
+                add("MD-022", e, "Enumeration " + who + " has no Item", true);
+        }
+        types_[t.name] = std::move(facts);
+        md_.types.push_back(std::move(t));
+    }
+}
+
+void fmi2_reader::log_categories(xml_element n) {
+    std::set<std::string, std::less<>> names;
+    for (const xml_element c : n.children()) {
+        if (c.name() != "Category") {
+            add("MD-007", c, "unexpected <" + text(c.name()) + "> in <LogCategories>", false);
+            continue;
+        }
+        if (auto name = required(c, "name", "<Category>", false); name && !names.insert(text(*name)).second)
+            add("MD-010", c, "duplicate log Category '" + text(*name) + "'", false);
+    }
+}
+
+void fmi2_reader::default_experiment(xml_element n) {
+    auto& e = md_.experiment;
+    const std::string what = "<DefaultExperiment>";
+    e.start_time = real_attr(n, "startTime", what, true);
+    e.stop_time = real_attr(n, "stopTime", what, true);
+    e.tolerance = real_attr(n, "tolerance", what, true);
+    e.step_size = real_attr(n, "stepSize", what, true);
+    if (e.start_time && e.stop_time && !(*e.start_time < *e.stop_time))
+        add("MD-023", n,
+            "startTime " + format_real(*e.start_time) + " is not before stopTime " + format_real(*e.stop_time),
+            false);
+    if (e.step_size && !(*e.step_size > 0 && std::isfinite(*e.step_size)))
+        add("MD-023", n, "stepSize " + format_real(*e.step_size) + " is not a positive finite number",
+            !(*e.step_size > 0));
+    if (e.tolerance && !(*e.tolerance > 0))
+        add("MD-023", n, "tolerance " + format_real(*e.tolerance) + " is not positive", false);
+}
+
+void fmi2_reader::variables(xml_element n) {
+    md_.variables.reserve(n.child_count());
+    facts_.reserve(n.child_count());
+    for (const xml_element c : n.children()) {
+        if (c.name() != "ScalarVariable") {
+            add("MD-007", c, "unexpected <" + text(c.name()) + "> in <ModelVariables>", true);
+            continue;
+        }
+        read_variable(c);
+    }
+    if (md_.variables.empty())
+        add("MD-007", n, "<ModelVariables> has no ScalarVariable", false);
+    derivatives();
+    md_.build_index();
+    // Duplicate names: neighbours in the (stable) order by name; reported in document order.
+    const auto& by_name = model_description_access::by_name(md_);
+    std::vector<std::size_t> duplicates;
+    for (std::size_t k = 1; k < by_name.size(); ++k) {
+        const auto& name = md_.variables[by_name[k]].name;
+        if (!name.empty() && name == md_.variables[by_name[k - 1]].name)
+            duplicates.push_back(by_name[k]);
+    }
+    std::sort(duplicates.begin(), duplicates.end());
+    for (std::size_t i : duplicates)
+        add("MD-009", facts_[i].node, "duplicate variable name '" + md_.variables[i].name + "'", true);
+    aliases();
+}
+
+void fmi2_reader::read_variable(xml_element n) {
+    md_.variables.emplace_back();
+    facts_.emplace_back();
+    scalar_variable& v = md_.variables.back();
+    variable_facts& f = facts_.back();
+    const std::size_t index = md_.variables.size();
+    v.alias_of = index;
+    v.line = n.line();
+    f.node = n;
+    auto number = [index] { // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+        std::string out(1, '#');
+        out += std::to_string(index);
+        return out;
+    };
+    if (auto name = required(n, "name", [&] { return "ScalarVariable " + number(); })) {
+        v.name = text(*name);
+        if (name->empty())
+            add("MD-004", n, "ScalarVariable " + number() + " has an empty name", true);
+    }
+    auto who = [&] { return "variable '" + (v.name.empty() ? number() : v.name) + "'"; };
+    if (required(n, "valueReference", who))
+        if (auto vr = u32_attr(n, "valueReference", who, true)) {
+            v.vr = *vr;
+            f.vr_ok = true;
+        }
+    v.description = optional_text(n, "description");
+
+    bool enums_ok = true;
+    if (auto c = n.attribute("causality")) {
+        if (auto parsed = causality_from_string(text(*c))) {
+            v.causality_ = *parsed;
+        } else {
+            add("MD-005", n, who() + ": unknown causality '" + text(*c) + "'", true);
+            enums_ok = false;
+        }
+    }
+    for (const xml_element c : n.children()) {
+        if (c.name() == "Annotations")
+            continue;
+        if (!var_type_from_element(text(c.name()))) {
+            add("MD-007", c, who() + ": unexpected element <" + text(c.name()) + ">", true);
+            continue;
+        }
+        if (f.type_node) {
+            add("MD-007", c, who() + ": more than one type element", true);
+            continue;
+        }
+        f.type_node = c;
+    }
+    if (!f.type_node) {
+        add("MD-007", n, who() + ": no type element (Real, Integer, Boolean, String, Enumeration)", true);
+        return;
+    }
+    const xml_element t = f.type_node;
+    const var_type type = *var_type_from_element(text(t.name()));
+    v.type = type;
+    f.type_ok = true;
+
+    if (auto s = n.attribute("variability")) {
+        if (auto parsed = variability_from_string(text(*s))) {
+            v.variability_ = *parsed;
+        } else {
+            add("MD-005", n, who() + ": unknown variability '" + text(*s) + "'", true);
+            enums_ok = false;
+        }
+    } else {
+        // FMI 2.0's default is continuous, which only a Real can be: a missing variability of
+        // another type is read as discrete.
+        v.variability_ = type == var_type::real ? variability::continuous : variability::discrete;
+    }
+    std::optional<initial_kind> explicit_initial;
+    if (auto i = n.attribute("initial")) {
+        explicit_initial = initial_from_string(text(*i));
+        if (!explicit_initial) {
+            add("MD-005", n, who() + ": unknown initial '" + text(*i) + "'", true);
+            enums_ok = false;
+        }
+    }
+
+    // Declared type: it must exist and have the same base type; unit and bounds are inherited.
+    const simple_type_facts* declared = nullptr;
+    if (auto dt = t.attribute("declaredType")) {
+        v.declared_type = text(*dt);
+        auto it = types_.find(*dt);
+        if (it == types_.end())
+            add("MD-018", t, who() + ": declaredType '" + v.declared_type + "' is not in <TypeDefinitions>", true);
+        else if (it->second.type != type)
+            add("MD-018", t,
+                who() + ": declaredType '" + v.declared_type + "' is " + to_string(it->second.type) +
+                    ", the variable is " + to_string(type),
+                true);
+        else
+            declared = &it->second;
+    } else if (type == var_type::enumeration) {
+        add("MD-018", t, who() + ": an Enumeration variable needs a declaredType", true);
+    }
+    if (declared != nullptr) {
+        v.unit = md_.types[declared->index].unit;
+        v.min = declared->min;
+        v.max = declared->max;
+    }
+    if (type == var_type::real)
+        check_unit(t, who);
+    else if (t.attribute("unit") || t.attribute("displayUnit"))
+        add("MD-005", t, who() + ": unit and displayUnit are attributes of Real only", false);
+    if (auto u = t.attribute("unit"))
+        v.unit = text(*u);
+
+    // Bounds and start.
+    const std::optional<double> min = bound_attr(t, type, "min", who);
+    const std::optional<double> max = bound_attr(t, type, "max", who);
+    if (min && max && *min > *max)
+        add("MD-020", t, who() + ": min " + format_real(*min) + " > max " + format_real(*max), false);
+    if (min)
+        v.min = min;
+    if (max)
+        v.max = max;
+    if (auto s = t.attribute("start")) {
+        f.has_start = true;
+        switch (type) {
+        case var_type::real:
+            if (auto x = real_attr(t, "start", who, true)) {
+                v.start = *x;
+                f.start_number = *x;
+            }
+            break;
+        case var_type::integer:
+        case var_type::enumeration:
+            if (auto x = int_attr(t, "start", who, true)) {
+                v.start = *x;
+                f.start_number = *x;
+            }
+            break;
+        case var_type::boolean:
+            if (auto b = parse_bool(*s))
+                v.start = *b;
+            else
+                add("MD-005", t, who() + ": start='" + text(*s) + "' is not a boolean", true);
+            break;
+        case var_type::string:
+            v.start = text(*s);
+            break;
+        }
+        if (f.start_number && ((v.min && *f.start_number < *v.min) || (v.max && *f.start_number > *v.max)))
+            add("MD-021", t,
+                who() + ": start " + format_real(*f.start_number) + " is outside [" +
+                    (v.min ? format_real(*v.min) : "-inf") + ", " + (v.max ? format_real(*v.max) : "inf") + "]",
+                false);
+        if (type == var_type::enumeration && f.start_number && declared != nullptr &&
+            declared->item_values.count(static_cast<long long>(*f.start_number)) == 0)
+            add("MD-022", t,
+                who() + ": start " + format_real(*f.start_number) + " is not an item of '" + v.declared_type + "'",
+                false);
+    }
+    if (type == var_type::real)
+        bool_attr(t, "reinit", who, false);
+
+    if (!enums_ok)
+        return;
+
+    // Causality x variability (FMI 2.0 §2.2.7, the five illegal kinds of cells).
+    const causality c = v.causality_;
+    const variability var = v.variability_;
+    auto combo = [&] {
+        return who() + ": causality '" + to_string(c) + "' with variability '" + to_string(var) + "'";
+    };
+    const char* why = nullptr;
+    if (var == variability::continuous && type != var_type::real)
+        why = "only Real variables can be continuous";
+    else if (var == variability::constant && c != causality::output && c != causality::local)
+        why = "constants are outputs or locals";
+    else if ((c == causality::parameter || c == causality::calculated_parameter) && var != variability::fixed &&
+             var != variability::tunable)
+        why = "parameters are fixed or tunable";
+    else if ((c == causality::input || c == causality::output) &&
+             (var == variability::fixed || var == variability::tunable))
+        why = "inputs and outputs are discrete or continuous";
+    else if (c == causality::independent && var != variability::continuous)
+        why = "the independent variable is continuous";
+    else if (c == causality::independent && type != var_type::real)
+        why = "the independent variable is a Real";
+    if (why != nullptr) {
+        add("MD-014", n, combo() + " is not allowed (" + why + ")", true);
+        return;
+    }
+
+    // Initial: allowed values and the default, from the table of §2.2.7.
+    std::set<initial_kind> allowed;
+    initial_kind def = initial_kind::calculated;
+    if (c == causality::input || c == causality::independent) {
+        def = initial_kind::none;
+    } else if (var == variability::constant || c == causality::parameter) {
+        allowed = {initial_kind::exact};
+        def = initial_kind::exact;
+    } else if (c == causality::calculated_parameter ||
+               (c == causality::local && (var == variability::fixed || var == variability::tunable))) {
+        allowed = {initial_kind::approx, initial_kind::calculated};
+    } else {
+        allowed = {initial_kind::exact, initial_kind::approx, initial_kind::calculated};
+    }
+    v.initial = explicit_initial.value_or(def);
+    if (explicit_initial && allowed.count(*explicit_initial) == 0) {
+        // Fatal where the master always refused: an initial for an input or the independent
+        // variable, a parameter not exact, and an exact/approx initial without a start value.
+        const bool fatal = c == causality::input || c == causality::independent ||
+                           (c == causality::parameter && *explicit_initial != initial_kind::exact) ||
+                           (!f.has_start && *explicit_initial != initial_kind::calculated);
+        add("MD-015", n,
+            combo() + ": initial='" + to_string(*explicit_initial) + "' is not allowed" +
+                (allowed.empty() ? " (no initial attribute for this causality)" : ""),
+            fatal);
+        return;
+    }
+    f.initial = v.initial;
+    const bool needs_start = v.initial == initial_kind::exact || v.initial == initial_kind::approx ||
+                             c == causality::input || var == variability::constant;
+    if (needs_start && !f.has_start)
+        add("MD-016", t,
+            who() + ": a start value is required (causality '" + to_string(c) + "', initial '" +
+                to_string(v.initial) + "')",
+            true);
+    if (f.has_start && (v.initial == initial_kind::calculated || c == causality::independent))
+        add("MD-017", t,
+            who() + ": a start value is not allowed (" +
+                (c == causality::independent ? std::string("independent variable")
+                                             : std::string("initial 'calculated'")) +
+                ")",
+            false);
+}
+
+// derivative="i": a Real variable's index (needs the whole list).
+void fmi2_reader::derivatives() {
+    const std::size_t count = md_.variables.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        auto& v = md_.variables[i];
+        const auto& f = facts_[i];
+        if (!f.type_ok || v.type != var_type::real)
+            continue;
+        auto attr = f.type_node.attribute("derivative");
+        if (!attr)
+            continue;
+        auto d = parse_u32(*attr);
+        if (!d) {
+            add("MD-005", f.type_node, "variable '" + v.name + "': derivative='" + text(*attr) + "' is not an index",
+                false);
+            continue;
+        }
+        if (*d < 1 || *d > count || !facts_[*d - 1].type_ok || md_.variables[*d - 1].type != var_type::real) {
+            add("MD-024", f.type_node,
+                "variable '" + v.name + "': derivative=\"" + text(*attr) +
+                    "\" is not the index of a Real variable (1.." + std::to_string(count) + ")",
+                false);
+            continue;
+        }
+        v.derivative_of = *d;
+    }
+}
+
+void fmi2_reader::aliases() {
+    // Alias sets: same value reference and the same fmi2 value class. Sorted by (class, vr,
+    // index) in build_index(), each set is a run whose first member is the first in document
+    // order. Variables whose value reference or type could not be read are in no set.
+    const auto& order = model_description_access::by_reference(md_);
+    auto set_of = [&](std::size_t i) { return std::pair(value_class(md_.variables[i].type), md_.variables[i].vr); };
+    std::vector<std::size_t> members;
+    for (std::size_t begin = 0, end = 0; begin < order.size(); begin = end) {
+        end = begin + 1;
+        while (end < order.size() && set_of(order[end]) == set_of(order[begin]))
+            ++end;
+        if (end - begin < 2)
+            continue;
+        members.clear();
+        for (std::size_t k = begin; k < end; ++k)
+            if (facts_[order[k]].vr_ok && facts_[order[k]].type_ok)
+                members.push_back(order[k] + 1);
+        if (members.size() < 2)
+            continue;
+        const std::size_t i = members.front() - 1;
+        for (std::size_t m : members)
+            md_.variables[m - 1].alias_of = i + 1;
+        const auto& first = md_.variables[i];
+        const std::string vr = std::to_string(first.vr);
+        auto type_name = [](const scalar_variable& v) {
+            return std::string(to_string(v.type)) + (v.declared_type.empty() ? "" : " " + v.declared_type);
+        };
+        bool types_ok = true;
+        for (std::size_t k = 1; k < members.size(); ++k) {
+            const auto& v = md_.variables[members[k] - 1];
+            const bool other_base = v.type != first.type;
+            if (other_base || (v.type == var_type::enumeration && v.declared_type != first.declared_type)) {
+                add("MD-011", facts_[members[k] - 1].node,
+                    "variable '" + v.name + "' (" + type_name(v) + ") shares valueReference " + vr + " with '" +
+                        first.name + "' (" + type_name(first) + ")",
+                    other_base);
+                types_ok = false;
+            }
+        }
+        if (!types_ok)
+            continue;
+        std::size_t constants = 0;
+        std::vector<std::string> with_start;
+        for (std::size_t m : members) {
+            const auto& v = md_.variables[m - 1];
+            if (v.variability_ == variability::constant)
+                ++constants;
+            else if (facts_[m - 1].has_start)
+                with_start.push_back(v.name);
+        }
+        const xml_element last = facts_[members.back() - 1].node;
+        if (constants != 0 && constants != members.size())
+            add("MD-013", last,
+                "the alias set of valueReference " + vr + " (" + to_string(first.type) +
+                    ") mixes constant and non-constant variables",
+                true);
+        if (with_start.size() > 1) {
+            std::string list;
+            for (std::size_t k = 0; k < with_start.size() && k < 10; ++k)
+                list += (list.empty() ? "'" : ", '") + with_start[k] + "'";
+            if (with_start.size() > 10)
+                list += ", ...";
+            add("MD-012", last,
+                "the alias set of valueReference " + vr + " has " + std::to_string(with_start.size()) +
+                    " non-constant variables with a start value: " + list,
+                false);
+        }
+    }
+}
+
+std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& list_name,
+                                           const std::vector<char>& knowns, bool initial) {
+    std::vector<unknown> out;
+    const std::size_t count = md_.variables.size();
+    std::vector<char> seen(count + 1, 0);
+    std::size_t previous = 0;
+    const std::string where = "<" + list_name + ">";
+    for (const xml_element u : list.children()) {
+        if (u.name() != "Unknown") {
+            add("MD-007", u, "unexpected <" + text(u.name()) + "> in " + where, true);
+            continue;
+        }
+        auto index_text = required(u, "index", "<Unknown> in " + where);
+        if (!index_text)
+            continue;
+        auto idx = parse_u32(*index_text);
+        if (!idx) {
+            add("MD-005", u, where + " index='" + text(*index_text) + "' is not an unsigned integer", true);
+            continue;
+        }
+        if (*idx < 1 || *idx > count) {
+            add("MS-003", u,
+                where + " index " + text(*index_text) + " is outside 1.." + std::to_string(count) +
+                    " (ScalarVariable indices are 1-based)",
+                true);
+            continue;
+        }
+        const std::size_t index = *idx;
+        auto who = [&] { return where + " '" + md_.variables[index - 1].name + "' (index " + std::to_string(index) + ")"; };
+        if (index <= previous)
+            add("MS-008", u, who() + (seen[index] != 0 ? " is listed twice" : " is out of ascending index order"), false);
+        previous = std::max(previous, index);
+        seen[index] = 1;
+        unknown item;
+        item.index = index;
+        std::size_t n_deps = 0;
+        auto deps = u.attribute("dependencies");
+        if (deps && !over_dependency_limit_) {
+            std::vector<std::size_t> listed;
+            for_each_token(*deps, [&](std::string_view tok) {
+                ++n_deps;
+                if (++dependencies_ > limits_.max_dependencies) {
+                    add("MD-001", u,
+                        "more than " + std::to_string(limits_.max_dependencies) +
+                            " dependency indices in <ModelStructure> (the reader's limit)",
+                        true);
+                    over_dependency_limit_ = true;
+                    return false;
+                }
+                auto d = parse_u32(tok);
+                if (!d) {
+                    add("MD-005", u, who() + ": dependency '" + text(tok) + "' is not an unsigned integer", true);
+                    return true;
+                }
+                if (*d < 1 || *d > count) {
+                    add("MS-003", u, who() + ": dependency '" + text(tok) + "' is outside 1.." + std::to_string(count),
+                        true);
+                    return true;
+                }
+                listed.push_back(*d);
+                if (knowns[*d] != 0)
+                    return true;
+                const std::string dep = "dependency " + text(tok) + " ('" + md_.variables[*d - 1].name + "')";
+                if (!initial && parameter_like(*d))
+                    add("MS-010", u,
+                        who() + ": " + dep +
+                            " is a parameter or constant, not a known of " + where +
+                            " (FMI 2.0 §2.2.8: inputs, continuous states, the independent variable); accepted, as "
+                            "the reference tools do",
+                        false);
+                else
+                    add("MS-004", u,
+                        who() + ": " + dep + " is not a known (" +
+                            (initial ? "an input, the independent variable or initial='exact'"
+                                     : "an input, a continuous state or the independent variable") +
+                            ")",
+                        false);
+                return true;
+            });
+            item.dependencies = std::move(listed);
+        }
+        if (auto kinds = u.attribute("dependenciesKind")) {
+            static const std::set<std::string_view> valid = {"dependent", "constant", "fixed", "tunable",
+                                                             "discrete"};
+            std::size_t n_kinds = 0;
+            for_each_token(*kinds, [&](std::string_view tok) {
+                ++n_kinds;
+                if (valid.count(tok) == 0)
+                    add("MS-005", u, who() + ": dependenciesKind '" + text(tok) + "' is not a valid kind", false);
+                return true;
+            });
+            if (!deps)
+                add("MS-005", u, who() + ": dependenciesKind without dependencies", false);
+            else if (n_kinds != n_deps && !over_dependency_limit_)
+                add("MS-005", u,
+                    who() + ": " + std::to_string(n_kinds) + " dependenciesKind for " + std::to_string(n_deps) +
+                        " dependencies",
+                    false);
+        }
+        out.push_back(std::move(item));
+    }
+    return out;
+}
+
+void fmi2_reader::structure(xml_element n) {
+    xml_element outputs, derivatives, initial;
+    for (const xml_element c : n.children()) {
+        xml_element* slot = c.name() == "Outputs"           ? &outputs
+                            : c.name() == "Derivatives"     ? &derivatives
+                            : c.name() == "InitialUnknowns" ? &initial
+                                                            : nullptr;
+        if (slot == nullptr)
+            add("MD-007", c, "unexpected <" + text(c.name()) + "> in <ModelStructure>", true);
+        else if (*slot)
+            add("MD-007", c, "<" + text(c.name()) + "> appears more than once (the first is read)", false);
+        else
+            *slot = c;
+    }
+    const std::size_t count = md_.variables.size();
+    // Continuous states: the variables some derivative attribute points at.
+    std::vector<char> state(count + 1, 0);
+    for (const auto& v : md_.variables)
+        if (v.derivative_of)
+            state[*v.derivative_of] = 1;
+    std::vector<char> knowns = state;
+    std::vector<char> initial_knowns(count + 1, 0);
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto& v = md_.variables[i];
+        if (v.causality_ == causality::input || v.causality_ == causality::independent) {
+            knowns[i + 1] = 1;
+            initial_knowns[i + 1] = 1;
+        }
+        if (facts_[i].initial == initial_kind::exact)
+            initial_knowns[i + 1] = 1;
+    }
+    std::vector<char> listed_output(count + 1, 0);
+    if (outputs) {
+        md_.outputs = unknowns(outputs, "Outputs", knowns, false);
+        for (const auto& u : md_.outputs) {
+            listed_output[u.index] = 1;
+            if (md_.variables[u.index - 1].causality_ != causality::output)
+                add("MS-002", outputs,
+                    "<Outputs> lists '" + md_.variables[u.index - 1].name + "' (index " + std::to_string(u.index) +
+                        "), whose causality is not output",
+                    true);
+        }
+    }
+    for (std::size_t i = 0; i < count; ++i)
+        if (md_.variables[i].causality_ == causality::output && listed_output[i + 1] == 0)
+            add("MS-001", outputs ? outputs : n,
+                "output '" + md_.variables[i].name + "' (index " + std::to_string(i + 1) +
+                    ") is not listed in <Outputs>",
+                false);
+    std::vector<char> listed_derivative(count + 1, 0);
+    if (derivatives) {
+        md_.derivatives = unknowns(derivatives, "Derivatives", knowns, false);
+        for (const auto& u : md_.derivatives) {
+            listed_derivative[u.index] = 1;
+            if (md_.variables[u.index - 1].type != var_type::real || !md_.variables[u.index - 1].derivative_of)
+                add("MS-006", derivatives,
+                    "<Derivatives> lists '" + md_.variables[u.index - 1].name + "' (index " +
+                        std::to_string(u.index) + "), which is not a Real with a derivative attribute",
+                    false);
+        }
+    }
+    // Required initial unknowns.
+    std::vector<std::size_t> required_list;
+    std::vector<char> required_set(count + 1, 0);
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto& v = md_.variables[i];
+        if (!facts_[i].type_ok)
+            continue;
+        const auto init = facts_[i].initial;
+        const bool unknown_initial = init == initial_kind::approx || init == initial_kind::calculated;
+        const bool state_or_derivative = state[i + 1] != 0 || listed_derivative[i + 1] != 0;
+        if ((v.causality_ == causality::output && unknown_initial) ||
+            v.causality_ == causality::calculated_parameter || (state_or_derivative && unknown_initial)) {
+            required_list.push_back(i + 1);
+            required_set[i + 1] = 1;
+        }
+    }
+    if (!initial) {
+        if (!required_list.empty()) {
+            std::string list;
+            for (std::size_t k = 0; k < required_list.size() && k < 10; ++k)
+                list += (list.empty() ? "'" : ", '") + md_.variables[required_list[k] - 1].name + "'";
+            if (required_list.size() > 10)
+                list += ", ...";
+            add("MS-009", n, "no <InitialUnknowns>, although " + list + " must be listed there", false);
+        }
+        return;
+    }
+    md_.initial_unknowns = unknowns(initial, "InitialUnknowns", initial_knowns, true);
+    std::vector<char> listed(count + 1, 0);
+    for (const auto& u : md_.initial_unknowns)
+        listed[u.index] = 1;
+    for (std::size_t idx : required_list)
+        if (listed[idx] == 0)
+            add("MS-007", initial,
+                "'" + md_.variables[idx - 1].name + "' (index " + std::to_string(idx) + ", causality '" +
+                    to_string(md_.variables[idx - 1].causality_) + "') is missing from <InitialUnknowns>",
+                false);
+    for (std::size_t idx = 1; idx <= count; ++idx)
+        // A variable whose initial is unknown (already an MD finding) is not judged again.
+        if (listed[idx] != 0 && required_set[idx] == 0 &&
+            (facts_[idx - 1].initial || md_.variables[idx - 1].causality_ == causality::calculated_parameter))
+            add("MS-007", initial,
+                "<InitialUnknowns> lists '" + md_.variables[idx - 1].name + "' (index " + std::to_string(idx) +
+                    "), which is not an initial unknown",
+                false);
+}
+
+// --- XSD (libxml2 xmlSchema, on libxml2's own tree of the same text) ---
+
+struct schema_context {
+    diagnostics_sink* sink;
+    bool any = false;
+};
+
+void report_schema(schema_context& s, long line, std::string message) {
+    diagnostic d;
+    d.violated = &rule_by_id("XS-001");
+    d.line = line;
+    d.message = std::move(message);
+    s.sink->report(d);
+    s.any = true;
+}
+
+void on_schema_error(void* ctx, xmlErrorPtr e) {
+    auto* s = static_cast<schema_context*>(ctx);
+    if (s == nullptr || e == nullptr)
+        return;
+    std::string msg = e->message != nullptr ? e->message : "schema violation";
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
+        msg.pop_back();
+    // libxml2 calls back from C: a sink that throws must not unwind through it.
+    try {
+        report_schema(*s, e->line, msg);
+    } catch (...) {
+    }
+}
+
+void on_schema_parse_error(void* ctx, xmlErrorPtr e) {
+    auto* text_out = static_cast<std::string*>(ctx);
+    if (text_out != nullptr && e != nullptr && e->message != nullptr && text_out->empty())
+        *text_out = e->message;
+}
+
+void validate_schema(std::string_view xml, const std::string& display, const std::filesystem::path& xsd,
+                     diagnostics_sink& sink) {
+    std::unique_ptr<xmlSchemaParserCtxt, decltype(&xmlSchemaFreeParserCtxt)> pctxt(
+        xmlSchemaNewParserCtxt(xsd.c_str()), &xmlSchemaFreeParserCtxt);
+    if (!pctxt)
+        throw error(errc::usage, "--schema: cannot read " + xsd.string());
+    std::string parse_error;
+    xmlSchemaSetParserStructuredErrors(pctxt.get(), &on_schema_parse_error, &parse_error);
+    std::unique_ptr<xmlSchema, decltype(&xmlSchemaFree)> schema(xmlSchemaParse(pctxt.get()), &xmlSchemaFree);
+    if (!schema)
+        throw error(errc::usage, "--schema: " + xsd.string() + " is not a usable XML schema: " + parse_error);
+    std::unique_ptr<xmlSchemaValidCtxt, decltype(&xmlSchemaFreeValidCtxt)> vctxt(
+        xmlSchemaNewValidCtxt(schema.get()), &xmlSchemaFreeValidCtxt);
+    if (!vctxt)
+        throw error(errc::io_error, "out of memory creating the schema validator");
+    const detail::xml_document doc(xml, display, errc::bad_model_description, display, true);
+    schema_context ctx{&sink};
+    xmlSchemaSetValidStructuredErrors(vctxt.get(), &on_schema_error, &ctx);
+    const int rc = xmlSchemaValidateDoc(vctxt.get(), doc.root()->doc);
+    if (rc != 0 && !ctx.any)
+        report_schema(ctx, 0, "does not validate against " + xsd.string());
+}
+
+void report_unreadable(diagnostics_sink& sink, long line, std::string message) {
+    diagnostic d;
+    d.violated = &rule_by_id("MD-001");
+    d.line = line;
+    d.message = std::move(message);
+    d.fatal = true;
+    sink.report(d);
+}
+
+} // namespace
+
+model_description read_model_description_text(std::string_view xml, const std::string& display,
+                                              diagnostics_sink& sink, const reader_options& options) {
+    model_description md;
+    md.display_name = display;
+    if (xml.size() > options.limits.max_bytes) {
+        report_unreadable(sink, 0, std::to_string(xml.size()) + " bytes is too large (the reader's limit is " +
+                                       std::to_string(options.limits.max_bytes) + ")");
+        return md;
+    }
+    std::unique_ptr<detail::xml_tree> tree;
+    try {
+        tree = std::make_unique<detail::xml_tree>(
+            xml, true, detail::xml_tree_limits{options.limits.max_elements, options.limits.max_attributes});
+    } catch (const detail::xml_parse_error& e) {
+        report_unreadable(sink, e.line, e.message);
+        return md;
+    }
+    if (options.schema)
+        validate_schema(xml, display, *options.schema, sink);
+    fmi2_reader(*tree, md, sink, options.limits).run();
+    return md;
+}
+
+model_description read_model_description(const std::filesystem::path& file, const std::string& display,
+                                         diagnostics_sink& sink, const reader_options& options) {
+    const std::string name = display.empty() ? file.string() : display;
+    std::string xml;
+    if (auto problem = detail::read_xml_file(file, xml, options.limits.max_bytes)) {
+        model_description md;
+        md.file = file;
+        md.display_name = name;
+        report_unreadable(sink, 0, *problem);
+        return md;
+    }
+    model_description md = read_model_description_text(xml, name, sink, options);
+    md.file = file;
+    return md;
+}
+
+} // namespace flm::master
