@@ -57,8 +57,9 @@ void print_platforms(const std::filesystem::path& root, const std::string& id) {
     std::cout << "platforms (" << platforms.size() << ")\n";
     for (const auto& p : platforms) {
         const std::string folder = "binaries/" + p.platform + "/";
-        const std::string others =
-            p.other_files == 0 ? "" : ", " + std::to_string(p.other_files) + " other file" + (p.other_files == 1 ? "" : "s");
+        const std::string others = p.other_files == 0 ? ""
+                                                      : ", " + std::to_string(p.other_files) + " other file" +
+                                                            (p.other_files == 1 ? "" : "s");
         if (!p.known_platform) {
             row(p.platform.c_str(), folder + ": not an FMI 2.0 platform" + others);
             continue;
@@ -81,7 +82,8 @@ void print_platforms(const std::filesystem::path& root, const std::string& id) {
         }
         if (img.kind == binary_image::format::elf) {
             const auto* newest = newest_glibc(img);
-            detail += newest != nullptr ? ", needs " + newest->version : std::string(", no glibc version needs");
+            detail +=
+                newest != nullptr ? ", needs " + newest->version : std::string(", no glibc version needs");
         }
         row(p.platform.c_str(), detail + others);
     }

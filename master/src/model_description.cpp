@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
@@ -85,25 +86,28 @@ std::string to_string(const value& v) {
     return std::visit(visitor{}, v);
 }
 
+namespace {
+std::uint64_t name_hash(std::string_view name) {
+    return std::hash<std::string_view>{}(name);
+}
+} // namespace
+
 void model_description::build_index() {
     // Sorting (key, index) pairs: ties go by document order, and no comparison looks through an index.
     const std::size_t n = variables.size();
-    std::vector<std::pair<std::string_view, std::size_t>> names(n);
     std::vector<std::pair<std::uint64_t, std::size_t>> references(n);
+    by_name_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        names[i] = {variables[i].name, i};
+        by_name_[i] = {name_hash(variables[i].name), i};
         references[i] = {(std::uint64_t{static_cast<std::uint8_t>(value_class(variables[i].type))} << 32) |
                              variables[i].vr,
                          i};
     }
-    std::sort(names.begin(), names.end());
+    std::sort(by_name_.begin(), by_name_.end());
     std::sort(references.begin(), references.end());
-    by_name_.resize(n);
     by_reference_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        by_name_[k] = names[k].second;
+    for (std::size_t k = 0; k < n; ++k)
         by_reference_[k] = references[k].second;
-    }
 }
 
 const scalar_variable* model_description::find(std::string_view name) const {
@@ -113,9 +117,12 @@ const scalar_variable* model_description::find(std::string_view name) const {
 
 std::size_t model_description::index_of(std::string_view name) const {
     if (by_name_.size() == variables.size()) {
-        auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name,
-                                   [&](std::size_t i, std::string_view n) { return variables[i].name < n; });
-        return it != by_name_.end() && variables[*it].name == name ? *it + 1 : 0;
+        const std::uint64_t h = name_hash(name);
+        for (auto it = std::lower_bound(by_name_.begin(), by_name_.end(), std::pair(h, std::size_t{0}));
+             it != by_name_.end() && it->first == h; ++it)
+            if (variables[it->second].name == name)
+                return it->second + 1;
+        return 0;
     }
     for (std::size_t i = 0; i < variables.size(); ++i)
         if (variables[i].name == name)
@@ -127,7 +134,9 @@ std::vector<std::size_t> model_description::aliases(std::size_t index) const {
     std::vector<std::size_t> out;
     if (index < 1 || index > variables.size())
         return out;
-    auto key = [&](std::size_t i) { return std::pair(value_class(variables[i].type), variables[i].vr); };
+    auto key = [&](std::size_t i) {
+        return std::pair(value_class(variables[i].type), variables[i].vr);
+    };
     const auto wanted = key(index - 1);
     if (by_reference_.size() != variables.size()) {
         for (std::size_t i = 0; i < variables.size(); ++i)
@@ -217,7 +226,8 @@ public:
     void report(const diagnostic& d) override {
         if (d.fatal)
             throw error(errc::bad_model_description,
-                        display_ + (d.line > 0 ? ":" + std::to_string(d.line) : std::string()) + ": " + d.message);
+                        display_ + (d.line > 0 ? ":" + std::to_string(d.line) : std::string()) + ": " +
+                            d.message);
     }
 
 private:

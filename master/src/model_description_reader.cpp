@@ -11,11 +11,12 @@
 #include <array>
 #include <cctype>
 #include <charconv>
-#include <concepts>
 #include <cmath>
+#include <concepts>
 #include <map>
 #include <memory>
 #include <set>
+#include <tuple>
 
 #include <libxml/xmlschemas.h>
 
@@ -28,8 +29,12 @@ namespace flm::master {
 
 /// The reader finds duplicate names and alias sets in the lookup tables build_index() sorted.
 struct detail::model_description_access {
-    static const std::vector<std::size_t>& by_name(const model_description& md) { return md.by_name_; }
-    static const std::vector<std::size_t>& by_reference(const model_description& md) { return md.by_reference_; }
+    static const std::vector<std::pair<std::uint64_t, std::size_t>>& by_name(const model_description& md) {
+        return md.by_name_;
+    }
+    static const std::vector<std::size_t>& by_reference(const model_description& md) {
+        return md.by_reference_;
+    }
 };
 
 namespace {
@@ -78,8 +83,7 @@ std::string str(const char* s) {
     return s;
 }
 template <class F>
-    requires std::invocable<const F&>
-std::string str(const F& f) {
+requires std::invocable<const F&> std::string str(const F& f) {
     return f();
 }
 
@@ -171,11 +175,11 @@ private:
             return std::nullopt;
         auto x = parse_u32(*v);
         if (!x)
-            add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' is not an unsigned 32-bit integer", fatal);
+            add("MD-005", n,
+                str(what) + ": " + attr + "='" + text(*v) + "' is not an unsigned 32-bit integer", fatal);
         return x;
     }
-    template <class W>
-    bool bool_attr(xml_element n, const char* attr, const W& what, bool fatal) {
+    template <class W> bool bool_attr(xml_element n, const char* attr, const W& what, bool fatal) {
         auto v = n.attribute(attr);
         if (!v)
             return false;
@@ -194,7 +198,9 @@ private:
                 return *x;
         return std::nullopt;
     }
-    std::string optional_text(xml_element n, const char* attr) const { return text(n.attribute(attr).value_or("")); }
+    std::string optional_text(xml_element n, const char* attr) const {
+        return text(n.attribute(attr).value_or(""));
+    }
 
     void root_attributes(xml_element root);
     void co_simulation(xml_element n);
@@ -208,8 +214,8 @@ private:
     template <class W> void check_unit(xml_element n, const W& who);
     void aliases();
     void structure(xml_element n);
-    std::vector<unknown> unknowns(xml_element list, const std::string& list_name, const std::vector<char>& knowns,
-                                  bool initial);
+    std::vector<unknown> unknowns(xml_element list, const std::string& list_name,
+                                  const std::vector<char>& knowns, bool initial);
     bool parameter_like(std::size_t index) const {
         const auto& v = md_.variables[index - 1];
         return v.causality_ == causality::parameter || v.causality_ == causality::calculated_parameter ||
@@ -231,7 +237,8 @@ private:
 void fmi2_reader::run() {
     const xml_element root = tree_.root();
     if (root.name() != "fmiModelDescription") {
-        add("MD-002", root, "the root element is <" + text(root.name()) + ">, not <fmiModelDescription>", true);
+        add("MD-002", root, "the root element is <" + text(root.name()) + ">, not <fmiModelDescription>",
+            true);
         return;
     }
     root_attributes(root);
@@ -254,7 +261,8 @@ void fmi2_reader::run() {
         slot = c;
     }
     auto get = [&](std::string_view name) {
-        return first[static_cast<std::size_t>(std::find(sections.begin(), sections.end(), name) - sections.begin())];
+        return first[static_cast<std::size_t>(std::find(sections.begin(), sections.end(), name) -
+                                              sections.begin())];
     };
     if (const xml_element cs = get("CoSimulation"))
         co_simulation(cs);
@@ -302,8 +310,8 @@ void fmi2_reader::root_attributes(xml_element root) {
     if (auto v = root.attribute("variableNamingConvention")) {
         md_.variable_naming_convention = text(*v);
         if (*v != "flat" && *v != "structured")
-            add("MD-005", root, "variableNamingConvention='" + text(*v) + "' is neither 'flat' nor 'structured'",
-                true);
+            add("MD-005", root,
+                "variableNamingConvention='" + text(*v) + "' is neither 'flat' nor 'structured'", true);
     }
     md_.number_of_event_indicators = u32_attr(root, "numberOfEventIndicators", what, true);
 }
@@ -313,8 +321,8 @@ void fmi2_reader::co_simulation(xml_element n) {
     const std::string what = "<CoSimulation>";
     if (auto id = required(n, "modelIdentifier", what)) {
         if (!file_name(*id))
-            add("MD-008", n, "modelIdentifier '" + text(*id) + "' is not a valid file name, nor a C identifier",
-                true);
+            add("MD-008", n,
+                "modelIdentifier '" + text(*id) + "' is not a valid file name, nor a C identifier", true);
         else if (!c_identifier(*id))
             add("MD-008", n, "modelIdentifier '" + text(*id) + "' is not a valid C identifier", false);
         if (file_name(*id))
@@ -327,8 +335,10 @@ void fmi2_reader::co_simulation(xml_element n) {
     cs.max_output_derivative_order = static_cast<int>(
         std::min<std::uint32_t>(u32_attr(n, "maxOutputDerivativeOrder", what, true).value_or(0), 1000));
     cs.can_run_asynchronuously = bool_attr(n, "canRunAsynchronuously", what, true);
-    cs.can_be_instantiated_only_once_per_process = bool_attr(n, "canBeInstantiatedOnlyOncePerProcess", what, true);
-    cs.can_not_use_memory_management_functions = bool_attr(n, "canNotUseMemoryManagementFunctions", what, true);
+    cs.can_be_instantiated_only_once_per_process =
+        bool_attr(n, "canBeInstantiatedOnlyOncePerProcess", what, true);
+    cs.can_not_use_memory_management_functions =
+        bool_attr(n, "canNotUseMemoryManagementFunctions", what, true);
     cs.can_get_and_set_fmu_state = bool_attr(n, "canGetAndSetFMUstate", what, true);
     cs.can_serialize_fmu_state = bool_attr(n, "canSerializeFMUstate", what, true);
     cs.provides_directional_derivative = bool_attr(n, "providesDirectionalDerivative", what, true);
@@ -371,8 +381,8 @@ void fmi2_reader::units(xml_element n) {
             } else if (b.name() == "DisplayUnit") {
                 if (auto d = required(b, "name", what, false)) {
                     if (!displays.insert(text(*d)).second)
-                        add("MD-010", b, "duplicate DisplayUnit '" + text(*d) + "' in Unit '" + def.name + "'",
-                            false);
+                        add("MD-010", b,
+                            "duplicate DisplayUnit '" + text(*d) + "' in Unit '" + def.name + "'", false);
                 }
                 real_attr(b, "factor", what, false);
                 real_attr(b, "offset", what, false);
@@ -388,14 +398,17 @@ template <class W> void fmi2_reader::check_unit(xml_element n, const W& who) {
     auto unit = n.attribute("unit");
     // The master refuses an undefined unit only when the file defines units at all.
     if (unit && units_.count(*unit) == 0)
-        add("MD-019", n, str(who) + ": unit '" + text(*unit) + "' is not defined in <UnitDefinitions>", !units_.empty());
+        add("MD-019", n, str(who) + ": unit '" + text(*unit) + "' is not defined in <UnitDefinitions>",
+            !units_.empty());
     if (auto d = n.attribute("displayUnit")) {
         if (!unit)
             return; // a displayUnit of the declared type's unit: checked there
         auto it = units_.find(*unit);
         if (it != units_.end() && it->second.count(text(*d)) == 0)
             add("MD-019", n,
-                str(who) + ": displayUnit '" + text(*d) + "' is not a DisplayUnit of unit '" + text(*unit) + "'", false);
+                str(who) + ": displayUnit '" + text(*d) + "' is not a DisplayUnit of unit '" + text(*unit) +
+                    "'",
+                false);
     }
 }
 
@@ -415,7 +428,8 @@ void fmi2_reader::types(xml_element n) {
         }
         const xml_element e = s.child_count() == 1 ? *s.children().begin() : xml_element();
         if (!e || !var_type_from_element(text(e.name()))) {
-            add("MD-007", s, who + " must contain exactly one of Real, Integer, Boolean, String, Enumeration", true);
+            add("MD-007", s, who + " must contain exactly one of Real, Integer, Boolean, String, Enumeration",
+                true);
             continue;
         }
         type_definition t;
@@ -483,7 +497,8 @@ void fmi2_reader::default_experiment(xml_element n) {
     e.step_size = real_attr(n, "stepSize", what, true);
     if (e.start_time && e.stop_time && !(*e.start_time < *e.stop_time))
         add("MD-023", n,
-            "startTime " + format_real(*e.start_time) + " is not before stopTime " + format_real(*e.stop_time),
+            "startTime " + format_real(*e.start_time) + " is not before stopTime " +
+                format_real(*e.stop_time),
             false);
     if (e.step_size && !(*e.step_size > 0 && std::isfinite(*e.step_size)))
         add("MD-023", n, "stepSize " + format_real(*e.step_size) + " is not a positive finite number",
@@ -506,13 +521,26 @@ void fmi2_reader::variables(xml_element n) {
         add("MD-007", n, "<ModelVariables> has no ScalarVariable", false);
     derivatives();
     md_.build_index();
-    // Duplicate names: neighbours in the (stable) order by name; reported in document order.
+    // Duplicate names: among the variables of one name hash (sorted by name there, so a hostile
+    // set of colliding names costs n log n too); reported in document order.
     const auto& by_name = model_description_access::by_name(md_);
-    std::vector<std::size_t> duplicates;
-    for (std::size_t k = 1; k < by_name.size(); ++k) {
-        const auto& name = md_.variables[by_name[k]].name;
-        if (!name.empty() && name == md_.variables[by_name[k - 1]].name)
-            duplicates.push_back(by_name[k]);
+    std::vector<std::size_t> duplicates, run;
+    for (std::size_t begin = 0, end = 0; begin < by_name.size(); begin = end) {
+        end = begin + 1;
+        while (end < by_name.size() && by_name[end].first == by_name[begin].first)
+            ++end;
+        if (end - begin < 2)
+            continue;
+        run.clear();
+        for (std::size_t k = begin; k < end; ++k)
+            run.push_back(by_name[k].second);
+        std::sort(run.begin(), run.end(), [&](std::size_t a, std::size_t b) {
+            return std::tie(md_.variables[a].name, a) < std::tie(md_.variables[b].name, b);
+        });
+        for (std::size_t k = 1; k < run.size(); ++k)
+            if (!md_.variables[run[k]].name.empty() &&
+                md_.variables[run[k]].name == md_.variables[run[k - 1]].name)
+                duplicates.push_back(run[k]);
     }
     std::sort(duplicates.begin(), duplicates.end());
     for (std::size_t i : duplicates)
@@ -539,7 +567,9 @@ void fmi2_reader::read_variable(xml_element n) {
         if (name->empty())
             add("MD-004", n, "ScalarVariable " + number() + " has an empty name", true);
     }
-    auto who = [&] { return "variable '" + (v.name.empty() ? number() : v.name) + "'"; };
+    auto who = [&] {
+        return "variable '" + (v.name.empty() ? number() : v.name) + "'";
+    };
     if (required(n, "valueReference", who))
         if (auto vr = u32_attr(n, "valueReference", who, true)) {
             v.vr = *vr;
@@ -605,7 +635,8 @@ void fmi2_reader::read_variable(xml_element n) {
         v.declared_type = text(*dt);
         auto it = types_.find(*dt);
         if (it == types_.end())
-            add("MD-018", t, who() + ": declaredType '" + v.declared_type + "' is not in <TypeDefinitions>", true);
+            add("MD-018", t, who() + ": declaredType '" + v.declared_type + "' is not in <TypeDefinitions>",
+                true);
         else if (it->second.type != type)
             add("MD-018", t,
                 who() + ": declaredType '" + v.declared_type + "' is " + to_string(it->second.type) +
@@ -666,12 +697,14 @@ void fmi2_reader::read_variable(xml_element n) {
         if (f.start_number && ((v.min && *f.start_number < *v.min) || (v.max && *f.start_number > *v.max)))
             add("MD-021", t,
                 who() + ": start " + format_real(*f.start_number) + " is outside [" +
-                    (v.min ? format_real(*v.min) : "-inf") + ", " + (v.max ? format_real(*v.max) : "inf") + "]",
+                    (v.min ? format_real(*v.min) : "-inf") + ", " + (v.max ? format_real(*v.max) : "inf") +
+                    "]",
                 false);
         if (type == var_type::enumeration && f.start_number && declared != nullptr &&
             declared->item_values.count(static_cast<long long>(*f.start_number)) == 0)
             add("MD-022", t,
-                who() + ": start " + format_real(*f.start_number) + " is not an item of '" + v.declared_type + "'",
+                who() + ": start " + format_real(*f.start_number) + " is not an item of '" + v.declared_type +
+                    "'",
                 false);
     }
     if (type == var_type::real)
@@ -691,8 +724,8 @@ void fmi2_reader::read_variable(xml_element n) {
         why = "only Real variables can be continuous";
     else if (var == variability::constant && c != causality::output && c != causality::local)
         why = "constants are outputs or locals";
-    else if ((c == causality::parameter || c == causality::calculated_parameter) && var != variability::fixed &&
-             var != variability::tunable)
+    else if ((c == causality::parameter || c == causality::calculated_parameter) &&
+             var != variability::fixed && var != variability::tunable)
         why = "parameters are fixed or tunable";
     else if ((c == causality::input || c == causality::output) &&
              (var == variability::fixed || var == variability::tunable))
@@ -763,8 +796,8 @@ void fmi2_reader::derivatives() {
             continue;
         auto d = parse_u32(*attr);
         if (!d) {
-            add("MD-005", f.type_node, "variable '" + v.name + "': derivative='" + text(*attr) + "' is not an index",
-                false);
+            add("MD-005", f.type_node,
+                "variable '" + v.name + "': derivative='" + text(*attr) + "' is not an index", false);
             continue;
         }
         if (*d < 1 || *d > count || !facts_[*d - 1].type_ok || md_.variables[*d - 1].type != var_type::real) {
@@ -783,7 +816,9 @@ void fmi2_reader::aliases() {
     // index) in build_index(), each set is a run whose first member is the first in document
     // order. Variables whose value reference or type could not be read are in no set.
     const auto& order = model_description_access::by_reference(md_);
-    auto set_of = [&](std::size_t i) { return std::pair(value_class(md_.variables[i].type), md_.variables[i].vr); };
+    auto set_of = [&](std::size_t i) {
+        return std::pair(value_class(md_.variables[i].type), md_.variables[i].vr);
+    };
     std::vector<std::size_t> members;
     for (std::size_t begin = 0, end = 0; begin < order.size(); begin = end) {
         end = begin + 1;
@@ -811,8 +846,8 @@ void fmi2_reader::aliases() {
             const bool other_base = v.type != first.type;
             if (other_base || (v.type == var_type::enumeration && v.declared_type != first.declared_type)) {
                 add("MD-011", facts_[members[k] - 1].node,
-                    "variable '" + v.name + "' (" + type_name(v) + ") shares valueReference " + vr + " with '" +
-                        first.name + "' (" + type_name(first) + ")",
+                    "variable '" + v.name + "' (" + type_name(v) + ") shares valueReference " + vr +
+                        " with '" + first.name + "' (" + type_name(first) + ")",
                     other_base);
                 types_ok = false;
             }
@@ -876,9 +911,12 @@ std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& 
             continue;
         }
         const std::size_t index = *idx;
-        auto who = [&] { return where + " '" + md_.variables[index - 1].name + "' (index " + std::to_string(index) + ")"; };
+        auto who = [&] {
+            return where + " '" + md_.variables[index - 1].name + "' (index " + std::to_string(index) + ")";
+        };
         if (index <= previous)
-            add("MS-008", u, who() + (seen[index] != 0 ? " is listed twice" : " is out of ascending index order"), false);
+            add("MS-008", u,
+                who() + (seen[index] != 0 ? " is listed twice" : " is out of ascending index order"), false);
         previous = std::max(previous, index);
         seen[index] = 1;
         unknown item;
@@ -899,11 +937,13 @@ std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& 
                 }
                 auto d = parse_u32(tok);
                 if (!d) {
-                    add("MD-005", u, who() + ": dependency '" + text(tok) + "' is not an unsigned integer", true);
+                    add("MD-005", u, who() + ": dependency '" + text(tok) + "' is not an unsigned integer",
+                        true);
                     return true;
                 }
                 if (*d < 1 || *d > count) {
-                    add("MS-003", u, who() + ": dependency '" + text(tok) + "' is outside 1.." + std::to_string(count),
+                    add("MS-003", u,
+                        who() + ": dependency '" + text(tok) + "' is outside 1.." + std::to_string(count),
                         true);
                     return true;
                 }
@@ -913,9 +953,9 @@ std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& 
                 const std::string dep = "dependency " + text(tok) + " ('" + md_.variables[*d - 1].name + "')";
                 if (!initial && parameter_like(*d))
                     add("MS-010", u,
-                        who() + ": " + dep +
-                            " is a parameter or constant, not a known of " + where +
-                            " (FMI 2.0 §2.2.8: inputs, continuous states, the independent variable); accepted, as "
+                        who() + ": " + dep + " is a parameter or constant, not a known of " + where +
+                            " (FMI 2.0 §2.2.8: inputs, continuous states, the independent variable); "
+                            "accepted, as "
                             "the reference tools do",
                         false);
                 else
@@ -936,15 +976,16 @@ std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& 
             for_each_token(*kinds, [&](std::string_view tok) {
                 ++n_kinds;
                 if (valid.count(tok) == 0)
-                    add("MS-005", u, who() + ": dependenciesKind '" + text(tok) + "' is not a valid kind", false);
+                    add("MS-005", u, who() + ": dependenciesKind '" + text(tok) + "' is not a valid kind",
+                        false);
                 return true;
             });
             if (!deps)
                 add("MS-005", u, who() + ": dependenciesKind without dependencies", false);
             else if (n_kinds != n_deps && !over_dependency_limit_)
                 add("MS-005", u,
-                    who() + ": " + std::to_string(n_kinds) + " dependenciesKind for " + std::to_string(n_deps) +
-                        " dependencies",
+                    who() + ": " + std::to_string(n_kinds) + " dependenciesKind for " +
+                        std::to_string(n_deps) + " dependencies",
                     false);
         }
         out.push_back(std::move(item));
@@ -990,8 +1031,8 @@ void fmi2_reader::structure(xml_element n) {
             listed_output[u.index] = 1;
             if (md_.variables[u.index - 1].causality_ != causality::output)
                 add("MS-002", outputs,
-                    "<Outputs> lists '" + md_.variables[u.index - 1].name + "' (index " + std::to_string(u.index) +
-                        "), whose causality is not output",
+                    "<Outputs> lists '" + md_.variables[u.index - 1].name + "' (index " +
+                        std::to_string(u.index) + "), whose causality is not output",
                     true);
         }
     }
@@ -1006,7 +1047,8 @@ void fmi2_reader::structure(xml_element n) {
         md_.derivatives = unknowns(derivatives, "Derivatives", knowns, false);
         for (const auto& u : md_.derivatives) {
             listed_derivative[u.index] = 1;
-            if (md_.variables[u.index - 1].type != var_type::real || !md_.variables[u.index - 1].derivative_of)
+            if (md_.variables[u.index - 1].type != var_type::real ||
+                !md_.variables[u.index - 1].derivative_of)
                 add("MS-006", derivatives,
                     "<Derivatives> lists '" + md_.variables[u.index - 1].name + "' (index " +
                         std::to_string(u.index) + "), which is not a Real with a derivative attribute",
@@ -1055,8 +1097,8 @@ void fmi2_reader::structure(xml_element n) {
         if (listed[idx] != 0 && required_set[idx] == 0 &&
             (facts_[idx - 1].initial || md_.variables[idx - 1].causality_ == causality::calculated_parameter))
             add("MS-007", initial,
-                "<InitialUnknowns> lists '" + md_.variables[idx - 1].name + "' (index " + std::to_string(idx) +
-                    "), which is not an initial unknown",
+                "<InitialUnknowns> lists '" + md_.variables[idx - 1].name + "' (index " +
+                    std::to_string(idx) + "), which is not an initial unknown",
                 false);
 }
 
@@ -1130,13 +1172,19 @@ void report_unreadable(diagnostics_sink& sink, long line, std::string message) {
 
 } // namespace
 
-model_description read_model_description_text(std::string_view xml, const std::string& display,
-                                              diagnostics_sink& sink, const reader_options& options) {
+namespace {
+
+/// Parses `xml` into the tree, validates it against the schema if asked, and walks the tree.
+/// `owned`, when given, holds the text and is released once the tree is built (the walk does
+/// not need it), so the text and the description do not both stay in memory.
+model_description read_text(std::string_view xml, std::string* owned, const std::string& display,
+                            diagnostics_sink& sink, const reader_options& options) {
     model_description md;
     md.display_name = display;
     if (xml.size() > options.limits.max_bytes) {
-        report_unreadable(sink, 0, std::to_string(xml.size()) + " bytes is too large (the reader's limit is " +
-                                       std::to_string(options.limits.max_bytes) + ")");
+        report_unreadable(sink, 0,
+                          std::to_string(xml.size()) + " bytes is too large (the reader's limit is " +
+                              std::to_string(options.limits.max_bytes) + ")");
         return md;
     }
     std::unique_ptr<detail::xml_tree> tree;
@@ -1149,22 +1197,30 @@ model_description read_model_description_text(std::string_view xml, const std::s
     }
     if (options.schema)
         validate_schema(xml, display, *options.schema, sink);
+    if (owned != nullptr)
+        std::string().swap(*owned);
     fmi2_reader(*tree, md, sink, options.limits).run();
     return md;
+}
+
+} // namespace
+
+model_description read_model_description_text(std::string_view xml, const std::string& display,
+                                              diagnostics_sink& sink, const reader_options& options) {
+    return read_text(xml, nullptr, display, sink, options);
 }
 
 model_description read_model_description(const std::filesystem::path& file, const std::string& display,
                                          diagnostics_sink& sink, const reader_options& options) {
     const std::string name = display.empty() ? file.string() : display;
     std::string xml;
+    model_description md;
     if (auto problem = detail::read_xml_file(file, xml, options.limits.max_bytes)) {
-        model_description md;
-        md.file = file;
         md.display_name = name;
         report_unreadable(sink, 0, *problem);
-        return md;
+    } else {
+        md = read_text(xml, &xml, name, sink, options);
     }
-    model_description md = read_model_description_text(xml, name, sink, options);
     md.file = file;
     return md;
 }

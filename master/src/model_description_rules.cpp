@@ -14,7 +14,8 @@ constexpr rule rules[] = {
     {"XS-001", E, "modelDescription.xml validates against fmi2ModelDescription.xsd (only with --schema)",
      "FMI 2.0 §2.2 (FMI description schema)"},
     {"MD-001", E,
-     "modelDescription.xml is well-formed XML without a DOCTYPE, within the reader's size limits (one finding, "
+     "modelDescription.xml is well-formed XML without a DOCTYPE, within the reader's size limits (one "
+     "finding, "
      "then stop)",
      "FMI 2.0 §2.2 (XML, UTF-8)"},
     {"MD-002", E, "the root element is fmiModelDescription with fmiVersion=\"2.0\"",

@@ -186,8 +186,8 @@ binary_image read_elf(std::string_view data) {
                 return &s;
         return nullptr;
     };
-    const elf_section* dynsym = find(11);         // SHT_DYNSYM
-    const elf_section* versym = find(0x6fffffffu); // SHT_GNU_versym
+    const elf_section* dynsym = find(11);           // SHT_DYNSYM
+    const elf_section* versym = find(0x6fffffffu);  // SHT_GNU_versym
     const elf_section* verneed = find(0x6ffffffeu); // SHT_GNU_verneed
     if (dynsym == nullptr || dynsym->link >= sections.size())
         return img;
@@ -272,7 +272,7 @@ binary_image read_binary_image(std::string_view data) {
     if (data.size() >= 2 && data[0] == 'M' && data[1] == 'Z')
         return read_pe(data);
     if (data.size() >= 4 && data.substr(0, 4) == "\x7f"
-                                                  "ELF")
+                                                 "ELF")
         return read_elf(data);
     binary_image img;
     img.problem = "neither a PE nor an ELF file";
@@ -394,7 +394,8 @@ std::optional<std::string> binary_file_name(std::string_view platform, std::stri
     return std::nullopt;
 }
 
-std::vector<platform_binary> list_platform_binaries(const fs::path& fmu_root, std::string_view model_identifier) {
+std::vector<platform_binary> list_platform_binaries(const fs::path& fmu_root,
+                                                    std::string_view model_identifier) {
     std::vector<platform_binary> out;
     std::error_code ec;
     const fs::path binaries = fmu_root / "binaries";

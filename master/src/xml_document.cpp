@@ -50,7 +50,8 @@ std::optional<std::string> read_xml_file(const std::filesystem::path& file, std:
         return std::to_string(size) + " bytes is too large for an XML file";
     std::ifstream in(file, std::ios::binary);
     text.resize(static_cast<std::size_t>(size));
-    if (!in.read(text.data(), static_cast<std::streamsize>(size)) || in.peek() != std::char_traits<char>::eof())
+    if (!in.read(text.data(), static_cast<std::streamsize>(size)) ||
+        in.peek() != std::char_traits<char>::eof())
         return std::string("cannot read (the file changed while it was read)");
     return std::nullopt;
 }
@@ -197,7 +198,8 @@ struct xml_tree_builder {
     }
 
     xml_tree::text_ref store(const char* begin, std::size_t size) {
-        const xml_tree::text_ref r{static_cast<std::uint32_t>(tree.arena_.size()), static_cast<std::uint32_t>(size)};
+        const xml_tree::text_ref r{static_cast<std::uint32_t>(tree.arena_.size()),
+                                   static_cast<std::uint32_t>(size)};
         tree.arena_.append(begin, size);
         return r;
     }
@@ -283,11 +285,16 @@ xml_tree::xml_tree(std::string_view text, bool huge, const xml_tree_limits& limi
     ctxt->sax->externalSubset = &xml_tree_builder::on_doctype;
     xml_tree_builder builder{*this, limits, ctxt.get(), {}, {}};
     ctxt->_private = &builder;
-    xmlCtxtUseOptions(ctxt.get(), XML_PARSE_NONET | XML_PARSE_NOENT | XML_PARSE_NOERROR | XML_PARSE_NOWARNING |
-                                      (huge ? XML_PARSE_HUGE : 0));
-    arena_.reserve(text.size() / 2);
-    elements_.reserve(text.size() / 64);
-    attributes_.reserve(text.size() / 32);
+    xmlCtxtUseOptions(ctxt.get(), XML_PARSE_NONET | XML_PARSE_NOENT | XML_PARSE_NOERROR |
+                                      XML_PARSE_NOWARNING | (huge ? XML_PARSE_HUGE : 0));
+    // Every element starts with '<' and every attribute has a '=': counting them (a fast scan)
+    // bounds the tree, so that it is allocated once. Names and values fit in the text's size.
+    const auto count = [&](char c) {
+        return static_cast<std::size_t>(std::count(text.begin(), text.end(), c));
+    };
+    arena_.reserve(text.size());
+    elements_.reserve(std::min(count('<'), limits.max_elements));
+    attributes_.reserve(std::min(count('='), limits.max_attributes));
     xmlParseDocument(ctxt.get());
     if (ctxt->myDoc != nullptr) { // not made without a startDocument callback; never kept
         xmlFreeDoc(ctxt->myDoc);

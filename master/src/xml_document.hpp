@@ -155,7 +155,9 @@ private:
     struct attribute_entry {
         text_ref name, value;
     };
-    std::string_view text(text_ref r) const noexcept { return std::string_view(arena_).substr(r.offset, r.size); }
+    std::string_view text(text_ref r) const noexcept {
+        return std::string_view(arena_).substr(r.offset, r.size);
+    }
 
     std::string arena_; ///< every name and value, back to back
     std::vector<element> elements_;

@@ -14,7 +14,8 @@ set(flm_fuzz_flags -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 # The code under test. The master's readers are compiled here from their sources (not the whole
 # flm_master), so that this tree compiles only what the targets run.
 set(FLM_FUZZ_MASTER_SOURCES errors.cpp number_format.cpp xml_document.cpp fmu_archive.cpp
-    model_description.cpp system.cpp ssp_reader.cpp input_csv.cpp)
+    model_description.cpp model_description_reader.cpp model_description_rules.cpp system.cpp
+    ssp_reader.cpp input_csv.cpp)
 list(TRANSFORM FLM_FUZZ_MASTER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/master/src/)
 add_library(flm_fuzz_master STATIC ${FLM_FUZZ_MASTER_SOURCES})
 target_include_directories(flm_fuzz_master PUBLIC ${PROJECT_SOURCE_DIR}/master/include)

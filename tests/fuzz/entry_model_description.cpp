@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include <string_view>
 
 #include "entries.hpp"
@@ -6,8 +7,21 @@
 
 namespace flm::fuzz {
 
+namespace {
+/// check's use of the reader: every finding, none thrown, the walk going on past fatal ones.
+class every_finding final : public master::diagnostics_sink {
+public:
+    void report(const master::diagnostic& d) override {
+        if (d.violated == nullptr || d.message.empty())
+            throw std::logic_error("a finding without a rule or a message");
+    }
+};
+} // namespace
+
 void model_description(bytes data) {
     const std::string_view xml(reinterpret_cast<const char*>(data.data()), data.size());
+    every_finding sink;
+    (void)master::read_model_description_text(xml, "fuzz/modelDescription.xml", sink);
     try {
         const auto md = master::parse_model_description_text(xml, "fuzz/modelDescription.xml");
         // Use what the importer uses next: lookups and the dependency query over every pair.

@@ -198,7 +198,8 @@ int run_bench(const std::vector<std::string>& argv) {
     const long long steps = whole_number(args, "steps", 1'000'000, 1);
     const int repeat = static_cast<int>(whole_number(args, "repeat", 5, 1));
     const long long long_steps = whole_number(args, "long-steps", 10'000'000, 10);
-    const auto load_variables = static_cast<std::size_t>(whole_number(args, "model-load-variables", 100'000, 10));
+    const auto load_variables =
+        static_cast<std::size_t>(whole_number(args, "model-load-variables", 100'000, 10));
     std::vector<unsigned> paper_jobs = {1, 2};
     if (auto j = args.text("paper-jobs")) {
         paper_jobs.clear();
@@ -263,20 +264,24 @@ int run_bench(const std::vector<std::string>& argv) {
     // Loading a generated modelDescription.xml of N and 2N variables (reader and name lookups).
     {
         const auto smaller = bench::measure_model_load(load_variables, scratch.path() / "model.xml", repeat);
-        const auto larger = bench::measure_model_load(2 * load_variables, scratch.path() / "model.xml", repeat);
+        const auto larger =
+            bench::measure_model_load(2 * load_variables, scratch.path() / "model.xml", repeat);
         const double ratio = smaller.cpu_seconds > 0 ? larger.cpu_seconds / smaller.cpu_seconds : 0.0;
         auto label = [](const bench::load_result& r) {
             return "modelDescription.xml load, " + std::to_string(r.variables) + " variables";
         };
-        rows.push_back({label(smaller), fmt("%.2f s CPU", smaller.cpu_seconds) + fmt(" (wall %.2f)", smaller.seconds),
-                        "-", "-"});
+        rows.push_back({label(smaller),
+                        fmt("%.2f s CPU", smaller.cpu_seconds) + fmt(" (wall %.2f)", smaller.seconds), "-",
+                        "-"});
         const bool at_200k = larger.variables == 200'000;
-        const bool met = ratio <= model_load_scaling && (!at_200k || larger.cpu_seconds < model_load_target_s);
-        rows.push_back({label(larger),
-                        fmt("%.2f s CPU", larger.cpu_seconds) + fmt(" (wall %.2f, ", larger.seconds) +
-                            fmt("%.2fx the smaller)", ratio),
-                        fmt("<= %.1fx", model_load_scaling) + (at_200k ? fmt(", < %.0f s", model_load_target_s) : ""),
-                        met ? "met" : "not met"});
+        const bool met =
+            ratio <= model_load_scaling && (!at_200k || larger.cpu_seconds < model_load_target_s);
+        rows.push_back(
+            {label(larger),
+             fmt("%.2f s CPU", larger.cpu_seconds) + fmt(" (wall %.2f, ", larger.seconds) +
+                 fmt("%.2fx the smaller)", ratio),
+             fmt("<= %.1fx", model_load_scaling) + (at_200k ? fmt(", < %.0f s", model_load_target_s) : ""),
+             met ? "met" : "not met"});
     }
 
     bool paper_failed = false;
@@ -309,7 +314,8 @@ int run_bench(const std::vector<std::string>& argv) {
         "\nns/step: median CPU time of this thread per step over %d runs (wall-clock minimum beside it).\n"
         "paper: wall time of the child process, its CPU time (all threads) beside it; the target is on wall "
         "time.\n"
-        "modelDescription.xml load: median CPU time of this thread over %d loads (wall beside it); the targets "
+        "modelDescription.xml load: least CPU time of this thread over %d loads (wall beside it); the "
+        "targets "
         "are on CPU time.\n"
         "FMU steps (plant, controllers): the Google Benchmark programs of tests/bench "
         "(bash tests/bench/run.sh runs everything).\n",

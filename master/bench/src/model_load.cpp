@@ -55,9 +55,12 @@ std::string large_model_description(std::size_t variables, const std::string& mo
     const std::size_t aliases = variables / 10;
     const std::size_t inputs = variables - 2 - 2 * states - aliases;
     // 1-based indices and value references of each group.
-    const std::size_t first_input = 2, first_state = first_input + inputs, first_derivative = first_state + states,
-                      first_alias = first_derivative + states, sum_index = first_alias + aliases;
-    auto state_vr = [&](std::size_t i) { return inputs + i; }; // i = 1..states
+    const std::size_t first_input = 2, first_state = first_input + inputs,
+                      first_derivative = first_state + states, first_alias = first_derivative + states,
+                      sum_index = first_alias + aliases;
+    auto state_vr = [&](std::size_t i) {
+        return inputs + i;
+    }; // i = 1..states
 
     std::string out;
     out.reserve(variables * 150 + variables * 16);
@@ -68,14 +71,16 @@ std::string large_model_description(std::size_t variables, const std::string& mo
     out += std::string(digits.size() < 12 ? 12 - digits.size() : 0, '0') + digits;
     out += "}\" generationTool=\"flm-cosim bench\">\n  <CoSimulation modelIdentifier=\"";
     out += model_identifier;
-    out += "\"/>\n  <DefaultExperiment startTime=\"0\" stopTime=\"1\" stepSize=\"0.1\"/>\n  <ModelVariables>\n";
+    out +=
+        "\"/>\n  <DefaultExperiment startTime=\"0\" stopTime=\"1\" stepSize=\"0.1\"/>\n  <ModelVariables>\n";
     append_variable(out, "time", 0, "causality=\"independent\" variability=\"continuous\"", "<Real/>");
     for (std::size_t i = 1; i <= inputs; ++i)
         append_variable(out, indexed("u", i), i, "causality=\"input\" variability=\"continuous\"",
                         "<Real start=\"0\"/>");
     for (std::size_t i = 1; i <= states; ++i)
         append_variable(out, indexed("x", i), state_vr(i),
-                        "causality=\"output\" variability=\"continuous\" initial=\"exact\"", "<Real start=\"0\"/>");
+                        "causality=\"output\" variability=\"continuous\" initial=\"exact\"",
+                        "<Real start=\"0\"/>");
     for (std::size_t i = 1; i <= states; ++i)
         append_variable(out, indexed("der_x", i), inputs + states + i,
                         "causality=\"local\" variability=\"continuous\"",
@@ -140,9 +145,10 @@ load_result measure_model_load(std::size_t variables, const std::filesystem::pat
         runs.push_back(time_model_load(scratch_xml));
     std::error_code ec;
     std::filesystem::remove(scratch_xml, ec);
-    std::sort(runs.begin(), runs.end(),
-              [](const load_result& a, const load_result& b) { return a.cpu_seconds < b.cpu_seconds; });
-    return runs[runs.size() / 2];
+    // The fastest: what the code costs, less what the other processes of a shared machine add.
+    return *std::min_element(runs.begin(), runs.end(), [](const load_result& a, const load_result& b) {
+        return a.cpu_seconds < b.cpu_seconds;
+    });
 }
 
 } // namespace flm::bench

@@ -67,7 +67,8 @@ constexpr rule binary_rules[] = {
      "fmi2SetupExperiment, fmi2EnterInitializationMode, fmi2ExitInitializationMode return fmi2OK",
      "FMI 2.0 §2.1.6"},
     {"RT-003", E,
-     "fmi2DoStep returns fmi2OK over the whole experiment (fmi2Discard with fmi2Terminated true ends it early)",
+     "fmi2DoStep returns fmi2OK over the whole experiment (fmi2Discard with fmi2Terminated true ends it "
+     "early)",
      "FMI 2.0 §4.2.2 (fmi2DoStep, fmi2GetBooleanStatus)"},
     {"RT-004", E, "every output can be read (fmi2GetXXX returns fmi2OK) and Real outputs are finite",
      "FMI 2.0 §2.1.7, §4.2.1"},

@@ -180,9 +180,8 @@ bool check_listing(const fs::path& file, sink& out) {
     bool safe = true;
     bool found_md = false;
     std::set<std::string> seen;
-    static const std::set<std::string> top_level = {"modelDescription.xml", "model.png", "documentation",
-                                                    "sources",              "binaries",  "resources",
-                                                    "extra"};
+    static const std::set<std::string> top_level = {
+        "modelDescription.xml", "model.png", "documentation", "sources", "binaries", "resources", "extra"};
     static const std::set<std::string> platforms = {"win32",   "win64",    "linux32",
                                                     "linux64", "darwin32", "darwin64"};
     std::set<std::string> warned_top;

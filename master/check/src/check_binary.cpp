@@ -120,7 +120,8 @@ void check_format(const std::string& platform, const std::string& rel, const mas
     for (const auto& e : table) {
         if (platform != e.platform)
             continue;
-        if (img.kind != e.kind || img.is_64bit != e.is_64bit || img.machine != e.machine || !img.shared_library)
+        if (img.kind != e.kind || img.is_64bit != e.is_64bit || img.machine != e.machine ||
+            !img.shared_library)
             out.add("PL-002", rel, "is " + describe(img) + "; " + platform + " needs " + e.text);
     }
 }
@@ -138,8 +139,8 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
         if (p.file.empty()) {
             out.add("PL-001", folder,
                     "no " + expected + " (modelIdentifier '" + id + "')" +
-                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) + " other file" +
-                                                 (p.other_files == 1 ? "" : "s")
+                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) +
+                                                 " other file" + (p.other_files == 1 ? "" : "s")
                                            : std::string()));
             continue;
         }
@@ -160,8 +161,9 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
             std::for_each(std::begin(required_functions), std::end(required_functions), need);
             std::for_each(std::begin(other_functions), std::end(other_functions), need);
             if (!missing.empty())
-                out.add("PL-003", rel, std::to_string(missing.size()) + " of the 34 FMI 2.0 functions are not exported: " +
-                                           list(missing, 12));
+                out.add("PL-003", rel,
+                        std::to_string(missing.size()) +
+                            " of the 34 FMI 2.0 functions are not exported: " + list(missing, 12));
         }
         if (img.kind == master::binary_image::format::elf) {
             const auto* newest = master::newest_glibc(img);
@@ -173,8 +175,8 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
                 *master::glibc_version(newest->version) > *opts.glibc_floor) {
                 const auto above = master::symbols_above_glibc(img, *opts.glibc_floor);
                 out.add("PL-004", rel,
-                        "needs " + newest->version + ", newer than the floor " + version_text(*opts.glibc_floor) +
-                            ": " + list(above, 20));
+                        "needs " + newest->version + ", newer than the floor " +
+                            version_text(*opts.glibc_floor) + ": " + list(above, 20));
             }
         }
     }
@@ -185,8 +187,8 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
                         ".so, binaries/win64/" + id + ".dll, ...)");
             out.note("run stage skipped: no binary");
         } else {
-            out.note("run stage skipped: no " + std::string(master::host_platform) + " binary (the FMU carries " +
-                     list(carried, 6) + ")");
+            out.note("run stage skipped: no " + std::string(master::host_platform) +
+                     " binary (the FMU carries " + list(carried, 6) + ")");
         }
     }
     return host;
@@ -250,7 +252,8 @@ bool run::read_outputs(double t) {
             if (!status("RT-004", "fmi2GetReal", fn_.getReal(c_, &vr, 1, &x), t))
                 return false;
             if (!std::isfinite(x)) {
-                fail("RT-004", "fmi2GetReal", "output '" + v.name + "' is " + format_real(x) + " at t=" + format_real(t));
+                fail("RT-004", "fmi2GetReal",
+                     "output '" + v.name + "' is " + format_real(x) + " at t=" + format_real(t));
                 return false;
             }
             break;
@@ -286,7 +289,8 @@ bool run::read_outputs(double t) {
 bool run::asked_to_stop(double t) {
     const std::string at = "fmi2DoStep returned fmi2Discard at t=" + format_real(t);
     if (fn_.getBooleanStatus == nullptr) {
-        fail("RT-003", "fmi2DoStep", at + " and fmi2GetBooleanStatus is not exported to say whether it terminated");
+        fail("RT-003", "fmi2DoStep",
+             at + " and fmi2GetBooleanStatus is not exported to say whether it terminated");
         return false;
     }
     const std::string discard_log = log_.last_error;
@@ -353,8 +357,8 @@ void run::go() {
     bool stopped_by_fmu = false;
     std::optional<std::string> limit;
     for (std::size_t k = 0; ok && k < steps; ++k) {
-        if (opts_.timeout &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() > *opts_.timeout) {
+        if (opts_.timeout && std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() >
+                                 *opts_.timeout) {
             limit = "--timeout";
             break;
         }
@@ -363,7 +367,8 @@ void run::go() {
         const fmi2Status s = fn_.doStep(c_, t, step, fmi2True);
         if (s == fmi2Pending) {
             fail("RT-003", "fmi2DoStep",
-                 "returned fmi2Pending at t=" + format_real(t) + ", but the checker's fmi2DoStep is synchronous");
+                 "returned fmi2Pending at t=" + format_real(t) +
+                     ", but the checker's fmi2DoStep is synchronous");
             break;
         }
         if (s == fmi2Discard) {
@@ -387,20 +392,21 @@ void run::go() {
         summary.completed = !limit;
         summary.ended = stopped_by_fmu ? "the FMU asked to stop" : limit ? *limit : "stop time";
         if (stopped_by_fmu)
-            out_.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(start) + ".." +
-                      format_real(stop) +
+            out_.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(start) +
+                      ".." + format_real(stop) +
                       ": the FMU asked to stop (fmi2DoStep returned fmi2Discard with fmi2Terminated true)");
         else if (limit == "--timeout")
-            out_.note("run stage stopped by --timeout " + format_real(*opts_.timeout) + " s at t=" +
-                      format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
+            out_.note("run stage stopped by --timeout " + format_real(*opts_.timeout) +
+                      " s at t=" + format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
                       " steps, before the stop time " + format_real(stop) + ": the rest was not run");
         else if (limit == "--max-steps")
-            out_.note("run stage stopped by --max-steps " + std::to_string(opts_.max_steps) + " at t=" +
-                      format_real(summary.end_time) + ", before the stop time " + format_real(stop) +
-                      " (" + format_real(whole) + " steps): the rest was not run");
+            out_.note("run stage stopped by --max-steps " + std::to_string(opts_.max_steps) +
+                      " at t=" + format_real(summary.end_time) + ", before the stop time " +
+                      format_real(stop) + " (" + format_real(whole) + " steps): the rest was not run");
         else if (!on_grid && !shorten)
-            out_.note("run stage ended at t=" + format_real(summary.end_time) + ", the last whole step before the stop time " +
-                      format_real(stop) + " (the FMU cannot shorten a step)");
+            out_.note("run stage ended at t=" + format_real(summary.end_time) +
+                      ", the last whole step before the stop time " + format_real(stop) +
+                      " (the FMU cannot shorten a step)");
     }
     if (fatal_)
         return; // fmi2Fatal: no further call is allowed, not even fmi2FreeInstance

@@ -71,10 +71,11 @@ void write_json(std::ostream& out, const report& r) {
     out << "],\"run\":";
     if (r.run) {
         const auto& run = *r.run;
-        out << "{\"completed\":" << (run.completed ? "true" : "false") << ",\"ended\":" << json_string(run.ended)
-            << ",\"steps\":" << run.steps << ",\"start_time\":" << json_number(run.start_time)
-            << ",\"stop_time\":" << json_number(run.stop_time) << ",\"end_time\":" << json_number(run.end_time)
-            << "}";
+        out << "{\"completed\":" << (run.completed ? "true" : "false")
+            << ",\"ended\":" << json_string(run.ended) << ",\"steps\":" << run.steps
+            << ",\"start_time\":" << json_number(run.start_time)
+            << ",\"stop_time\":" << json_number(run.stop_time)
+            << ",\"end_time\":" << json_number(run.end_time) << "}";
     } else {
         out << "null";
     }

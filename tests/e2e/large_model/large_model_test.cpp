@@ -89,7 +89,8 @@ TEST_F(large_model, check_finds_nothing_and_runs_the_experiment) {
     RecordProperty("seconds", std::to_string(r.seconds));
     EXPECT_EQ(r.code, 0) << r.out.substr(0, 2000);
     EXPECT_NE(r.out.find("\"findings\":[]"), std::string::npos) << r.out.substr(0, 2000);
-    EXPECT_NE(r.out.find("\"run\":{\"completed\":true,\"ended\":\"stop time\",\"steps\":10,"), std::string::npos)
+    EXPECT_NE(r.out.find("\"run\":{\"completed\":true,\"ended\":\"stop time\",\"steps\":10,"),
+              std::string::npos)
         << r.out.substr(0, 2000);
 }
 

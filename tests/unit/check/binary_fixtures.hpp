@@ -121,8 +121,8 @@ inline std::string pe_dll(bool pe32_plus, std::uint16_t machine, const std::vect
 
 struct elf_symbol {
     std::string name;
-    std::string library; ///< for an undefined symbol with a version: "libc.so.6"
-    std::string version; ///< "GLIBC_2.34"; empty: no version
+    std::string library;  ///< for an undefined symbol with a version: "libc.so.6"
+    std::string version;  ///< "GLIBC_2.34"; empty: no version
     bool defined = false; ///< a function the object exports
 };
 
@@ -173,10 +173,12 @@ inline std::string elf_shared_object(const std::vector<elf_symbol>& symbols, std
         }
         verneed += need;
     }
-    const std::string shstrtab = std::string("\0.dynsym\0.dynstr\0.gnu.version\0.gnu.version_r\0.shstrtab\0", 55);
+    const std::string shstrtab =
+        std::string("\0.dynsym\0.dynstr\0.gnu.version\0.gnu.version_r\0.shstrtab\0", 55);
     std::string f(64, '\0');
-    f.replace(0, 4, "\x7f"
-                    "ELF");
+    f.replace(0, 4,
+              "\x7f"
+              "ELF");
     f[4] = 2; // ELFCLASS64
     f[5] = 1; // little-endian
     f[6] = 1;
@@ -226,8 +228,9 @@ inline std::string elf_shared_object(const std::vector<elf_symbol>& symbols, std
 /// An ELF32 header only (no sections): enough to tell its class and machine.
 inline std::string elf32_header(std::uint16_t machine) {
     std::string f(52, '\0');
-    f.replace(0, 4, "\x7f"
-                    "ELF");
+    f.replace(0, 4,
+              "\x7f"
+              "ELF");
     f[4] = 1;
     f[5] = 1;
     f[6] = 1;

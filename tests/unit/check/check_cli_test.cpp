@@ -86,9 +86,11 @@ TEST_F(check_cli, without_schema_a_note_says_the_xsd_rules_were_skipped) {
     const auto f = make("good.fmu", xml("check_good"), "check_good");
     auto r = cosim("check " + f.string());
     EXPECT_EQ(r.code, 0) << r.out;
-    EXPECT_NE(r.out.find("NOTE XSD validation (XS-001) skipped: no --schema DIR\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("NOTE XSD validation (XS-001) skipped: no --schema DIR\n"), std::string::npos)
+        << r.out;
     r = cosim("check " + f.string() + " --format json");
-    EXPECT_NE(r.out.find("\"notes\":[\"XSD validation (XS-001) skipped: no --schema DIR\","), std::string::npos)
+    EXPECT_NE(r.out.find("\"notes\":[\"XSD validation (XS-001) skipped: no --schema DIR\","),
+              std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("\"run\":{\"completed\":true,\"ended\":\"stop time\",\"steps\":10,\"start_time\":0,"
                          "\"stop_time\":1,\"end_time\":1}"),
@@ -105,7 +107,8 @@ TEST_F(check_cli, limits_and_floors_on_the_command_line) {
         << r.out;
     r = cosim("check " + f.string() + " --glibc-floor 2.0");
     EXPECT_EQ(r.code, 5) << r.out;
-    EXPECT_NE(r.out.find("ERROR PL-004 binaries/linux64/check_good.so: needs GLIBC_"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ERROR PL-004 binaries/linux64/check_good.so: needs GLIBC_"), std::string::npos)
+        << r.out;
     EXPECT_EQ(cosim("check " + f.string() + " --glibc-floor 2.1000").code, 0);
 }
 
@@ -164,7 +167,8 @@ TEST_F(check_cli, usage_and_input_errors) {
 TEST_F(check_cli, info_lists_the_platforms_an_fmu_carries) {
     const auto f = dir_ / "two.fmu";
     write_zip(f, {{"modelDescription.xml", xml("check_good")},
-                  {"binaries/linux64/check_good.so", read_file(fs::path(FLM_CHECK_LIB_DIR) / "check_good.so"), 0100755},
+                  {"binaries/linux64/check_good.so", read_file(fs::path(FLM_CHECK_LIB_DIR) / "check_good.so"),
+                   0100755},
                   {"binaries/win64/check_good.dll",
                    flm::check::test::pe_dll(true, 0x8664, flm::check::test::fmi2_functions())},
                   {"binaries/win32/readme.txt", "no binary here"}});
@@ -186,7 +190,8 @@ TEST_F(check_cli, our_fmus_exit_0) {
     const char* env_dir = std::getenv("FLM_CHECK_FMU_DIR");
     const fs::path fmus = env_dir != nullptr && *env_dir != '\0' ? fs::path(env_dir) : fs::path(FLM_FMU_DIR);
     const char* floor = std::getenv("FLM_CHECK_GLIBC_FLOOR");
-    const std::string floor_option = floor != nullptr && *floor != '\0' ? std::string(" --glibc-floor ") + floor : "";
+    const std::string floor_option =
+        floor != nullptr && *floor != '\0' ? std::string(" --glibc-floor ") + floor : "";
     std::stringstream in(FLM_CHECK_FMUS);
     std::string id;
     std::size_t n = 0;

@@ -420,13 +420,15 @@ std::vector<broken> broken_fixtures() {
     out.push_back({"PL-001",
                    [](check_rules& t) {
                        return t.fmu(xml_for("check_good"), "check_good",
-                                    {{"binaries/win64/other_name.dll", bin::pe_dll(true, 0x8664, bin::fmi2_functions())}});
+                                    {{"binaries/win64/other_name.dll",
+                                      bin::pe_dll(true, 0x8664, bin::fmi2_functions())}});
                    },
                    full});
     out.push_back({"PL-002",
                    [](check_rules& t) { // a 32-bit DLL in win64
                        return t.fmu(xml_for("check_good"), "check_good",
-                                    {{"binaries/win64/check_good.dll", bin::pe_dll(false, 0x14c, bin::fmi2_functions())}});
+                                    {{"binaries/win64/check_good.dll",
+                                      bin::pe_dll(false, 0x14c, bin::fmi2_functions())}});
                    },
                    full});
     out.push_back({"PL-003",
@@ -441,7 +443,8 @@ std::vector<broken> broken_fixtures() {
         // Every library of this host needs at least GLIBC_2.2.5 (x86-64's first version).
         flm::check::options floor;
         floor.glibc_floor = std::pair(2, 0);
-        out.push_back({"PL-004", [](check_rules& t) { return t.fmu(xml_for("check_good"), "check_good"); }, floor});
+        out.push_back(
+            {"PL-004", [](check_rules& t) { return t.fmu(xml_for("check_good"), "check_good"); }, floor});
     }
     return out;
 }
@@ -537,7 +540,8 @@ TEST_F(check_rules, good_fixture_is_clean_statically_with_schema_and_when_run) {
 // --- The run stage: the whole experiment, its limits, and the FMU asking to stop ---
 
 std::string ten_seconds(const std::string& id, const std::string& step = "0.5") {
-    return replace(xml_for(id), "stopTime=\"1\" stepSize=\"0.1\"", "stopTime=\"10\" stepSize=\"" + step + "\"");
+    return replace(xml_for(id), "stopTime=\"1\" stepSize=\"0.1\"",
+                   "stopTime=\"10\" stepSize=\"" + step + "\"");
 }
 
 TEST_F(check_rules, a_step_failing_late_in_the_experiment_is_an_error) {
@@ -545,7 +549,8 @@ TEST_F(check_rules, a_step_failing_late_in_the_experiment_is_an_error) {
     // to stop, so the FMU passed as clean.
     const auto r = flm::check::run_check(fmu(ten_seconds("check_fail_late"), "check_fail_late"));
     EXPECT_EQ(ids(r), std::set<std::string>{"RT-003"}) << dump(r);
-    EXPECT_NE(dump(r).find("fmi2DoStep returned fmi2Error at t=5: step at t=5 fails"), std::string::npos) << dump(r);
+    EXPECT_NE(dump(r).find("fmi2DoStep returned fmi2Error at t=5: step at t=5 fails"), std::string::npos)
+        << dump(r);
     ASSERT_TRUE(r.run.has_value());
     EXPECT_FALSE(r.run->completed);
     EXPECT_EQ(r.run->steps, 10u);
@@ -562,8 +567,9 @@ TEST_F(check_rules, max_steps_and_timeout_stop_the_run_and_say_so) {
     EXPECT_FALSE(r.run->completed);
     EXPECT_EQ(r.run->ended, "--max-steps");
     EXPECT_EQ(r.run->steps, 3u);
-    EXPECT_EQ(notes_with(r, "run stage stopped by --max-steps 3 at t=0.30000000000000004, before the stop time 1"),
-              1u)
+    EXPECT_EQ(
+        notes_with(r, "run stage stopped by --max-steps 3 at t=0.30000000000000004, before the stop time 1"),
+        1u)
         << dump(r);
     o = {};
     o.timeout = 1e-9; // checked between steps: the run ends after at most one
@@ -651,11 +657,15 @@ TEST_F(check_rules, reference_fmu_traits_pass_with_a_completed_run) {
                      "<Unknown index=\"5\" dependencies=\"2 3 4\"/>"),
              "check_good"),
          {"MS-010"}},
-        {"an extra/ folder (FMI 2.0.2)", fmu(xml_for("check_good"), "check_good", {{"extra/org.example/notes.txt", "x"}}),
+        {"an extra/ folder (FMI 2.0.2)",
+         fmu(xml_for("check_good"), "check_good", {{"extra/org.example/notes.txt", "x"}}),
          {}},
         {"a model asking to stop at t = 9 with fmi2Discard and fmi2Terminated (Stair)",
-         fmu(ten_seconds("check_stop_at_9", "1"), "check_stop_at_9"), {}},
-        {"String, Boolean, Integer and Enumeration variables (Feedthrough)", fmu(types_xml, "check_good"), {}},
+         fmu(ten_seconds("check_stop_at_9", "1"), "check_stop_at_9"),
+         {}},
+        {"String, Boolean, Integer and Enumeration variables (Feedthrough)",
+         fmu(types_xml, "check_good"),
+         {}},
         {"an event-like Integer counter (Stair)", fmu(counter_xml, "check_counter"), {}},
     };
     flm::check::options with_schema;

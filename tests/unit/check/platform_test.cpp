@@ -57,8 +57,9 @@ TEST(elf_reader, reads_the_glibc_versions_each_symbol_needs) {
     for (const auto& n : img.needs)
         for (const auto& s : n.symbols)
             needs.insert(n.library + ":" + s + "@" + n.version);
-    EXPECT_EQ(needs, (std::set<std::string>{"libc.so.6:calloc@GLIBC_2.2.5", "libc.so.6:arc4random@GLIBC_2.36",
-                                            "libc.so.6:pthread_once@GLIBC_2.34", "libm.so.6:pow@GLIBC_2.29"}));
+    EXPECT_EQ(needs,
+              (std::set<std::string>{"libc.so.6:calloc@GLIBC_2.2.5", "libc.so.6:arc4random@GLIBC_2.36",
+                                     "libc.so.6:pthread_once@GLIBC_2.34", "libm.so.6:pow@GLIBC_2.29"}));
     const auto* newest = flm::master::newest_glibc(img);
     ASSERT_NE(newest, nullptr);
     EXPECT_EQ(newest->version, "GLIBC_2.36");
@@ -78,7 +79,8 @@ TEST(elf_reader, reads_a_real_shared_library_of_this_host) {
     bool calloc_versioned = false;
     for (const auto& n : img.needs)
         for (const auto& s : n.symbols)
-            calloc_versioned |= s == "calloc" && n.library == "libc.so.6" && n.version.rfind("GLIBC_2.", 0) == 0;
+            calloc_versioned |=
+                s == "calloc" && n.library == "libc.so.6" && n.version.rfind("GLIBC_2.", 0) == 0;
     EXPECT_TRUE(calloc_versioned);
 }
 
@@ -95,7 +97,8 @@ TEST(glibc_version, parses_versions_and_refuses_other_text) {
 
 TEST(binary_readers, hostile_bytes_are_problems_not_crashes) {
     const std::string pe = bin::pe_dll(true, 0x8664, bin::fmi2_functions());
-    const std::string elf = bin::elf_shared_object({{"calloc", "libc.so.6", "GLIBC_2.2.5"}, {"f", "", "", true}});
+    const std::string elf =
+        bin::elf_shared_object({{"calloc", "libc.so.6", "GLIBC_2.2.5"}, {"f", "", "", true}});
     for (const std::string* file : {&pe, &elf}) {
         // Every prefix, and every byte flipped to 0xFF: each read stays inside the bytes (ASan
         // in CI would see it otherwise), and a result is either readable or names its problem.
@@ -167,10 +170,12 @@ protected:
 };
 
 TEST_F(check_platforms, a_win64_only_fmu_is_a_note_not_an_error) {
-    const auto r = flm::check::run_check(fmu({{"binaries/win64/m.dll", bin::pe_dll(true, 0x8664, bin::fmi2_functions())}}));
+    const auto r = flm::check::run_check(
+        fmu({{"binaries/win64/m.dll", bin::pe_dll(true, 0x8664, bin::fmi2_functions())}}));
     EXPECT_TRUE(r.findings.empty()) << text_of(r);
     EXPECT_FALSE(r.run.has_value());
-    EXPECT_NE(text_of(r).find("NOTE run stage skipped: no linux64 binary (the FMU carries win64)\n"), std::string::npos)
+    EXPECT_NE(text_of(r).find("NOTE run stage skipped: no linux64 binary (the FMU carries win64)\n"),
+              std::string::npos)
         << text_of(r);
 }
 
@@ -194,14 +199,16 @@ TEST_F(check_platforms, glibc_floor_names_the_symbols_above_it) {
         ids.insert(x.rule_id);
     // ELF64 in linux32: the wrong class (PL-002); without --glibc-floor the version is only noted.
     EXPECT_EQ(ids, std::set<std::string>{"PL-002"}) << text_of(r);
-    EXPECT_NE(text_of(r).find("NOTE binaries/linux32/m.so needs GLIBC_2.36 (its newest glibc symbol version)"),
-              std::string::npos)
+    EXPECT_NE(
+        text_of(r).find("NOTE binaries/linux32/m.so needs GLIBC_2.36 (its newest glibc symbol version)"),
+        std::string::npos)
         << text_of(r);
     o.glibc_floor = std::pair(2, 28);
     r = flm::check::run_check(f, o);
-    EXPECT_NE(text_of(r).find("ERROR PL-004 binaries/linux32/m.so: needs GLIBC_2.36, newer than the floor 2.28: "
-                              "arc4random@GLIBC_2.36, pow@GLIBC_2.29\n"),
-              std::string::npos)
+    EXPECT_NE(
+        text_of(r).find("ERROR PL-004 binaries/linux32/m.so: needs GLIBC_2.36, newer than the floor 2.28: "
+                        "arc4random@GLIBC_2.36, pow@GLIBC_2.29\n"),
+        std::string::npos)
         << text_of(r);
     o.glibc_floor = std::pair(2, 36);
     r = flm::check::run_check(f, o);
@@ -214,7 +221,8 @@ TEST_F(check_platforms, a_linux32_elf32_i386_is_accepted_and_garbage_is_not) {
     r = flm::check::run_check(fmu({{"binaries/win64/m.dll", "MZ\x90" + std::string(500, '\0')}}));
     ASSERT_EQ(r.findings.size(), 1u) << text_of(r);
     EXPECT_EQ(r.findings[0].rule_id, "PL-002");
-    EXPECT_NE(r.findings[0].message.find("is unreadable (an MZ file without a PE header); win64 needs a PE32+ AMD64 DLL"),
+    EXPECT_NE(r.findings[0].message.find(
+                  "is unreadable (an MZ file without a PE header); win64 needs a PE32+ AMD64 DLL"),
               std::string::npos)
         << text_of(r);
 }

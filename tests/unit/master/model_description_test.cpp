@@ -207,3 +207,177 @@ TEST_F(md_test, input_needs_start) {
 }
 
 } // namespace
+
+// --- The reader and its diagnostics sink ---
+
+namespace {
+
+struct collected {
+    std::string rule;
+    long line;
+    bool fatal;
+    std::string message;
+    bool operator==(const collected& o) const { return rule == o.rule && line == o.line && fatal == o.fatal; }
+};
+
+std::ostream& operator<<(std::ostream& out, const collected& c) {
+    return out << c.rule << "@" << c.line << (c.fatal ? " fatal" : "") << ": " << c.message;
+}
+
+class collecting_sink final : public diagnostics_sink {
+public:
+    void report(const diagnostic& d) override { found.push_back({d.rule_id(), d.line, d.fatal, d.message}); }
+    std::vector<collected> found;
+};
+
+std::vector<collected> findings_of(const std::string& xml, const reader_options& options = {}) {
+    collecting_sink sink;
+    read_model_description_text(xml, "m.xml", sink, options);
+    return sink.found;
+}
+
+// Violations an importer can run with: check reports them, the master does not stop.
+const std::string tolerable = R"(<ModelVariables>
+<ScalarVariable name="u" valueReference="1" causality="input"><Real start="0" min="1"/></ScalarVariable>
+<ScalarVariable name="y" valueReference="2" causality="output"><Real/></ScalarVariable>
+<ScalarVariable name="z" valueReference="3" causality="output"><Real/></ScalarVariable>
+<ScalarVariable name="w" valueReference="4"><Real/></ScalarVariable>
+</ModelVariables>
+<ModelStructure><Outputs><Unknown index="2" dependencies="4"/></Outputs></ModelStructure>)";
+
+} // namespace
+
+TEST_F(md_test, the_reader_reports_every_finding_with_its_rule_line_and_fatality) {
+    const auto found = findings_of(document(tolerable));
+    // start 0 below min 1 (line 5), output z not in <Outputs>, y depending on the local w (line 10),
+    // and no <InitialUnknowns> although y and z are initial unknowns.
+    EXPECT_EQ(found, (std::vector<collected>{{"MD-021", 5, false, ""},
+                                             {"MS-004", 10, false, ""},
+                                             {"MS-001", 10, false, ""},
+                                             {"MS-009", 10, false, ""}}));
+    // The master runs with them: no exception, the description as written.
+    const auto md = parse_model_description_text(document(tolerable), "m.xml");
+    EXPECT_EQ(md.variables.size(), 4u);
+    ASSERT_EQ(md.outputs.size(), 1u);
+    EXPECT_EQ(md.outputs[0].dependencies, (std::vector<std::size_t>{4}));
+}
+
+TEST_F(md_test, the_master_stops_at_the_first_fatal_finding) {
+    const std::string two_fatal = document(
+        "<ModelVariables>\n"
+        "<ScalarVariable name=\"a\" valueReference=\"x\"><Real/></ScalarVariable>\n"
+        "<ScalarVariable name=\"b\" valueReference=\"1\" causality=\"sideways\"><Real/></ScalarVariable>\n"
+        "</ModelVariables><ModelStructure/>");
+    const auto found = findings_of(two_fatal);
+    ASSERT_EQ(found.size(), 2u);
+    EXPECT_EQ(found[0], (collected{"MD-005", 5, true, ""}));
+    EXPECT_EQ(found[1], (collected{"MD-005", 6, true, ""}));
+    expect_error(two_fatal, 5, "valueReference='x' is not an unsigned 32-bit integer");
+}
+
+TEST_F(md_test, lookups_by_name_and_value_reference) {
+    const auto md = parse_model_description(write(document(R"(<ModelVariables>
+<ScalarVariable name="b" valueReference="7" causality="output"><Real/></ScalarVariable>
+<ScalarVariable name="a" valueReference="7"><Real/></ScalarVariable>
+<ScalarVariable name="c" valueReference="7" causality="output"><Integer/></ScalarVariable>
+<ScalarVariable name="d" valueReference="7"><Real/></ScalarVariable>
+</ModelVariables>
+<ModelStructure><Outputs><Unknown index="1"/><Unknown index="3"/></Outputs></ModelStructure>)")));
+    EXPECT_EQ(md.index_of("a"), 2u);
+    EXPECT_EQ(md.index_of("d"), 4u);
+    EXPECT_EQ(md.index_of("e"), 0u);
+    EXPECT_EQ(md.find("c"), &md.variables[2]);
+    EXPECT_EQ(md.aliases(4), (std::vector<std::size_t>{1, 2, 4})); // the Integer c is another value class
+    EXPECT_EQ(md.aliases(3), (std::vector<std::size_t>{3}));
+    EXPECT_TRUE(md.aliases(0).empty());
+    EXPECT_TRUE(md.aliases(5).empty());
+    EXPECT_EQ(md.variables[3].alias_of, 1u);
+    // A description changed by hand is searched linearly until build_index() is called again.
+    auto changed = md;
+    changed.variables.push_back(changed.variables[0]);
+    changed.variables.back().name = "e";
+    EXPECT_EQ(changed.index_of("e"), 5u);
+    EXPECT_EQ(changed.aliases(1), (std::vector<std::size_t>{1, 2, 4, 5}));
+    changed.build_index();
+    EXPECT_EQ(changed.index_of("e"), 5u);
+    EXPECT_EQ(changed.aliases(5), (std::vector<std::size_t>{1, 2, 4, 5}));
+}
+
+TEST_F(md_test, derivatives_and_model_structure_lists_are_read) {
+    const auto md = parse_model_description_text(document(R"(<ModelVariables>
+<ScalarVariable name="x" valueReference="1" causality="output" initial="exact"><Real start="1"/></ScalarVariable>
+<ScalarVariable name="der_x" valueReference="2"><Real derivative="1"/></ScalarVariable>
+<ScalarVariable name="g" valueReference="3" causality="parameter" variability="fixed"><Real start="9.81"/></ScalarVariable>
+</ModelVariables>
+<ModelStructure><Outputs><Unknown index="1" dependencies="1"/></Outputs>
+<Derivatives><Unknown index="2" dependencies="1 3"/></Derivatives>
+<InitialUnknowns><Unknown index="2" dependencies="1 3"/></InitialUnknowns></ModelStructure>)"),
+                                                 "m.xml");
+    EXPECT_EQ(md.variables[1].derivative_of, 1u);
+    EXPECT_FALSE(md.variables[0].derivative_of.has_value());
+    ASSERT_EQ(md.derivatives.size(), 1u);
+    EXPECT_EQ(md.derivatives[0].dependencies, (std::vector<std::size_t>{1, 3}));
+    ASSERT_EQ(md.initial_unknowns.size(), 1u);
+    EXPECT_EQ(md.initial_unknowns[0].index, 2u);
+}
+
+TEST_F(md_test, an_attribute_beyond_libxml2s_10_MB_limit_is_read) {
+    // Without XML_PARSE_HUGE libxml2 refuses it ("AttValue length too long"); a description of
+    // 10^6 dependencies has one legitimately.
+    const std::string big(11'000'000, 'd');
+    const auto md = parse_model_description_text(
+        document("<ModelVariables><ScalarVariable name=\"y\" valueReference=\"1\" description=\"" + big +
+                 "\"><Real/></ScalarVariable></ModelVariables><ModelStructure/>"),
+        "m.xml");
+    ASSERT_EQ(md.variables.size(), 1u);
+    EXPECT_EQ(md.variables[0].description.size(), big.size());
+}
+
+TEST_F(md_test, our_own_bounds_replace_libxml2s) {
+    reader_options o;
+    o.limits.max_elements = 5;
+    auto found = findings_of(document(simple_vars), o);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].rule, "MD-001");
+    EXPECT_TRUE(found[0].fatal);
+    EXPECT_EQ(found[0].message, "more than 5 elements (the reader's limit)");
+    o = {};
+    o.limits.max_dependencies = 2;
+    found = findings_of(
+        document(
+            "<ModelVariables>\n"
+            "<ScalarVariable name=\"u\" valueReference=\"1\" causality=\"input\"><Real "
+            "start=\"0\"/></ScalarVariable>\n"
+            "<ScalarVariable name=\"y\" valueReference=\"2\" causality=\"output\"><Real/></ScalarVariable>\n"
+            "</ModelVariables><ModelStructure><Outputs>\n"
+            "<Unknown index=\"2\" dependencies=\"1 1 1\"/></Outputs></ModelStructure>"),
+        o);
+    ASSERT_FALSE(found.empty());
+    EXPECT_EQ(found[0], (collected{"MD-001", 8, true, ""}));
+    EXPECT_EQ(found[0].message, "more than 2 dependency indices in <ModelStructure> (the reader's limit)");
+    o = {};
+    o.limits.max_bytes = 100;
+    found = findings_of(document(simple_vars), o);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].rule, "MD-001");
+}
+
+TEST_F(md_test, a_doctype_in_utf16_is_refused_before_its_subset_is_read) {
+    // The text search for "<!DOCTYPE" cannot see UTF-16; libxml2's DOCTYPE callback stops the
+    // parser before the internal subset (and its entities) is read.
+    auto utf16 = [](const std::string& ascii) {
+        std::string out = "\xFF\xFE";
+        for (char c : ascii) {
+            out += c;
+            out += '\0';
+        }
+        return out;
+    };
+    expect_error(utf16("<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n<!DOCTYPE x [<!ENTITY a \"aaaa\">]>\n"
+                       "<fmiModelDescription/>"),
+                 2, "DOCTYPE declarations are not allowed");
+    // Without one, UTF-16 is read like UTF-8.
+    const auto md = parse_model_description_text(utf16(document(simple_vars)), "m.xml");
+    EXPECT_EQ(md.variables.size(), 2u);
+    EXPECT_EQ(md.variables[1].name, "y");
+}

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -161,7 +162,9 @@ struct model_description {
 
 private:
     friend struct detail::model_description_access;
-    std::vector<std::size_t> by_name_;      ///< 0-based indices sorted by name
+    /// (hash of the name, 0-based index), sorted: integers compare faster than names, and equal
+    /// hashes are resolved by comparing the names.
+    std::vector<std::pair<std::uint64_t, std::size_t>> by_name_;
     std::vector<std::size_t> by_reference_; ///< 0-based indices sorted by (value class, vr, index)
 };
 
@@ -170,9 +173,9 @@ private:
 /// is legitimate); these bounds take their place, so memory stays within a few times the file's
 /// size. A description beyond them is refused (MD-001, fatal).
 struct model_description_limits {
-    std::size_t max_bytes = std::size_t{256} << 20;    ///< the file (256 MiB)
-    std::size_t max_elements = 8'000'000;              ///< XML elements, about 2.5 million variables
-    std::size_t max_attributes = 32'000'000;           ///< XML attributes
+    std::size_t max_bytes = std::size_t{256} << 20;      ///< the file (256 MiB)
+    std::size_t max_elements = 8'000'000;                ///< XML elements, about 2.5 million variables
+    std::size_t max_attributes = 32'000'000;             ///< XML attributes
     std::size_t max_dependencies = std::size_t{1} << 25; ///< indices in all dependencies lists (32 Mi)
 };
 

@@ -17,9 +17,9 @@ namespace flm::master {
 struct binary_image {
     enum class format { unknown, pe, elf };
     format kind = format::unknown;
-    std::string problem;        ///< why the headers cannot be read (then kind is unknown)
-    bool is_64bit = false;      ///< PE32+ or ELFCLASS64
-    std::uint16_t machine = 0;  ///< PE: IMAGE_FILE_MACHINE_*; ELF: e_machine
+    std::string problem;         ///< why the headers cannot be read (then kind is unknown)
+    bool is_64bit = false;       ///< PE32+ or ELFCLASS64
+    std::uint16_t machine = 0;   ///< PE: IMAGE_FILE_MACHINE_*; ELF: e_machine
     bool shared_library = false; ///< PE: IMAGE_FILE_DLL; ELF: ET_DYN
     /// PE: the names of the export table. ELF: the defined global functions of .dynsym.
     std::vector<std::string> exports;
@@ -37,7 +37,8 @@ struct binary_image {
 /// Reads the headers of a PE or ELF file held in memory.
 binary_image read_binary_image(std::string_view bytes);
 /// Reads `file` (at most `max_bytes`) and its headers; a file that cannot be read is a problem.
-binary_image read_binary_file(const std::filesystem::path& file, std::uintmax_t max_bytes = std::uintmax_t{1} << 30);
+binary_image read_binary_file(const std::filesystem::path& file,
+                              std::uintmax_t max_bytes = std::uintmax_t{1} << 30);
 
 /// "PE32+ AMD64 DLL", "ELF64 x86-64 shared object", "not a PE or ELF file (...)".
 std::string describe(const binary_image& image);

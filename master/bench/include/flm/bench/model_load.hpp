@@ -28,7 +28,7 @@ struct load_result {
 load_result time_model_load(const std::filesystem::path& xml);
 
 /// Writes large_model_description(variables) to `scratch_xml`, loads it `repeat` times, removes
-/// it, and returns the load with the median CPU time.
+/// it, and returns the load with the least CPU time.
 load_result measure_model_load(std::size_t variables, const std::filesystem::path& scratch_xml, int repeat);
 
 } // namespace flm::bench
