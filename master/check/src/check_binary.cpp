@@ -374,10 +374,15 @@ void run::go() {
         if (s == fmi2Discard) {
             if (!asked_to_stop(t))
                 break;
-            // The FMU asked to stop: a clean end of the run at t, as fmusim and FMPy end it.
+            // The FMU asked to stop: a clean end of the run where it got to (its last successful
+            // time, when it says one within the step, else the step's start), as fmusim and FMPy end it.
             stopped_by_fmu = true;
             summary.end_time = t;
-            ok = read_outputs(t);
+            fmi2Real reached = t;
+            if (fn_.getRealStatus != nullptr && fn_.getRealStatus(c_, fmi2LastSuccessfulTime, &reached) == fmi2OK &&
+                reached >= t && reached <= t + step)
+                summary.end_time = reached;
+            ok = read_outputs(summary.end_time);
             break;
         }
         ok = status("RT-003", "fmi2DoStep", s, t) && read_outputs(t + step);
