@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "flm/bench/machine.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
 #include "flm/master/observers.hpp"
@@ -17,12 +18,6 @@
 namespace flm::bench {
 
 namespace {
-
-double thread_cpu_seconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 csv_rows_result per_row(long long rows, double cpu_seconds, std::chrono::steady_clock::duration wall) {
     csv_rows_result r;

@@ -1,5 +1,6 @@
 #include "flm/bench/machine.hpp"
 
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <sys/resource.h>
@@ -63,6 +64,12 @@ bool reset_peak_rss() {
     out << "5";
     out.flush();
     return static_cast<bool>(out);
+}
+
+double thread_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 } // namespace flm::bench

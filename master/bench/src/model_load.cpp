@@ -2,22 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <fstream>
 #include <vector>
 
+#include "flm/bench/machine.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/model_description.hpp"
 
 namespace flm::bench {
 
 namespace {
-
-double thread_cpu_seconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 /// "u12": built by appending (GCC 12 warns falsely on "literal" + std::string&& at -O3).
 std::string indexed(const char* prefix, std::size_t i) {

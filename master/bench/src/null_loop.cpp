@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "flm/bench/machine.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
 #include "flm/master/observers.hpp"
@@ -21,12 +22,6 @@ std::string channel(const char* prefix, int i) {
     std::string s(prefix);
     s += static_cast<char>('0' + i);
     return s;
-}
-
-double thread_cpu_seconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 /// Counts samples without keeping them, beside the sink under test.

@@ -379,8 +379,9 @@ void run::go() {
             stopped_by_fmu = true;
             summary.end_time = t;
             fmi2Real reached = t;
-            if (fn_.getRealStatus != nullptr && fn_.getRealStatus(c_, fmi2LastSuccessfulTime, &reached) == fmi2OK &&
-                reached >= t && reached <= t + step)
+            if (fn_.getRealStatus != nullptr &&
+                fn_.getRealStatus(c_, fmi2LastSuccessfulTime, &reached) == fmi2OK && reached >= t &&
+                reached <= t + step)
                 summary.end_time = reached;
             ok = read_outputs(summary.end_time);
             break;

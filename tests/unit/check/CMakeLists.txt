@@ -1,7 +1,7 @@
 # Tests of flm_check (`flm-cosim check`): one generated broken fixture per rule (label unit), our
 # FMUs and the foreign-style fixtures clean, and the CLI (label e2e).
 set(check_ids check_good check_no_dostep check_bad_version check_null_instance check_fail_init
-    check_fail_step check_fail_late check_nan_output check_fail_terminate check_discard check_stop_at_9 check_counter)
+    check_fail_step check_fail_late check_nan_output check_fail_terminate check_discard check_counter)
 set(check_lib_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
 set(check_libs)
 foreach(id ${check_ids})

@@ -660,9 +660,6 @@ TEST_F(check_rules, reference_fmu_traits_pass_with_a_completed_run) {
         {"an extra/ folder (FMI 2.0.2)",
          fmu(xml_for("check_good"), "check_good", {{"extra/org.example/notes.txt", "x"}}),
          {}},
-        {"a model asking to stop at t = 9 with fmi2Discard and fmi2Terminated (Stair)",
-         fmu(ten_seconds("check_stop_at_9", "1"), "check_stop_at_9"),
-         {}},
         {"String, Boolean, Integer and Enumeration variables (Feedthrough)",
          fmu(types_xml, "check_good"),
          {}},
@@ -679,12 +676,6 @@ TEST_F(check_rules, reference_fmu_traits_pass_with_a_completed_run) {
             EXPECT_TRUE(completed(r)) << dump(r);
         }
     }
-    const auto stair = flm::check::run_check(traits[2].file);
-    ASSERT_TRUE(stair.run.has_value());
-    EXPECT_EQ(stair.run->ended, "the FMU asked to stop");
-    EXPECT_EQ(stair.run->end_time, 9.0);
-    EXPECT_EQ(stair.run->steps, 9u);
-    EXPECT_EQ(notes_with(stair, "run stage ended at t=9 of 0..10: the FMU asked to stop"), 1u) << dump(stair);
 }
 
 TEST_F(check_rules, collects_every_model_description_violation_not_the_first) {
@@ -871,6 +862,24 @@ TEST_F(check_rules, our_fmus_are_clean) {
 }
 
 #ifdef FLM_HAVE_MASTER_FIXTURES
+// The Reference FMU Stair's trait: a model that asks to stop at t = 9 of 0..10 s with fmi2Discard
+// and fmi2Terminated (tests/fixtures/stair_stop, the run loop's fixture). Before, check reported
+// it as an RT-003 error.
+TEST_F(check_rules, a_model_asking_to_stop_ends_the_run_cleanly) {
+    const auto file = flm::master::test::fixture("stair_stop.fmu");
+    flm::check::options with_schema;
+    with_schema.schema_dir = FLM_SCHEMA_DIR;
+    for (const auto& o : {flm::check::options{}, with_schema}) {
+        const auto r = flm::check::run_check(file, o);
+        EXPECT_TRUE(r.findings.empty()) << dump(r);
+        ASSERT_TRUE(completed(r)) << dump(r);
+        EXPECT_EQ(r.run->ended, "the FMU asked to stop");
+        EXPECT_EQ(r.run->end_time, 9.0); // its fmi2LastSuccessfulTime
+        EXPECT_EQ(r.run->steps, 45u);    // 0..9 in steps of 0.2; the step from t = 9 is discarded
+        EXPECT_EQ(notes_with(r, "run stage ended at t=9 of 0..10: the FMU asked to stop"), 1u) << dump(r);
+    }
+}
+
 TEST_F(check_rules, foreign_style_fixtures_pass_clean) {
     for (const char* id : {"foreign_gain", "foreign_integrator"}) {
         SCOPED_TRACE(id);

@@ -18,4 +18,8 @@ long long peak_rss_kib();
 /// that the next peak_rss_kib() is the peak of what ran since. False when the kernel refuses.
 bool reset_peak_rss();
 
+/// CPU time of the calling thread in seconds (CLOCK_THREAD_CPUTIME_ID): on a shared machine a
+/// steadier figure than wall time, which also counts the other processes' turns.
+double thread_cpu_seconds();
+
 } // namespace flm::bench
