@@ -11,8 +11,13 @@ add_library(flm_master STATIC
   src/slave_protocol.cpp
   src/slave_server.cpp
   src/isolated_slave.cpp
+  src/input_file.cpp
+  src/units.cpp
+  src/value_transform.cpp
   src/system.cpp
+  src/ssp_xml.cpp
   src/ssp_reader.cpp
+  src/ssp_build.cpp
   src/fixed_step_algorithm.cpp
   src/input_csv.cpp
   src/observers/csv_writer.cpp
@@ -32,7 +37,8 @@ add_library(flm_cli STATIC
   app/cmd_info.cpp
   app/cmd_simulate.cpp
   app/cmd_run.cpp
-  app/cmd_slave.cpp)
+  app/cmd_slave.cpp
+  app/system_info.cpp)
 target_include_directories(flm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/app/include)
 target_link_libraries(flm_cli PUBLIC flm_master PRIVATE flm_warnings)
 

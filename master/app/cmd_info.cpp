@@ -3,9 +3,11 @@
 #include <iostream>
 
 #include "flm/cli/arguments.hpp"
+#include "flm/cli/common.hpp"
 #include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/fmu_archive.hpp"
+#include "flm/master/input_file.hpp"
 #include "flm/master/model_description.hpp"
 #include "flm/master/number_format.hpp"
 
@@ -53,20 +55,24 @@ void print_table(const std::vector<std::vector<std::string>>& rows) {
 int run_info(const std::vector<std::string>& argv) {
     const std::vector<option_spec> specs;
     const auto args = parse_args(argv, specs);
-    const std::string usage = "flm-cosim info MODEL.fmu";
+    const std::string usage = "flm-cosim info MODEL.fmu|SYSTEM.ssd|SYSTEM.ssp";
     if (args.help) {
         std::cout << help_text(usage,
                                "Prints the FMU's attributes, co-simulation capabilities, a table of its\n"
-                               "variables and its default experiment. Runs no FMU code.",
+                               "variables and its default experiment. For a system file: its components,\n"
+                               "connections and times, and the step size `run` would use and from where.\n"
+                               "Runs no FMU code.",
                                specs);
         return 0;
     }
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
     const std::filesystem::path file = args.positional.front();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw error(errc::bad_archive, file.string() + ": no such FMU file");
+    if (const auto ext = file.extension(); ext == ".ssd" || ext == ".ssp") {
+        print_system_info(file, std::cout);
+        return 0;
+    }
+    check_input_file(file, errc::bad_archive, "an FMU file");
     const extracted_archive archive(file, "modelDescription.xml");
     const model_description md = parse_model_description(archive.root() / "modelDescription.xml",
                                                          file.string() + "/modelDescription.xml");

@@ -23,10 +23,16 @@ int run_run(const std::vector<std::string>& argv) {
             usage,
             "Runs a system of co-simulation FMUs described in SSP 1.0 (the subset in master/README.md).\n"
             "Times: --start-time/--stop-time, else the file's ssd:DefaultExperiment (start default 0).\n"
-            "Step: --step-size, else the org.flm-fmu stepSize annotation, else the FMUs' DefaultExperiment\n"
-            "stepSize if they agree. Columns are `<instance>.<variable>`. Transfers are Gauss-Seidel in\n"
-            "dependency order (no delay along direct feedthrough) unless --jacobi is given.\n"
-            "--set takes instance.variable=value.\n"
+            "Step: --step-size, else the org.flm-fmu stepSize annotation, else OSP's osp:FixedStepAlgorithm\n"
+            "baseStepSize, else the FMUs' DefaultExperiment stepSize if they agree (`flm-cosim info` on the\n"
+            "file prints the choice). Columns are `<instance>.<variable>` (`sub.comp.var` in nested "
+            "systems).\n"
+            "Transfers are Gauss-Seidel in dependency order (no delay along direct feedthrough) unless\n"
+            "--jacobi is given. --set takes instance.variable=value. --input-file columns are\n"
+            "instance.variable; Real inputs are interpolated linearly between rows (--input-interpolation\n"
+            "hold: the last row at or before t), others held; a time given twice is a jump.\n"
+            "A stop time less than 1e-9 steps after the start, or a step larger than the interval when an\n"
+            "FMU cannot shorten it, is a usage error.\n"
             "FMU code runs inside this process and is trusted; --isolate gives each instance a child "
             "process.",
             specs);
@@ -35,17 +41,15 @@ int run_run(const std::vector<std::string>& argv) {
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
     const std::filesystem::path file = args.positional.front();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw error(errc::bad_system, file.string() + ": no such file");
     instance_factory instances(args);
     const system_file sf = read_system_file(file);
-    for (const auto& n : sf.notices)
+    std::vector<std::string> notices = sf.notices;
+    system_structure sys = build_system(
+        sf, [&](const std::filesystem::path& p) { return instances.description(p); }, &notices);
+    for (const auto& n : notices)
         std::cerr << n << "\n";
-
-    system_structure sys =
-        build_system(sf, [&](const std::filesystem::path& p) { return instances.description(p); });
     apply_sets(sys, args, "");
+    auto inputs = input_schedule_from(args, sys, false);
 
     experiment ex;
     ex.start_time = args.real("start-time").value_or(sf.start_time.value_or(0.0));
@@ -61,6 +65,7 @@ int run_run(const std::vector<std::string>& argv) {
     ex.jacobi = args.flag("jacobi");
     if (auto t = args.real("timeout"))
         ex.timeout = std::chrono::duration<double>(*t);
+    check_interval(ex, sys);
 
     const auto recorded = choose_recorded(sys, args, false);
     const auto output = args.text("output-file").value_or(default_output(file).string());
@@ -79,6 +84,8 @@ int run_run(const std::vector<std::string>& argv) {
     }
     fixed_step_algorithm& algo = *algo_ptr;
     algo.set_recorded(recorded);
+    if (inputs)
+        algo.set_external_inputs([&](double t, bool) { inputs->apply(raw, t); });
     run_to_csv(algo, output);
     return 0;
 }

@@ -14,8 +14,6 @@ using namespace flm::master;
 
 int run_simulate(const std::vector<std::string>& argv) {
     auto specs = common_options();
-    specs.insert(specs.begin(),
-                 {"input-file", "FILE", "input CSV: a 'time' column and one column per input"});
     const auto args = parse_args(argv, specs);
     const std::string usage = "flm-cosim simulate MODEL.fmu [options]";
     if (args.help) {
@@ -23,8 +21,12 @@ int run_simulate(const std::vector<std::string>& argv) {
             usage,
             "Simulates one co-simulation FMU alone. Defaults: start and stop time and step size from the\n"
             "FMU's DefaultExperiment, else 0, 1 and (stop - start)/500. The CSV has `time` and one column\n"
-            "per output (`<variable>`). Inputs from --input-file are held constant from each row's time\n"
-            "until the next row (zero-order hold); before the first row they keep their start values.\n"
+            "per output (`<variable>`; outputs sharing a value reference under every name unless\n"
+            "--no-aliases). Inputs from --input-file: Real ones interpolated linearly between rows\n"
+            "(--input-interpolation hold: the last row at or before t), others held; a time given twice is\n"
+            "a jump; after the last row the last values stay, before the first row the start values.\n"
+            "A stop time less than 1e-9 steps after the start, or a step larger than the interval when the\n"
+            "FMU cannot shorten it, is a usage error.\n"
             "FMU code runs inside this process and is trusted; --isolate gives each instance a child "
             "process.",
             specs);
@@ -50,10 +52,8 @@ int run_simulate(const std::vector<std::string>& argv) {
     ex.output_interval = args.real("output-interval");
     if (auto t = args.real("timeout"))
         ex.timeout = std::chrono::duration<double>(*t);
-
-    std::optional<input_schedule> inputs;
-    if (auto in = args.text("input-file"))
-        inputs.emplace(read_input_csv(*in), md);
+    check_interval(ex, sys);
+    auto inputs = input_schedule_from(args, sys, true);
 
     const auto recorded = choose_recorded(sys, args, true);
     const auto output = args.text("output-file").value_or(default_output(file).string());

@@ -6,7 +6,8 @@ add_library(flm_bench STATIC
   src/null_loop.cpp
   src/long_run.cpp
   src/machine.cpp
-  src/paper_timing.cpp)
+  src/paper_timing.cpp
+  src/system_build.cpp)
 target_include_directories(flm_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_bench PUBLIC flm_master PRIVATE flm_warnings)
 target_compile_features(flm_bench PUBLIC cxx_std_20)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
@@ -94,40 +95,55 @@ fixed_step_algorithm::fixed_step_algorithm(const system_structure& sys, std::vec
         return op.kind == transfer_op::get ? op.var.instance : conns[op.connection].target.instance;
     };
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> slot_of;
+    std::unordered_map<std::size_t, std::size_t> batch_of; // instance -> its batch in the current run
+    std::vector<std::size_t> batch_instance;               // instance of each batch of the current run
     for (std::size_t run = 0; run < order_.size();) {
         std::size_t end = run;
         while (end < order_.size() && order_[end].kind == order_[run].kind)
             ++end;
-        std::vector<std::size_t> instances; // in order of first appearance in the run
-        for (std::size_t k = run; k < end; ++k)
-            if (std::find(instances.begin(), instances.end(), instance_of(order_[k])) == instances.end())
-                instances.push_back(instance_of(order_[k]));
-        for (std::size_t inst : instances) {
-            transfer_batch b;
-            b.target = slaves_[inst];
-            b.is_get = order_[run].kind == transfer_op::get;
-            b.first_slot = slot_of.size();
-            for (std::size_t k = run; k < end; ++k) {
-                const auto& op = order_[k];
-                if (instance_of(op) != inst)
-                    continue;
-                if (b.is_get) {
+        // One batch per instance, in order of the instance's first op in the run: one pass over the run
+        // (a hash lookup per op), so that a run of n ops costs O(n), not O(n^2).
+        const bool is_get = order_[run].kind == transfer_op::get;
+        const std::size_t first_batch = batches_.size();
+        batch_of.clear();
+        batch_instance.clear();
+        for (std::size_t k = run; k < end; ++k) {
+            const auto& op = order_[k];
+            const std::size_t inst = instance_of(op);
+            const auto [it, fresh_batch] = batch_of.emplace(inst, batches_.size());
+            if (fresh_batch) {
+                transfer_batch nb;
+                nb.target = slaves_[inst];
+                nb.is_get = is_get;
+                batches_.push_back(std::move(nb));
+                batch_instance.push_back(inst);
+            }
+            transfer_batch& b = batches_[it->second];
+            if (is_get) {
+                b.variables.push_back(op.var.variable);
+                continue;
+            }
+            const auto& c = conns[op.connection];
+            const auto found = slot_of.find({c.source.instance, c.source.variable});
+            FLM_INPUT_CHECK(found != slot_of.end()); // both orders read a source before setting from it
+            if (!c.transform.is_identity())
+                b.transforms.push_back({b.variables.size(), &c.transform});
+            b.variables.push_back(c.target.variable);
+            b.slots.push_back(found->second);
+            b.connections.push_back(op.connection);
+        }
+        for (std::size_t bi = first_batch; bi < batches_.size(); ++bi) {
+            auto& b = batches_[bi];
+            if (is_get) { // the slots of one get batch are contiguous, so it reads straight into them
+                b.first_slot = slot_of.size();
+                for (std::size_t v : b.variables) {
                     const bool fresh =
-                        slot_of.emplace(std::make_pair(op.var.instance, op.var.variable), slot_of.size())
+                        slot_of.emplace(std::make_pair(batch_instance[bi - first_batch], v), slot_of.size())
                             .second;
                     FLM_INPUT_CHECK(fresh); // both orders read each connected output once
-                    b.variables.push_back(op.var.variable);
-                } else {
-                    const auto& c = conns[op.connection];
-                    const auto it = slot_of.find({c.source.instance, c.source.variable});
-                    FLM_INPUT_CHECK(it != slot_of.end()); // both orders read a source before setting from it
-                    b.variables.push_back(c.target.variable);
-                    b.slots.push_back(it->second);
-                    b.connections.push_back(op.connection);
                 }
             }
             b.values.resize(b.slots.size());
-            batches_.push_back(std::move(b));
         }
         run = end;
     }
@@ -147,6 +163,8 @@ void fixed_step_algorithm::transfer(bool track_inputs) {
             else
                 b.values[m] = v;
         }
+        for (const auto& [m, t] : b.transforms) // SSP transformations and unit conversions; usually none
+            b.values[m] = t->apply(b.values[m]);
         b.target->set(b.variables, b.values);
         if (track_inputs)
             for (std::size_t m = 0; m < b.connections.size(); ++m)

@@ -13,6 +13,7 @@
 #include <zip.h>
 
 #include "flm/master/errors.hpp"
+#include "flm/master/input_file.hpp"
 
 namespace flm::master {
 
@@ -111,6 +112,7 @@ std::vector<std::string> checked_components(const fs::path& zip, const std::stri
 extracted_archive::extracted_archive(const fs::path& zip_path, const std::string& required_entry,
                                      const archive_limits& limits)
     : dir_("flm-cosim-"), source_(zip_path) {
+    check_input_file(zip_path, errc::bad_archive, "a zip archive"); // a FIFO would block zip_open
     int zerr = 0;
     std::unique_ptr<zip_t, zip_closer> archive(zip_open(zip_path.c_str(), ZIP_RDONLY, &zerr));
     if (!archive) {

@@ -54,35 +54,67 @@ void system_structure::add_instance(const std::string& name, std::shared_ptr<con
     FLM_INPUT_CHECK(md != nullptr);
     if (name.empty())
         throw error(errc::invalid_connection, "an instance needs a non-empty name");
-    if (name.find('.') != std::string::npos)
+    if (name.front() == '.' || name.back() == '.' || name.find("..") != std::string::npos)
+        throw error(errc::invalid_connection,
+                    "instance name '" + name + "' has an empty part between its '.' separators");
+    if (by_name_.count(name) != 0)
+        throw error(errc::invalid_connection, "duplicate instance name '" + name + "'");
+    // No name may be a '.'-prefix of another: "a" and "a.b" would make "a.b.x" ambiguous.
+    if (name_prefixes_.count(name) != 0)
         throw error(errc::invalid_connection, "instance name '" + name +
-                                                  "' contains '.', which separates "
-                                                  "instance and variable names");
-    for (const auto& i : instances_) {
-        if (i.name == name)
-            throw error(errc::invalid_connection, "duplicate instance name '" + name + "'");
-        if (md->co_simulation.can_be_instantiated_only_once_per_process && i.description->guid == md->guid)
+                                                  "' is the start of another instance's name followed by "
+                                                  "'.', so '" +
+                                                  name + ".<variable>' would be ambiguous");
+    for (std::size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', dot + 1))
+        if (by_name_.count(name.substr(0, dot)) != 0)
+            throw error(errc::invalid_connection, "instance name '" + name + "' begins with the instance '" +
+                                                      name.substr(0, dot) + "' and a '.', so '" + name +
+                                                      ".<variable>' would be ambiguous");
+    if (md->co_simulation.can_be_instantiated_only_once_per_process) {
+        if (auto it = once_per_process_.find(md->guid); it != once_per_process_.end())
             throw error(errc::invalid_connection,
-                        "instances '" + i.name + "' and '" + name + "' are both of FMU '" + md->model_name +
-                            "', which declares canBeInstantiatedOnlyOncePerProcess");
+                        "instances '" + it->second + "' and '" + name + "' are both of FMU '" +
+                            md->model_name + "', which declares canBeInstantiatedOnlyOncePerProcess");
     }
+    once_per_process_.emplace(md->guid, name);
+    for (std::size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', dot + 1))
+        name_prefixes_.insert(name.substr(0, dot));
+    by_name_.emplace(name, instances_.size());
     instances_.push_back({name, std::move(md)});
 }
 
 std::size_t system_structure::instance_index(const std::string& name) const {
-    for (std::size_t i = 0; i < instances_.size(); ++i)
-        if (instances_[i].name == name)
-            return i;
-    throw error(errc::invalid_connection, "no instance named '" + name + "'");
+    const auto it = by_name_.find(name);
+    if (it == by_name_.end())
+        throw error(errc::invalid_connection, "no instance named '" + name + "'");
+    return it->second;
+}
+
+std::optional<std::size_t> system_structure::instance_prefix_of(std::string_view text) const {
+    for (std::size_t dot = text.find('.'); dot != std::string_view::npos; dot = text.find('.', dot + 1))
+        if (auto it = by_name_.find(std::string(text.substr(0, dot))); it != by_name_.end())
+            return it->second;
+    return std::nullopt;
 }
 
 variable_ref system_structure::resolve(const variable_id& id) const {
-    const std::size_t i = instance_index(id.instance);
-    const std::size_t v = instances_[i].description->index_of(id.variable);
+    std::size_t i = 0;
+    std::string variable = id.variable;
+    if (auto it = by_name_.find(id.instance); it != by_name_.end()) {
+        i = it->second;
+    } else {
+        const std::string text = id.str();
+        const auto found = instance_prefix_of(text);
+        if (!found)
+            throw error(errc::invalid_connection, "no instance named '" + id.instance + "'");
+        i = *found;
+        variable = text.substr(instances_[i].name.size() + 1);
+    }
+    const std::size_t v = instances_[i].description->index_of(variable);
     if (v == 0)
-        throw error(errc::invalid_connection, "instance '" + id.instance + "' (model '" +
+        throw error(errc::invalid_connection, "instance '" + instances_[i].name + "' (model '" +
                                                   instances_[i].description->model_name +
-                                                  "') has no variable '" + id.variable + "'");
+                                                  "') has no variable '" + variable + "'");
     return {i, v - 1};
 }
 
@@ -129,15 +161,16 @@ void system_structure::set_parameter(const variable_id& id, const value& v) {
     value stored = v;
     if (sv.type == var_type::real && std::holds_alternative<int>(v))
         stored = static_cast<double>(std::get<int>(v));
-    for (auto& p : parameters_)
-        if (p.target == r) {
-            p.v = stored;
-            return;
-        }
+    if (auto it = parameter_of_.find(key(r)); it != parameter_of_.end()) {
+        parameters_[it->second].v = std::move(stored);
+        return;
+    }
+    parameter_of_.emplace(key(r), parameters_.size());
     parameters_.push_back({r, std::move(stored)});
 }
 
-void system_structure::connect(const variable_id& source, const variable_id& target) {
+void system_structure::connect(const variable_id& source, const variable_id& target,
+                               const value_transform& transform) {
     const std::string what = "connection " + source.str() + " -> " + target.str();
     auto reason = [&](const std::string& why) {
         throw error(errc::invalid_connection, what + ": " + why);
@@ -158,20 +191,35 @@ void system_structure::connect(const variable_id& source, const variable_id& tar
         reason("the target is " + std::string(to_string(tv.causality_)) + ", not an input");
     if (sv.type != tv.type)
         reason(std::string("types differ (") + to_string(sv.type) + " -> " + to_string(tv.type) + ")");
-    for (const auto& c : connections_)
-        if (c.target == t)
-            reason("the input already has the source " + name_of(c.source) + " (one source per input)");
-    connections_.push_back({s, t});
+    if (auto it = source_of_.find(key(t)); it != source_of_.end())
+        reason("the input already has the source " + name_of(connections_[it->second].source) +
+               " (one source per input)");
+    const bool fits = [&] {
+        switch (transform.type()) {
+        case value_transform::kind::identity:
+            return true;
+        case value_transform::kind::affine:
+            return sv.type == var_type::real;
+        case value_transform::kind::integer_map:
+            return sv.type == var_type::integer || sv.type == var_type::enumeration;
+        case value_transform::kind::boolean_map:
+            return sv.type == var_type::boolean;
+        }
+        return false;
+    }();
+    if (!fits)
+        reason("the transformation " + transform.describe() + " does not apply to " + to_string(sv.type) +
+               " values");
+    source_of_.emplace(key(t), connections_.size());
+    connections_.push_back({s, t, transform});
 }
 
 std::vector<transfer_op> system_structure::jacobi_order() const {
     std::vector<transfer_op> ops;
-    std::vector<variable_ref> read;
+    std::unordered_set<std::size_t> read;
     for (const auto& c : connections_)
-        if (std::find(read.begin(), read.end(), c.source) == read.end()) {
-            read.push_back(c.source);
+        if (read.insert(key(c.source)).second)
             ops.push_back({transfer_op::get, c.source, 0});
-        }
     for (std::size_t k = 0; k < connections_.size(); ++k)
         ops.push_back({transfer_op::set, connections_[k].target, k});
     return ops;
@@ -180,11 +228,11 @@ std::vector<transfer_op> system_structure::jacobi_order() const {
 std::vector<transfer_op> system_structure::gauss_seidel_order() const {
     // Graph on operations: get(output) and set(input, connection).
     std::vector<transfer_op> nodes;
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> get_node;
+    std::unordered_map<std::size_t, std::size_t> get_node;            // key(output) -> node
+    std::vector<std::vector<std::size_t>> gets_of(instances_.size()); // per instance: its get nodes
     for (const auto& c : connections_) {
-        const auto key = std::make_pair(c.source.instance, c.source.variable);
-        if (get_node.count(key) == 0) {
-            get_node[key] = nodes.size();
+        if (get_node.emplace(key(c.source), nodes.size()).second) {
+            gets_of[c.source.instance].push_back(nodes.size());
             nodes.push_back({transfer_op::get, c.source, 0});
         }
     }
@@ -201,11 +249,11 @@ std::vector<transfer_op> system_structure::gauss_seidel_order() const {
     };
     for (std::size_t k = 0; k < connections_.size(); ++k) {
         const auto& c = connections_[k];
-        edge(get_node[{c.source.instance, c.source.variable}], set_node[k]);
+        edge(get_node.at(key(c.source)), set_node[k]);
         // Direct feedthrough inside the target's instance: its outputs that depend on this input.
         const auto& md = *instances_[c.target.instance].description;
-        for (const auto& [key, node] : get_node)
-            if (key.first == c.target.instance && md.output_depends_on(key.second + 1, c.target.variable + 1))
+        for (std::size_t node : gets_of[c.target.instance])
+            if (md.output_depends_on(nodes[node].var.variable + 1, c.target.variable + 1))
                 edge(set_node[k], node);
     }
     // Kahn's algorithm; ties broken by node index, so the order is deterministic.

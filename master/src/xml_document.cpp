@@ -1,12 +1,12 @@
 #include "xml_document.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <memory>
 
 #include <libxml/parser.h>
 #include <libxml/xmlerror.h>
+
+#include "flm/master/input_file.hpp"
 
 namespace flm::master::detail {
 
@@ -21,17 +21,7 @@ long line_at(std::string_view text, std::size_t offset) {
 
 xml_document::xml_document(const std::filesystem::path& file, errc code, const std::string& display)
     : file_(file), display_(display.empty() ? file.string() : display), code_(code) {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(file, ec);
-    if (ec)
-        throw error(code, display_ + ": cannot read: " + ec.message());
-    if (size > max_xml_bytes)
-        throw error(code, display_ + ": " + std::to_string(size) + " bytes is too large for an XML file");
-    std::ifstream in(file, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof())
-        throw error(code, display_ + ": cannot read");
-    parse(text);
+    parse(read_input_file(file, code, "an XML file", max_xml_bytes, display_));
 }
 
 xml_document::xml_document(std::string_view text, const std::filesystem::path& file, errc code,

@@ -17,6 +17,7 @@
 #include "flm/bench/machine.hpp"
 #include "flm/bench/null_loop.hpp"
 #include "flm/bench/paper_timing.hpp"
+#include "flm/bench/system_build.hpp"
 #include "flm/cli/arguments.hpp"
 #include "flm/cli/bench_command.hpp"
 #include "flm/master/errors.hpp"
@@ -32,6 +33,8 @@ namespace {
 constexpr double overhead_target_ns = 100.0;  // target: at most 0.1 us per step
 constexpr double paper_target_s = 2.0;        // target: paper suite with --jobs 2 under 2 s
 constexpr long long memory_growth_kib = 4096; // "constant": less than 4 MiB more for 10x the steps
+constexpr double system_build_target_s = 1.0; // a system of 16,000 components built in under 1 s
+constexpr double system_build_scaling = 2.5;  // twice the components: at most 2.5x the time
 
 fs::path self_exe() {
     std::error_code ec;
@@ -179,7 +182,8 @@ int run_bench(const std::vector<std::string>& argv) {
             usage,
             "Measures the master's overhead per step (two null-FMU instances, 4 reals each way, recording\n"
             "every 20th step in memory; then to CSV), the peak memory of a long run (recording every\n"
-            "1000th step to CSV) against one ten times shorter, and the wall time of `flm-cosim paper\n"
+            "1000th step to CSV) against one ten times shorter, the time to build systems of 8000 and 16000\n"
+            "components (a chain of null FMUs), and the wall time of `flm-cosim paper\n"
             "--no-figures` with --jobs 1 and 2. Prints a table with each target and whether it is met.\n"
             "Exit 0 when every measurement ran, whether or not the targets are met.",
             specs);
@@ -252,6 +256,24 @@ int run_bench(const std::vector<std::string>& argv) {
     rows.push_back(overhead_row(loop, csv_all, repeat, "CSV streaming every step", std::nullopt));
     fs::remove(csv.csv_file, ec);
 
+    {
+        const auto half = bench::measure_system_build(null_fmu, scratch.path(), 8000, 3);
+        const auto full = bench::measure_system_build(null_fmu, scratch.path(), 16000, 3);
+        auto measured = [](const bench::system_build_result& r) {
+            return fmt("CPU %.3f s", r.cpu_seconds) + fmt(" (wall %.3f: read ", r.seconds) +
+                   fmt("%.3f, ", r.read_seconds) + fmt("build %.3f, ", r.build_seconds) +
+                   fmt("setup %.3f)", r.setup_seconds);
+        };
+        rows.push_back({"system build, chain of 8000 null-FMU components", measured(half), "-", "-"});
+        rows.push_back({"system build, chain of 16000 null-FMU components", measured(full),
+                        fmt("CPU < %.0f s", system_build_target_s),
+                        full.cpu_seconds < system_build_target_s ? "met" : "not met"});
+        const double ratio = full.cpu_seconds / half.cpu_seconds;
+        rows.push_back({"system build scaling, 16000 / 8000 components", fmt("%.2fx", ratio),
+                        fmt("<= %.1fx", system_build_scaling),
+                        ratio <= system_build_scaling ? "met" : "not met"});
+    }
+
     bool paper_failed = false;
     if (!args.flag("no-paper")) {
         for (unsigned jobs : paper_jobs) {
@@ -281,6 +303,9 @@ int run_bench(const std::vector<std::string>& argv) {
     std::printf(
         "\nns/step: median CPU time of this thread per step over %d runs (wall-clock minimum beside it).\n"
         "paper: wall time of the child process, its CPU time (all threads) beside it; the target is on wall "
+        "time.\n"
+        "system build: read_system_file + build_system + the algorithm's setup, minimum CPU time of 3 runs "
+        "(instances made\noutside it; the wall time of the fastest run beside it); the targets are on CPU "
         "time.\n"
         "FMU steps (plant, controllers): the Google Benchmark programs of tests/bench "
         "(bash tests/bench/run.sh runs everything).\n",

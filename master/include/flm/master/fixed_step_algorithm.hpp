@@ -106,6 +106,8 @@ private:
         std::vector<std::size_t> slots;       ///< set: the read_ slot of each value
         std::vector<std::size_t> connections; ///< set: the connection of each value
         std::vector<value> values;            ///< set: the gathered values, reused
+        /// set: (position in values, transform) of the connections that transform their value
+        std::vector<std::pair<std::size_t, const value_transform*>> transforms;
     };
     std::vector<transfer_batch> batches_;     // order_, batched and resolved
     std::vector<value> read_;                 // per connected output: the value read in this sweep

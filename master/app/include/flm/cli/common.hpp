@@ -2,6 +2,7 @@
 // Pieces shared by `simulate` and `run`.
 
 #include <filesystem>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "flm/cli/arguments.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
+#include "flm/master/input_csv.hpp"
 #include "flm/master/slave.hpp"
 #include "flm/master/ssp_reader.hpp"
 #include "flm/master/system.hpp"
@@ -49,8 +51,10 @@ private:
     std::optional<double> timeout_;
 };
 
-/// Columns: every output of every instance, or `--output-variables a,b` (names as in the
-/// headers). `single`: headers are `<variable>`, else `<instance>.<variable>`.
+/// Columns: every output of every instance (every name of outputs that share a value reference,
+/// as fmusim records them; with --no-aliases only the first output of each such set), or
+/// `--output-variables a,b` (names as in the headers). `single`: headers are `<variable>`, else
+/// `<instance>.<variable>`.
 std::vector<master::recorded_variable> choose_recorded(const master::system_structure& sys,
                                                        const parsed_args& args, bool single);
 
@@ -64,10 +68,34 @@ void run_to_csv(master::fixed_step_algorithm& algo, const std::filesystem::path&
 /// `<stem of input>_out.csv` in the current folder.
 std::filesystem::path default_output(const std::filesystem::path& input);
 
-/// The communication step of a system file: --step-size, else the file's org.flm-fmu stepSize
-/// annotation, else the FMUs' DefaultExperiment stepSize if they all agree; a usage error otherwise.
+/// The communication step of a system file and where it comes from, in this order: --step-size;
+/// the file's org.flm-fmu stepSize annotation; OSP's osp:FixedStepAlgorithm baseStepSize; the FMUs'
+/// DefaultExperiment stepSize if they all agree. A usage error otherwise. A component whose
+/// osp:StepSizeHint asks for a step-size factor above 1 is refused (error(bad_system)): every
+/// component steps with the same communication step.
+struct step_choice {
+    double step_size = 0.0;
+    std::string source; ///< e.g. "--step-size", "the OSP annotation (osp:FixedStepAlgorithm baseStepSize)"
+};
+step_choice choose_step_and_source(const parsed_args& args, const master::system_file& sf,
+                                   const master::system_structure& sys);
+/// choose_step_and_source's step size.
 double choose_step(const parsed_args& args, const master::system_file& sf,
                    const master::system_structure& sys);
+
+/// Usage errors of the times, before anything is instantiated: a stop time so close to the start
+/// that no step would be taken (the result would hold only t = start), and a step larger than the
+/// interval when an FMU cannot shorten it (canHandleVariableCommunicationStepSize=false).
+void check_interval(const master::experiment& ex, const master::system_structure& sys);
+
+/// --input-file and --input-interpolation: the schedule of the CSV's inputs, if a file is given.
+/// `single`: columns name the variables of instance 0 (simulate), else `instance.variable` (run).
+std::optional<master::input_schedule> input_schedule_from(const parsed_args& args,
+                                                          const master::system_structure& sys, bool single);
+
+/// `info` on a .ssd or .ssp: the system (components, connections with their transforms, times) and
+/// the step size it would run with and where that comes from. Runs no FMU code.
+void print_system_info(const std::filesystem::path& file, std::ostream& out);
 
 /// Options common to simulate and run.
 std::vector<option_spec> common_options();
