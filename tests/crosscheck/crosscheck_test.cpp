@@ -162,7 +162,8 @@ TEST_P(crosscheck_model, CsvFilesAndOptionsFollowTheRules) {
         return;
     // The inputs: every input of the FMU, nothing else, covering [StartTime, StopTime], and
     // piecewise constant with every change on the StepSize grid, so that linear interpolation
-    // (the rules) and a zero-order hold (flm-cosim) read the same signal.
+    // (the rules, flm-cosim by default) and a zero-order hold (--input-interpolation hold) read the
+    // same signal.
     EXPECT_TRUE(same_set(f.in->names, names_with(f.fmu.md(), "input")));
     EXPECT_LE(f.in->time.front(), start);
     EXPECT_GE(f.in->time.back(), stop);

@@ -1,5 +1,5 @@
 # CLI tests: run the built flm-cosim on the fixture FMUs and systems (label e2e).
-add_executable(flm_cosim_e2e_tests cli_test.cpp)
+add_executable(flm_cosim_e2e_tests cli_test.cpp systems_cli_test.cpp)
 target_link_libraries(flm_cosim_e2e_tests PRIVATE flm_master GTest::gtest_main flm_warnings)
 target_compile_definitions(flm_cosim_e2e_tests PRIVATE
   FLM_COSIM="$<TARGET_FILE:flm-cosim>"

@@ -7,8 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../../unit/master/test_support.hpp"
-#include "flm/master/fmu_archive.hpp"
+#include "cli_support.hpp"
 #include "flm/master/number_format.hpp"
 
 namespace fs = std::filesystem;
@@ -16,48 +15,6 @@ using namespace flm::master;
 using namespace flm::master::test;
 
 namespace {
-
-struct result {
-    int code = -1;
-    std::string out;
-    std::string err;
-};
-
-class cli : public ::testing::Test {
-protected:
-    temp_dir dir_{"flm-cli-test-"};
-
-    result run(const std::string& args) {
-        const std::string cmd =
-            "cd '" + dir_.path().string() + "' && '" FLM_COSIM "' " + args + " > stdout.txt 2> stderr.txt";
-        const int status = std::system(cmd.c_str());
-        result r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = read_file(dir_.path() / "stdout.txt");
-        r.err = read_file(dir_.path() / "stderr.txt");
-        fs::remove(dir_.path() / "stdout.txt");
-        fs::remove(dir_.path() / "stderr.txt");
-        return r;
-    }
-    static std::string fx(const std::string& name) { return "'" + fixture(name).string() + "'"; }
-    fs::path path(const std::string& name) const { return dir_.path() / name; }
-
-    // CSV as rows of fields.
-    std::vector<std::vector<std::string>> csv(const std::string& name) const {
-        std::vector<std::vector<std::string>> rows;
-        std::istringstream in(read_file(path(name)));
-        std::string line;
-        while (std::getline(in, line)) {
-            std::vector<std::string> fields;
-            std::istringstream ls(line);
-            std::string f;
-            while (std::getline(ls, f, ','))
-                fields.push_back(f);
-            rows.push_back(fields);
-        }
-        return rows;
-    }
-};
 
 TEST_F(cli, help_and_usage_errors) {
     auto r = run("--help");
@@ -87,17 +44,27 @@ TEST_F(cli, info_prints_attributes_capabilities_variables) {
 
 TEST_F(cli, simulate_with_input_file_and_set) {
     write_file(path("in.csv"), "time,u\n0,1\n0.25,2\n# comment\n0.5,-1\n");
-    const auto r = run("simulate " + fx("foreign_gain.fmu") +
-                       " --input-file in.csv --set k=3 --set mode=scale --stop-time 0.7 --step-size 0.1"
-                       " --output-file out.csv");
+    auto r = run("simulate " + fx("foreign_gain.fmu") +
+                 " --input-file in.csv --input-interpolation hold --set k=3 --set mode=scale --stop-time 0.7"
+                 " --step-size 0.1 --output-file out.csv");
     ASSERT_EQ(r.code, 0) << r.err;
-    const auto rows = csv("out.csv");
+    auto rows = csv("out.csv");
     ASSERT_EQ(rows.size(), 9u);
     EXPECT_EQ(rows[0], (std::vector<std::string>{"time", "y", "active", "count"}));
     // Zero-order hold: u = 1 on [0, 0.25), 2 on [0.25, 0.5), -1 after; y = 3u.
     const std::vector<std::string> y = {"3", "3", "3", "6", "6", "-3", "-3", "-3"};
     for (std::size_t k = 0; k < y.size(); ++k)
         EXPECT_EQ(rows[k + 1][1], y[k]) << "row " << k + 1;
+    // The default, linear interpolation between rows: u(0.1) = 1.4, u(0.3) = 2 - 3*0.05/0.25 = 1.4, ...
+    r = run("simulate " + fx("foreign_gain.fmu") +
+            " --input-file in.csv --set k=3 --stop-time 0.7 --step-size 0.1 --output-file lin.csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    rows = csv("lin.csv");
+    ASSERT_EQ(rows.size(), 9u);
+    const std::vector<double> u = {1.0,  1.4,  1.8, 2.0 - 3.0 * 0.05 / 0.25, 2.0 - 3.0 * 0.15 / 0.25,
+                                   -1.0, -1.0, -1.0};
+    for (std::size_t k = 0; k < u.size(); ++k)
+        EXPECT_NEAR(std::stod(rows[k + 1][1]), 3.0 * u[k], 1e-14) << "row " << k + 1;
     EXPECT_EQ(rows[1][0], "0");
     EXPECT_EQ(rows[4][0], "0.3");
     EXPECT_EQ(rows[8][3], "7");

@@ -13,7 +13,8 @@ add_executable(flm_master_tests
   ssp_build_test.cpp
   units_test.cpp
   input_csv_test.cpp
-  input_file_test.cpp)
+  input_file_test.cpp
+  transfer_transform_test.cpp)
 target_link_libraries(flm_master_tests PRIVATE flm_master GTest::gtest_main flm_warnings)
 target_compile_definitions(flm_master_tests PRIVATE
   FLM_FIXTURE_DIR="${FLM_FIXTURE_DIR}"

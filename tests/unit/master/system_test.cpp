@@ -3,6 +3,7 @@
 #include "flm/master/errors.hpp"
 #include "flm/master/system.hpp"
 #include "mock_slave.hpp"
+#include "test_support.hpp"
 
 using namespace flm::master;
 using namespace flm::master::test;
@@ -67,8 +68,85 @@ TEST(system_structure, instance_names_are_checked) {
     auto md = mock_description("m", {});
     s.add_instance("a", md);
     EXPECT_THROW(s.add_instance("a", md), error);
-    EXPECT_THROW(s.add_instance("a.b", md), error);
     EXPECT_THROW(s.add_instance("", md), error);
+    EXPECT_THROW(s.add_instance("x..y", md), error);
+    EXPECT_THROW(s.add_instance("x.", md), error);
+    // "a" and "a.b" would make "a.b.x" ambiguous: refused in either order.
+    EXPECT_THROW(s.add_instance("a.b", md), error);
+    s.add_instance("sub.c", md); // a flattened sub-system's instance
+    try {
+        s.add_instance("sub", md);
+        FAIL();
+    } catch (const error& e) {
+        EXPECT_NE(std::string(e.what()).find("'sub.<variable>' would be ambiguous"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(s.add_instance("sub.c.d", md), error);
+    s.add_instance("sub.d", md);
+    EXPECT_EQ(s.instance_index("sub.d"), 2u);
+}
+
+TEST(system_structure, dotted_names_resolve_after_the_instance) {
+    system_structure s;
+    s.add_instance("sub.inner.c",
+                   mock_description("m", {{"x.y", causality::output, {}}, {"u", causality::input, {}}}));
+    // variable_id::parse splits at the first '.', resolve finds the instance whose name begins the text.
+    const auto r = s.resolve(variable_id::parse("sub.inner.c.x.y"));
+    EXPECT_EQ(r.instance, 0u);
+    EXPECT_EQ(r.variable, 0u);
+    EXPECT_EQ(s.name_of(r), "sub.inner.c.x.y");
+    EXPECT_EQ(s.resolve({"sub.inner.c", "u"}).variable, 1u);
+    try {
+        (void)s.resolve(variable_id::parse("sub.other.u"));
+        FAIL();
+    } catch (const error& e) {
+        EXPECT_STREQ(e.what(), "no instance named 'sub'");
+    }
+    EXPECT_THROW((void)s.resolve(variable_id::parse("sub.inner.c.nope")), error);
+}
+
+TEST(system_structure, transforms_must_fit_the_connection_type) {
+    auto s = plant_and_controller();
+    s.connect({"plant", "x"}, {"ctrl", "x"}, value_transform::linear({2.0, 0.0}));
+    EXPECT_EQ(s.connections().back().transform.type(), value_transform::kind::affine);
+    auto t = plant_and_controller();
+    try {
+        t.connect({"plant", "x"}, {"ctrl", "x"}, value_transform::booleans({{true, false}}));
+        FAIL();
+    } catch (const error& e) {
+        EXPECT_NE(
+            std::string(e.what()).find("the transformation {true->false} does not apply to Real values"),
+            std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(system_structure, a_long_chain_is_ordered_source_before_target) {
+    // 2000 instances, each output feeding the next one's input, added in reverse: the Gauss-Seidel
+    // order must still read each output before setting the input it feeds, and read each once.
+    system_structure s;
+    constexpr std::size_t n = 2000;
+    auto md = mock_description(
+        "m", {{"u", causality::input, {}}, {"y", causality::output, std::vector<std::size_t>{1}}});
+    for (std::size_t i = 0; i < n; ++i)
+        s.add_instance(numbered("c", i), md);
+    for (std::size_t i = n - 1; i > 0; --i)
+        s.connect({numbered("c", i - 1), "y"}, {numbered("c", i), "u"});
+    const auto order = s.gauss_seidel_order();
+    ASSERT_EQ(order.size(), 2 * (n - 1));
+    std::vector<std::size_t> position(n, 0); // position of get c_i.y
+    for (std::size_t k = 0; k < order.size(); ++k)
+        if (order[k].kind == transfer_op::get)
+            position[order[k].var.instance] = k;
+    for (std::size_t k = 0; k < order.size(); ++k)
+        if (order[k].kind == transfer_op::set) {
+            const std::size_t target = order[k].var.instance;
+            EXPECT_LT(position[target - 1], k)
+                << "c" << target - 1 << ".y must be read before c" << target << ".u is set";
+            if (target + 1 < n) { // c_target.y depends on c_target.u: read after it is set
+                EXPECT_GT(position[target], k);
+            }
+        }
 }
 
 TEST(system_structure, once_per_process_conflict_is_refused) {

@@ -104,6 +104,13 @@ inline void write_zip(const std::filesystem::path& file, const std::vector<zip_e
     write_file(file, out);
 }
 
+/// "c12": built by appending (GCC 12 warns falsely on "literal" + std::string&& at -O3).
+inline std::string numbered(const char* prefix, std::size_t i) {
+    std::string s(prefix);
+    s += std::to_string(i);
+    return s;
+}
+
 inline std::filesystem::path fixture(const std::string& name) {
     return std::filesystem::path(FLM_FIXTURE_DIR) / name;
 }
