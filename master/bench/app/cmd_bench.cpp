@@ -167,6 +167,8 @@ int run_bench(const std::vector<std::string>& argv) {
         {"steps", "N", "steps of each overhead run (default 1000000)"},
         {"repeat", "R", "overhead runs per figure; the median is reported (default 5)"},
         {"long-steps", "N", "steps of the long run; the short run has N/10 (default 10000000)"},
+        {"system-components", "N",
+         "components of the large system built (default 16000; also half as many for the scaling)"},
         {"no-paper", nullptr, "skip the flm-cosim paper timing"},
         {"paper-jobs", "A,B,...", "--jobs values to time the paper suite with (default 1,2)"},
         {"paper-option", "OPTION",
@@ -195,6 +197,8 @@ int run_bench(const std::vector<std::string>& argv) {
     const long long steps = whole_number(args, "steps", 1'000'000, 1);
     const int repeat = static_cast<int>(whole_number(args, "repeat", 5, 1));
     const long long long_steps = whole_number(args, "long-steps", 10'000'000, 10);
+    const auto system_components =
+        static_cast<std::size_t>(whole_number(args, "system-components", 16000, 4));
     std::vector<unsigned> paper_jobs = {1, 2};
     if (auto j = args.text("paper-jobs")) {
         paper_jobs.clear();
@@ -257,19 +261,23 @@ int run_bench(const std::vector<std::string>& argv) {
     fs::remove(csv.csv_file, ec);
 
     {
-        const auto half = bench::measure_system_build(null_fmu, scratch.path(), 8000, 3);
-        const auto full = bench::measure_system_build(null_fmu, scratch.path(), 16000, 3);
+        const auto half = bench::measure_system_build(null_fmu, scratch.path(), system_components / 2, 3);
+        const auto full = bench::measure_system_build(null_fmu, scratch.path(), system_components, 3);
         auto measured = [](const bench::system_build_result& r) {
             return fmt("CPU %.3f s", r.cpu_seconds) + fmt(" (wall %.3f: read ", r.seconds) +
                    fmt("%.3f, ", r.read_seconds) + fmt("build %.3f, ", r.build_seconds) +
                    fmt("setup %.3f)", r.setup_seconds);
         };
-        rows.push_back({"system build, chain of 8000 null-FMU components", measured(half), "-", "-"});
-        rows.push_back({"system build, chain of 16000 null-FMU components", measured(full),
-                        fmt("CPU < %.0f s", system_build_target_s),
-                        full.cpu_seconds < system_build_target_s ? "met" : "not met"});
+        const std::string n = std::to_string(full.components);
+        const std::string n2 = std::to_string(half.components);
+        rows.push_back({"system build, chain of " + n2 + " null-FMU components", measured(half), "-", "-"});
+        // The target is for 16,000 components; a smaller system is reported without one.
+        const bool has_target = full.components >= 16000;
+        rows.push_back({"system build, chain of " + n + " null-FMU components", measured(full),
+                        has_target ? fmt("CPU < %.0f s", system_build_target_s) : "-",
+                        has_target ? (full.cpu_seconds < system_build_target_s ? "met" : "not met") : "-"});
         const double ratio = full.cpu_seconds / half.cpu_seconds;
-        rows.push_back({"system build scaling, 16000 / 8000 components", fmt("%.2fx", ratio),
+        rows.push_back({"system build scaling, " + n + " / " + n2 + " components", fmt("%.2fx", ratio),
                         fmt("<= %.1fx", system_build_scaling),
                         ratio <= system_build_scaling ? "met" : "not met"});
     }
