@@ -73,7 +73,14 @@ int run_run(const std::vector<std::string>& argv) {
     std::vector<std::unique_ptr<slave>> slaves;
     std::vector<slave*> raw;
     for (std::size_t i = 0; i < sys.instances().size(); ++i) {
-        slaves.push_back(instances.make(sf.components[i].path, sys.instances()[i].name));
+        try { // a component of an .ssp is named inside it, not by its temporary path
+            slaves.push_back(instances.make(sf.components[i].path, sys.instances()[i].name));
+        } catch (const fmu_error& e) {
+            throw fmu_error(e.code(), e.instance(), e.function(), e.time(),
+                            sf.with_display_names(e.detail()));
+        } catch (const error& e) {
+            throw error(e.code(), sf.with_display_names(e.what()));
+        }
         raw.push_back(slaves.back().get());
     }
     std::unique_ptr<fixed_step_algorithm> algo_ptr;

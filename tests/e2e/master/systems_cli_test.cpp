@@ -293,6 +293,21 @@ TEST_F(systems, a_component_inside_an_ssp_is_named_within_the_ssp) {
     EXPECT_NE(r.err.find("bad.ssp:resources/broken.fmu"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("component 'c'"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("flm-cosim-"), std::string::npos) << "names a temporary folder: " << r.err;
+    // An FMU that loads no further than its description: in-process when its description is read,
+    // isolated when its child process loads it; named inside the .ssp both ways.
+    write_zip(path("lib.ssp"), {{"SystemStructure.ssd",
+                                 std::string(ssd).replace(ssd.find("broken.fmu"), 10, "missing_dostep.fmu")},
+                                {"resources/missing_dostep.fmu", read_file(fixture("missing_dostep.fmu"))}});
+    for (const char* isolate : {"", " --isolate"}) {
+        const auto l = run(std::string("run lib.ssp --stop-time 1 --step-size 0.1") + isolate);
+        EXPECT_EQ(l.code, 4) << isolate;
+        EXPECT_NE(
+            l.err.find("lib.ssp:resources/missing_dostep.fmu/binaries/linux64/missing_dostep.so: required "
+                       "function fmi2DoStep is not exported"),
+            std::string::npos)
+            << isolate << ": " << l.err;
+        EXPECT_EQ(l.err.find("flm-cosim-"), std::string::npos) << "names a temporary folder: " << l.err;
+    }
 }
 
 } // namespace
