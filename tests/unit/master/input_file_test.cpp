@@ -72,8 +72,9 @@ TEST_F(input_file, folders_fifos_sockets_and_missing_files_have_their_own_messag
     ASSERT_GE(fd, 0);
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
-    ASSERT_LT(sock.string().size(), sizeof addr.sun_path);
-    std::copy(sock.string().begin(), sock.string().end(), addr.sun_path);
+    const std::string sock_path = sock.string();
+    ASSERT_LT(sock_path.size(), sizeof addr.sun_path);
+    std::copy(sock_path.begin(), sock_path.end(), addr.sun_path);
     ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr), 0);
     EXPECT_EQ(refusal(sock), sock.string() + ": is a socket, not a system file");
     ::close(fd);
