@@ -6,6 +6,8 @@
 #include "flm/cli/common.hpp"
 #include "flm/cli/core_commands.hpp"
 #include "flm/master/errors.hpp"
+#include "flm/master/input_file.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/master/ssp_reader.hpp"
 
 namespace flm::cosim_app {
@@ -40,9 +42,19 @@ int run_run(const std::vector<std::string>& argv) {
     }
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
+    const interruption::graceful_scope graceful; // SIGINT/SIGTERM/SIGHUP stop the run between steps
     const std::filesystem::path file = args.positional.front();
+    check_input_file(file, errc::bad_system, "a system file (.ssd or .ssp)");
+    const output_target output = output_before_loading(args, file);
     instance_factory instances(args);
     const system_file sf = read_system_file(file);
+    std::vector<std::filesystem::path> input_files = {file};
+    for (const auto& c : sf.components)
+        input_files.push_back(c.path);
+    input_files.insert(input_files.end(), sf.parameter_files.begin(), sf.parameter_files.end());
+    if (auto in = args.text("input-file"))
+        input_files.emplace_back(*in);
+    output.refuse_inputs(input_files); // before any FMU is loaded
     std::vector<std::string> notices = sf.notices;
     system_structure sys = build_system(
         sf, [&](const std::filesystem::path& p) { return instances.description(p); }, &notices);
@@ -63,12 +75,12 @@ int run_run(const std::vector<std::string>& argv) {
     ex.step_size = choose_step(args, sf, sys);
     ex.output_interval = args.real("output-interval");
     ex.jacobi = args.flag("jacobi");
+    ex.allow_nonfinite = args.flag("allow-nonfinite");
     if (auto t = args.real("timeout"))
         ex.timeout = std::chrono::duration<double>(*t);
     check_interval(ex, sys);
 
     const auto recorded = choose_recorded(sys, args, false);
-    const auto output = args.text("output-file").value_or(default_output(file).string());
 
     std::vector<std::unique_ptr<slave>> slaves;
     std::vector<slave*> raw;

@@ -163,6 +163,7 @@ void ssd_parser::parameter_bindings(const xmlNode* n, std::vector<ssp_binding>& 
                     file_.fail(v, "a binding with 'source' may not also give <ssd:ParameterValues>");
             const auto [path, display] = base_.resolve(file_, b, *source, "parameter source");
             referenced_file(b, path, "parameter source '" + *source + "'", "a parameter set file (.ssv)");
+            out_.parameter_files.push_back(path);
             ssp_file ssv(path, display, out_.notices, noticed_);
             detail::read_parameter_set(ssv, ssv.root(), prefix, binding);
             binding.source = *source;
@@ -196,6 +197,7 @@ void ssd_parser::parameter_bindings(const xmlNode* n, std::vector<ssp_binding>& 
                 const auto [path, display] = base_.resolve(file_, v, *source, "parameter mapping source");
                 referenced_file(v, path, "parameter mapping source '" + *source + "'",
                                 "a parameter mapping file (.ssm)");
+                out_.parameter_files.push_back(path);
                 ssp_file ssm(path, display, out_.notices, noticed_);
                 detail::apply_mapping(ssm, ssm.root(), detail::read_parameter_mapping(ssm, ssm.root()),
                                       binding);

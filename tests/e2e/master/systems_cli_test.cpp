@@ -267,7 +267,7 @@ TEST_F(systems, folders_and_fifos_given_as_inputs_get_their_own_message) {
     fs::create_directory(path("dir.ssd"));
     r = run("run dir.ssd");
     EXPECT_EQ(r.code, 3);
-    EXPECT_NE(r.err.find("dir.ssd: is a folder, not a system file (.ssd)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("dir.ssd: is a folder, not a system file"), std::string::npos) << r.err;
     ASSERT_EQ(::mkfifo(path("in.csv").c_str(), 0600), 0);
     r = run("simulate " + fx("foreign_gain.fmu") + " --input-file in.csv --output-file o.csv");
     EXPECT_EQ(r.code, 3);

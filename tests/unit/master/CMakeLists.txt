@@ -9,6 +9,9 @@ add_executable(flm_master_tests
   system_test.cpp
   fixed_step_algorithm_test.cpp
   csv_writer_test.cpp
+  safe_output_test.cpp
+  slave_lifecycle_test.cpp
+  interruption_test.cpp
   ssp_reader_test.cpp
   ssp_build_test.cpp
   units_test.cpp

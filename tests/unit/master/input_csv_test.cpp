@@ -26,7 +26,7 @@ public:
     void setup_experiment(double, std::optional<double>, std::optional<double>) override {}
     void enter_initialization_mode() override {}
     void exit_initialization_mode() override {}
-    void do_step(double, double) override {}
+    step_result do_step(double, double) override { return step_result::done; }
     void terminate() override {}
     void get(std::span<const std::size_t>, std::span<value>) override {}
     void set(std::span<const std::size_t> indices, std::span<const value> values) override {

@@ -121,6 +121,7 @@ struct system_file {
     std::vector<ssp_system> systems;       ///< the top-level system first, then nested ones in document order
     std::vector<ssp_connection> connections;
     std::vector<unit> units; ///< ssd:Units
+    std::vector<std::filesystem::path> parameter_files; ///< every .ssv and .ssm read
     std::optional<double> start_time;
     std::optional<double> stop_time;
     std::optional<double> step_size;     ///< from our annotation (org.flm-fmu stepSize)
