@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "flm/master/errors.hpp"
 #include "flm/master/fixed_step_algorithm.hpp"
 #include "mock_slave.hpp"
 #include "test_support.hpp"
@@ -44,6 +45,26 @@ TEST(transfer_transform, each_connection_transforms_only_its_value) {
         EXPECT_EQ(dst.values["b"], 5.0) << "jacobi=" << jacobi;
         EXPECT_EQ(dst.values["c"], 276.15) << "jacobi=" << jacobi;
     }
+}
+
+TEST(transfer_transform, a_transform_that_overflows_is_a_non_finite_value_of_the_input) {
+    auto src_md = mock_description("src", {{"a", causality::output, std::vector<std::size_t>{}}});
+    auto dst_md = mock_description("dst", {{"a", causality::input, {}}});
+    system_structure sys;
+    sys.add_instance("src", src_md);
+    sys.add_instance("dst", dst_md);
+    sys.connect({"src", "a"}, {"dst", "a"}, value_transform::linear({1e308, 0.0}));
+    mock_slave src("src", src_md, nullptr);
+    mock_slave dst("dst", dst_md, nullptr);
+    src.values["a"] = 10.0; // finite; 1e309 after the transform
+    fixed_step_algorithm algo(sys, {&src, &dst}, one_step(false));
+    try {
+        algo.run();
+        FAIL() << "an infinite input was set";
+    } catch (const nonfinite_error& e) {
+        EXPECT_EQ(e.variable(), "dst.a");
+    }
+    EXPECT_EQ(dst.values["a"], 0.0) << "never set";
 }
 
 TEST(transfer_transform, many_instances_in_one_batch_run_keep_their_values) {
