@@ -10,6 +10,8 @@
 #include <libxml/parserInternals.h>
 #include <libxml/xmlerror.h>
 
+#include "flm/master/input_file.hpp"
+
 namespace flm::master::detail {
 
 namespace {
@@ -60,10 +62,7 @@ std::optional<std::string> read_xml_file(const std::filesystem::path& file, std:
 
 xml_document::xml_document(const std::filesystem::path& file, errc code, const std::string& display)
     : file_(file), display_(display.empty() ? file.string() : display), code_(code) {
-    std::string text;
-    if (auto problem = read_xml_file(file, text))
-        throw error(code, display_ + ": " + *problem);
-    parse(text, false);
+    parse(read_input_file(file, code, "an XML file", max_xml_bytes, display_), false);
 }
 
 xml_document::xml_document(std::string_view text, const std::filesystem::path& file, errc code,

@@ -20,6 +20,7 @@
 #include "flm/bench/model_load.hpp"
 #include "flm/bench/null_loop.hpp"
 #include "flm/bench/paper_timing.hpp"
+#include "flm/bench/system_build.hpp"
 #include "flm/cli/arguments.hpp"
 #include "flm/cli/bench_command.hpp"
 #include "flm/master/errors.hpp"
@@ -39,6 +40,8 @@ constexpr double model_load_target_s = 2.0;   // target: 200,000 variables load 
 constexpr double model_load_scaling = 2.5;    // O(n log n): twice the variables at most 2.5x the time
 constexpr double csv_row_target_ns = 100.0;   // target: a row of time + one Real in at most 100 ns
 constexpr double yardstick_target = 0.7;      // target: simulate at most 0.7x the plain C loop
+constexpr double system_build_target_s = 1.0; // a system of 16,000 components built in under 1 s
+constexpr double system_build_scaling = 2.5;  // twice the components: at most 2.5x the time
 
 fs::path self_exe() {
     std::error_code ec;
@@ -179,6 +182,8 @@ int run_bench(const std::vector<std::string>& argv) {
         {"model-load-variables", "N",
          "variables of the smaller generated modelDescription.xml whose load is timed; the larger has 2N "
          "(default 100000)"},
+        {"system-components", "N",
+         "components of the large system built (default 16000; also half as many for the scaling)"},
         {"no-paper", nullptr, "skip the flm-cosim paper timing"},
         {"paper-jobs", "A,B,...", "--jobs values to time the paper suite with (default 1,2)"},
         {"paper-option", "OPTION",
@@ -196,11 +201,11 @@ int run_bench(const std::vector<std::string>& argv) {
             "every 20th step in memory; then to CSV), the peak memory of a long run (recording every\n"
             "1000th step to CSV) against one ten times shorter, the load time of a generated\n"
             "modelDescription.xml of 100,000 and 200,000 variables, the wall time of `flm-cosim paper\n"
-            "--no-figures` with --jobs 1 and 2, the CSV writer alone on rows of time + 1 Real, and\n"
+            "--no-figures` with --jobs 1 and 2, the CSV writer alone on rows of time + 1 Real,\n"
             "`flm-cosim simulate` of the dahlquist fixture (every step to CSV) against a plain C loop over "
             "the\n"
-            "same binary printing each row with printf. Prints a table with each target and whether it is "
-            "met.\n"
+            "same binary printing each row with printf, and the time to build systems of 8000 and 16000\n"
+            "components (a chain of null FMUs). Prints a table with each target and whether it is met.\n"
             "Exit 0 when every measurement ran, whether or not the targets are met.",
             specs);
         return 0;
@@ -215,6 +220,8 @@ int run_bench(const std::vector<std::string>& argv) {
         static_cast<std::size_t>(whole_number(args, "model-load-variables", 100'000, 10));
     const long long csv_rows = whole_number(args, "csv-rows", 1'000'000, 1);
     const long long yardstick_steps = whole_number(args, "yardstick-steps", 100'000, 1);
+    const auto system_components =
+        static_cast<std::size_t>(whole_number(args, "system-components", 16000, 4));
     std::vector<unsigned> paper_jobs = {1, 2};
     if (auto j = args.text("paper-jobs")) {
         paper_jobs.clear();
@@ -343,6 +350,27 @@ int run_bench(const std::vector<std::string>& argv) {
                             " missing (built with the tests)",
                         "-", "-"});
     }
+    {
+        const auto half = bench::measure_system_build(null_fmu, scratch.path(), system_components / 2, 3);
+        const auto full = bench::measure_system_build(null_fmu, scratch.path(), system_components, 3);
+        auto measured = [](const bench::system_build_result& r) {
+            return fmt("CPU %.3f s", r.cpu_seconds) + fmt(" (wall %.3f: read ", r.seconds) +
+                   fmt("%.3f, ", r.read_seconds) + fmt("build %.3f, ", r.build_seconds) +
+                   fmt("setup %.3f)", r.setup_seconds);
+        };
+        const std::string n = std::to_string(full.components);
+        const std::string n2 = std::to_string(half.components);
+        rows.push_back({"system build, chain of " + n2 + " null-FMU components", measured(half), "-", "-"});
+        // The target is for 16,000 components; a smaller system is reported without one.
+        const bool has_target = full.components >= 16000;
+        rows.push_back({"system build, chain of " + n + " null-FMU components", measured(full),
+                        has_target ? fmt("CPU < %.0f s", system_build_target_s) : "-",
+                        has_target ? (full.cpu_seconds < system_build_target_s ? "met" : "not met") : "-"});
+        const double ratio = full.cpu_seconds / half.cpu_seconds;
+        rows.push_back({"system build scaling, " + n + " / " + n2 + " components", fmt("%.2fx", ratio),
+                        fmt("<= %.1fx", system_build_scaling),
+                        ratio <= system_build_scaling ? "met" : "not met"});
+    }
 
     bool paper_failed = false;
     if (!args.flag("no-paper")) {
@@ -382,6 +410,9 @@ int run_bench(const std::vector<std::string>& argv) {
         "modelDescription.xml load: least CPU time of this thread over %d loads (wall beside it); the "
         "targets "
         "are on CPU time.\n"
+        "system build: read_system_file + build_system + the algorithm's setup, minimum CPU time of 3 runs "
+        "(instances made\noutside it; the wall time of the fastest run beside it); the targets are on CPU "
+        "time.\n"
         "FMU steps (plant, controllers): the Google Benchmark programs of tests/bench "
         "(bash tests/bench/run.sh runs everything).\n",
         repeat, repeat);

@@ -59,9 +59,11 @@ TEST_F(run_core, csv_bytes_are_those_of_the_previous_writer) {
                    "feedback_run.csv"})
                   .code,
               0);
-    ASSERT_EQ(run({"simulate", fx("foreign_gain.fmu"), "--input-file", golden + "/gain_input.csv", "--set",
-                   "k=0.3", "--set", "label=a \"quoted\", label", "--output-variables",
-                   "y,active,count,label,mode,k,u", "--stop-time", "1", "--output-file", "gain_simulate.csv"})
+    // The golden file was written when inputs were held between rows: --input-interpolation hold.
+    ASSERT_EQ(run({"simulate", fx("foreign_gain.fmu"), "--input-file", golden + "/gain_input.csv",
+                   "--input-interpolation", "hold", "--set", "k=0.3", "--set", "label=a \"quoted\", label",
+                   "--output-variables", "y,active,count,label,mode,k,u", "--stop-time", "1", "--output-file",
+                   "gain_simulate.csv"})
                   .code,
               0);
     ASSERT_EQ(run({"simulate", fx("foreign_integrator.fmu"), "--set", "der_x=-0.7", "--start-time", "-1",
