@@ -33,19 +33,14 @@ void validate_values(std::span<const double> y, std::string_view what) {
     }
 }
 
-// Linearly interpolated time where y first reaches `level` moving towards r (sign s of r).
+// Time where y first reaches `level` moving towards r (sign s of r).
 std::optional<double> first_crossing(std::span<const double> t, std::span<const double> y, double level,
                                      double s) {
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        if (s * y[i] >= s * level) {
-            if (i == 0) {
-                return t[0];
-            }
-            const double frac = (level - y[i - 1]) / (y[i] - y[i - 1]);
-            return t[i - 1] + frac * (t[i] - t[i - 1]);
-        }
+    detail::first_crossing_tracker crossing(level, s);
+    for (std::size_t i = 0; i < y.size() && !crossing.time(); ++i) {
+        crossing.add(t[i], y[i]);
     }
-    return std::nullopt;
+    return crossing.time();
 }
 
 } // namespace
@@ -53,42 +48,35 @@ std::optional<double> first_crossing(std::span<const double> t, std::span<const 
 namespace detail {
 
 band_exit last_exit(std::span<const double> t, std::span<const double> y, double center, double half_width) {
-    std::size_t k = y.size();
-    for (std::size_t i = y.size(); i-- > 0;) {
-        if (std::abs(y[i] - center) > half_width) {
-            k = i;
-            break;
-        }
+    last_exit_tracker tracker(center, half_width);
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        tracker.add(t[i], y[i]);
     }
-    if (k == y.size()) {
-        return {exit_kind::never_left, t.front()};
-    }
-    if (k + 1 == y.size()) {
-        return {exit_kind::not_settled, 0.0};
-    }
-    const double e0 = y[k] - center;
-    const double e1 = y[k + 1] - center;
-    const double boundary = e0 > 0.0 ? half_width : -half_width;
-    const double frac = (boundary - e0) / (e1 - e0);
-    return {exit_kind::exited, t[k] + frac * (t[k + 1] - t[k])};
+    return tracker.result();
 }
 
 std::size_t disturbance_split(std::span<const double> t, double t_d, std::string_view what) {
+    const auto it = std::isfinite(t_d)
+                        ? std::lower_bound(t.begin(), t.end(), t_d - disturbance_tolerance(t_d))
+                        : t.begin();
+    const auto k = static_cast<std::size_t>(it - t.begin());
+    require_split(t_d, k, t.size(), t.front(), t.back(), what);
+    return k;
+}
+
+void require_split(double t_d, std::size_t k, std::size_t n, double t_front, double t_back,
+                   std::string_view what) {
     if (!std::isfinite(t_d)) {
         fail(what, "disturbance time is not finite");
     }
-    const double tol = 1e-9 * std::max(1.0, std::abs(t_d));
-    const auto it = std::lower_bound(t.begin(), t.end(), t_d - tol);
-    const auto k = static_cast<std::size_t>(it - t.begin());
     if (k == 0) {
         fail(what,
-             "disturbance time " + num(t_d) + " is not after the first sample (t = " + num(t.front()) + ")");
+             "disturbance time " + num(t_d) + " is not after the first sample (t = " + num(t_front) + ")");
     }
-    if (k == t.size()) {
+    if (k == n) {
         fail(what,
-             "no sample at or after the disturbance time " + num(t_d) + " (last t = " + num(t.back()) + ")");
+             "no sample at or after the disturbance time " + num(t_d) + " (last t = " + num(t_back) + ")");
     }
-    return k;
 }
 
 void require_step_level(double r, std::string_view what) {

@@ -9,6 +9,7 @@ add_executable(flm_paper_unit_tests
   test_metrics_csv.cpp
   test_paper_values.cpp
   test_run_metrics.cpp
+  test_sample_source_metrics.cpp
   test_step_metrics.cpp
   test_vibration_metrics.cpp
   test_scenarios.cpp

@@ -13,6 +13,7 @@
 // vibration pair (vib_p2p, vib_stable) and the peak |V_m| on the whole run.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -132,6 +133,36 @@ struct run_metrics {
                                               std::optional<double> disturbance_time = std::nullopt,
                                               double alpha_threshold = default_alpha_threshold);
 
+/// One sample of a run's five signals.
+struct run_sample {
+    double t = 0.0;
+    double r = 0.0;
+    double theta = 0.0;
+    double alpha = 0.0;
+    double V_m = 0.0;
+};
+
+/// A run's samples in time order, wherever they are kept (memory, a spill file): random access for the
+/// window's last samples, and a sequential scan. The metrics read them twice at most (two samples by
+/// index, then one scan), so a source need not hold them in memory.
+class sample_source {
+public:
+    virtual ~sample_source() = default;
+    [[nodiscard]] virtual std::size_t size() const = 0;
+    /// Sample i < size().
+    [[nodiscard]] virtual run_sample at(std::size_t i) const = 0;
+    /// Calls `f` on every sample, in order.
+    virtual void scan(const std::function<void(const run_sample&)>& f) const = 0;
+};
+
+/// compute_run_metrics over a sample_source, in one scan with constant memory; the same doubles as the
+/// columns form on the same samples. The samples must already satisfy validate_signal (non-empty, time
+/// finite and strictly increasing, every value finite): the columns form checks that first. Throws
+/// std::invalid_argument for the other problems the columns form names.
+[[nodiscard]] run_metrics compute_run_metrics(const run_identity& id, const sample_source& samples,
+                                              std::optional<double> disturbance_time = std::nullopt,
+                                              double alpha_threshold = default_alpha_threshold);
+
 /// Fills RI (Eq. 19) of every run against its reference, keyed by (controller, L rounded to cm,
 /// disturbance): a no-disturbance run at L != 0.50 m against the same controller at 0.50 m without
 /// disturbance; a disturbance run against the same controller and L without disturbance. RI is empty
@@ -143,6 +174,22 @@ void fill_robustness_indices(std::span<run_metrics> runs);
 inline constexpr std::string_view metrics_csv_header =
     "run_id,controller,L_m,disturbance,Tr_s,Ts_s,OS_pct,ess_rad,RMSE_rad,RI,vib_p2p_rad,vib_stable_s,"
     "dist_max_deflection_rad,dist_resettle_s,dist_max_alpha_rad,dist_alpha_stable_s,V_peak_V";
+
+/// The metric columns of one run, from Tr_s to V_peak_V, in metrics_csv_header's order.
+inline constexpr std::string_view metric_columns =
+    "Tr_s,Ts_s,OS_pct,ess_rad,RMSE_rad,RI,vib_p2p_rad,vib_stable_s,dist_max_deflection_rad,dist_resettle_s,"
+    "dist_max_alpha_rad,dist_alpha_stable_s,V_peak_V";
+/// Number of metric_columns.
+inline constexpr std::size_t metric_column_count = 13;
+
+/// The metric fields of one run in metric_columns' order, joined by commas (no leading comma): each number
+/// written by `number` ("-0" is written as 0), "nan" for not settled, empty where not applicable (RI
+/// without a reference run, dist_* without a disturbance). metrics.csv and sweep.csv differ only in
+/// `number`.
+[[nodiscard]] std::string format_metric_fields(const run_metrics& m, std::string (*number)(double));
+
+/// %.6g, the numbers of metrics.csv.
+[[nodiscard]] std::string six_digits(double x);
 
 /// One metrics.csv row (no newline): numbers %.6g, "nan" for not settled, empty where not applicable,
 /// disturbance 0/1, L_m %.2f; run_id/controller quoted (RFC 4180) only if they need it.
