@@ -38,6 +38,7 @@ target_link_libraries(flm_cli PUBLIC flm_master PRIVATE flm_warnings)
 
 # The subcommand libraries, each linking flm_cli and what it uses.
 add_subdirectory(check)
+add_subdirectory(study)
 add_subdirectory(paper)
 add_subdirectory(sweep)
 add_subdirectory(bench)

@@ -1,20 +1,20 @@
-// Joining shards (checks in merge.hpp).
+// Joining shards row by row (checks in merge.hpp).
 #include "flm/sweep/merge.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <map>
+#include <memory>
+#include <sys/resource.h>
 
 #include "flm/master/errors.hpp"
-#include "flm/master/number_format.hpp"
-#include "flm/paper/csv.hpp"
-#include "flm/sweep/sweep_definition.hpp"
+#include "flm/study/files.hpp"
+#include "flm/sweep/sweep_reader.hpp"
 #include "flm/sweep/sweep_table.hpp"
 
 namespace flm::sweep {
 
 using master::errc;
 using master::error;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -22,132 +22,130 @@ namespace {
     throw error(errc::bad_input_file, "merge: " + message);
 }
 
-std::size_t whole(const std::string& text, const std::string& what) {
-    const auto x = master::parse_real(text);
-    if (!x || *x != std::floor(*x) || *x < 0.0 || *x > 1e15)
-        fail(what + ": '" + text + "' is not a whole number");
-    return static_cast<std::size_t>(*x);
-}
+struct shard_in {
+    const shard_folder* folder = nullptr;
+    manifest m;
+    manifest_sweep sweep;
+};
 
-void require_same_definition(const shard_files& first, const shard_files& other) {
-    const auto a = first.definition.definition();
-    const auto b = other.definition.definition();
-    for (std::size_t i = 0; i < std::max(a.size(), b.size()); ++i) {
-        if (i < a.size() && i < b.size() && a[i] == b[i])
-            continue;
-        const std::string left = i < a.size() ? a[i].first + "=" + a[i].second : "(nothing)";
-        const std::string right = i < b.size() ? b[i].first + "=" + b[i].second : "(nothing)";
-        fail(other.name + " is not a shard of the same sweep as " + first.name + ": its manifest has '" +
-             right + "' where " + first.name + " has '" + left + "'");
+shard_in read_shard(const shard_folder& f) {
+    std::error_code ec;
+    if (!fs::is_regular_file(f.folder / "sweep.csv", ec)) {
+        if (fs::is_regular_file(f.folder / "sweep.partial.csv", ec))
+            fail(f.name + ": the shard did not complete (only sweep.partial.csv); finish it first "
+                          "(flm-cosim sweep ... --resume)");
+        fail(f.name + ": no sweep.csv (not a sweep folder?)");
     }
-}
-
-std::string join_csv(const std::vector<std::string>& fields) {
-    std::string s;
-    for (std::size_t i = 0; i < fields.size(); ++i)
-        s.append(i ? "," : "").append(paper::csv_quote(fields[i]));
+    const std::string file = f.name + "/sweep.manifest";
+    shard_in s;
+    s.folder = &f;
+    try {
+        s.m = parse_manifest(study::read_file(f.folder / "sweep.manifest"), file);
+    } catch (const error& e) {
+        fail(e.what());
+    }
     return s;
 }
 
-std::size_t column(const std::vector<std::string>& header, const std::string& name, const std::string& file) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end())
-        fail(file + ": no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
+// Enough descriptors for one open file per shard (the soft limit up to the hard one).
+void allow_open_files(std::size_t n) {
+    rlimit lim{};
+    if (getrlimit(RLIMIT_NOFILE, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY || lim.rlim_cur >= n + 64)
+        return;
+    lim.rlim_cur =
+        lim.rlim_max == RLIM_INFINITY ? static_cast<rlim_t>(n + 64) : std::min<rlim_t>(lim.rlim_max, n + 64);
+    (void)setrlimit(RLIMIT_NOFILE, &lim);
 }
 
 } // namespace
 
-merged_sweep merge_shards(const std::vector<shard_files>& shards) {
-    if (shards.empty())
+merged_sweep merge_shards(const std::vector<shard_folder>& folders,
+                          const std::function<void(std::string_view)>& write_line) {
+    if (folders.empty())
         throw error(errc::usage, "merge: no shard folder given");
-    const auto& first = shards.front();
+    std::vector<shard_in> shards;
+    for (const auto& f : folders)
+        shards.push_back(read_shard(f));
+    shard_in& first = shards.front();
     for (const auto& s : shards)
-        require_same_definition(first, s);
-    const auto runs_text = first.definition.get("runs");
-    if (!runs_text)
-        fail(first.name + "/sweep.manifest: no runs= entry");
-    const std::size_t runs = whole(*runs_text, first.name + "/sweep.manifest: runs");
-
-    struct located {
-        std::vector<std::string> fields;
-        std::string where;
-    };
-    std::map<std::size_t, located> rows;
-    std::vector<std::string> header;
-    for (const auto& s : shards) {
-        const std::string file = s.name + "/sweep.csv";
-        const auto shard_text = s.definition.get("shard");
-        if (!shard_text)
-            fail(s.name + "/sweep.manifest: no shard= entry");
-        shard sh;
+        if (const auto diff = definition_difference(first.m, s.m))
+            fail(s.folder->name + " is not a shard of the same sweep as " + first.folder->name +
+                 ": its manifest has " + *diff);
+    for (auto& s : shards) {
         try {
-            sh = parse_shard(*shard_text);
+            s.sweep = read_manifest_sweep(s.m, s.folder->name + "/sweep.manifest");
         } catch (const error& e) {
-            fail(s.name + "/sweep.manifest: " + e.what());
-        }
-        const auto t = parse_sweep_csv(s.csv_text, file);
-        if (header.empty())
-            header = t.header;
-        else if (t.header != header)
-            fail(file + ": its header differs from " + first.name + "/sweep.csv's");
-        for (std::size_t r = 0; r < t.rows.size(); ++r) {
-            const std::string where = file + ":" + std::to_string(t.lines[r]);
-            const std::size_t index = whole(t.rows[r].front(), where + ": run_index");
-            if (index >= runs)
-                fail(where + ": run_index " + std::to_string(index) + " is outside the sweep's " +
-                     std::to_string(runs) + " runs");
-            if (!sh.holds(index))
-                fail(where + ": run " + std::to_string(index) + " does not belong to shard " + sh.str());
-            const auto [it, inserted] = rows.emplace(index, located{t.rows[r], where});
-            if (!inserted)
-                fail("run " + std::to_string(index) + " appears twice: " + it->second.where + " and " +
-                     where + " (the same shard given twice, or overlapping shards)");
+            fail(e.what());
         }
     }
-    if (rows.size() != runs) {
+    const std::size_t runs = first.sweep.runs;
+    const std::size_t n = first.sweep.holder.count;
+    std::map<std::size_t, const shard_in*> by_index;
+    for (const auto& s : shards) {
+        if (s.sweep.holder.count != n)
+            fail(s.folder->name + " is shard " + s.sweep.holder.str() + " but " + first.folder->name +
+                 " is " + first.sweep.holder.str() + ": the shards of one merge must have the same count");
+        const auto [it, inserted] = by_index.emplace(s.sweep.holder.index, &s);
+        if (!inserted)
+            fail("run " + std::to_string(s.sweep.holder.index - 1) + " appears twice: shard " +
+                 s.sweep.holder.str() + " is given twice (" + it->second->folder->name + " and " +
+                 s.folder->name + ")");
+    }
+    {
         std::string missing;
         std::size_t count = 0;
-        for (std::size_t i = 0; i < runs; ++i) {
-            if (rows.count(i))
+        for (std::size_t j = 0; j < runs; ++j) {
+            if (by_index.count(j % n + 1))
                 continue;
             if (++count <= 10)
-                missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+                missing += (missing.empty() ? "" : ", ") + std::to_string(j);
         }
-        fail(std::to_string(count) + " of " + std::to_string(runs) + " runs missing (" + missing +
-             (count > 10 ? ", ..." : "") + "): a shard folder was not given or its sweep did not complete");
+        if (count > 0)
+            fail(std::to_string(count) + " of " + std::to_string(runs) + " runs missing (" + missing +
+                 (count > 10 ? ", ..." : "") +
+                 "): a shard folder was not given or its sweep did not complete");
     }
 
-    // RI against the nominal run, wherever it ran.
-    const std::size_t ri = column(header, "RI", first.name + "/sweep.csv");
-    const std::size_t rmse = column(header, "RMSE_rad", first.name + "/sweep.csv");
-    const std::string nominal_text = first.definition.get("nominal").value_or("");
+    sweep_layout layout{first.sweep.definition.columns()};
+    const auto rules_of = [&](const shard_in& s) {
+        return row_rules{&layout, &s.sweep.definition, runs, s.sweep.holder, false};
+    };
+    // RI against the nominal run, wherever it ran: read its row first.
     std::optional<double> rmse_nominal;
-    if (!nominal_text.empty()) {
-        const std::size_t n = whole(nominal_text, first.name + "/sweep.manifest: nominal");
-        if (n >= runs)
-            fail(first.name + "/sweep.manifest: nominal run " + nominal_text + " is outside the sweep");
-        const auto& f = rows.at(n);
-        rmse_nominal = master::parse_real(f.fields[rmse]);
-        if (!rmse_nominal)
-            fail(f.where + ": RMSE_rad '" + f.fields[rmse] + "' is not a number");
+    if (first.sweep.nominal) {
+        const shard_in& holder = *by_index.at(*first.sweep.nominal % n + 1);
+        sweep_reader r(holder.folder->folder / "sweep.csv", holder.folder->name, rules_of(holder), false);
+        while (const auto row = r.next())
+            if (row->run_index == *first.sweep.nominal) {
+                rmse_nominal = row->rmse;
+                break;
+            }
     }
+
+    allow_open_files(n);
+    std::vector<std::unique_ptr<sweep_reader>> readers(n);
+    for (const auto& [index, s] : by_index)
+        readers[index - 1] = std::make_unique<sweep_reader>(s->folder->folder / "sweep.csv", s->folder->name,
+                                                            rules_of(*s), false);
+    write_line(layout.header());
+    for (std::size_t j = 0; j < runs; ++j) {
+        sweep_reader& r = *readers[j % n];
+        const auto row = r.next();
+        if (!row)
+            fail(by_index.at(j % n + 1)->folder->name + ": sweep.csv ends before run " + std::to_string(j) +
+                 ": its runs from " + std::to_string(j) + " on are missing");
+        if (row->run_index != j)
+            fail(r.where() + ": run " + std::to_string(row->run_index) + " where run " + std::to_string(j) +
+                 " was expected (a run missing, twice, or out of order)");
+        write_line(row_text_with_ri(*row, layout, rmse_nominal));
+    }
+    for (const auto& r : readers)
+        if (r->next())
+            fail(r->where() + ": a row after the shard's last run");
     merged_sweep out;
-    out.runs = runs;
-    out.csv_text = join_csv(header) + "\n";
-    for (auto& [index, row] : rows) {
-        if (rmse_nominal) {
-            const auto x = master::parse_real(row.fields[rmse]);
-            if (!x)
-                fail(row.where + ": RMSE_rad '" + row.fields[rmse] + "' is not a number");
-            row.fields[ri] = ri_field(*rmse_nominal, *x);
-        } else {
-            row.fields[ri].clear();
-        }
-        out.csv_text += join_csv(row.fields) + "\n";
-    }
-    out.definition = first.definition;
+    out.definition = first.m;
     out.definition.put("shard", "1/1");
+    out.runs = runs;
     return out;
 }
 

@@ -173,11 +173,8 @@ shard parse_shard(std::string_view text) {
     throw error(errc::usage, "--shard '" + whole + "': expected i/n with 1 <= i <= n (1-based)");
 }
 
-std::vector<std::size_t> shard_runs(std::size_t total, const shard& s) {
-    std::vector<std::size_t> out;
-    for (std::size_t i = s.index - 1; i < total; i += s.count)
-        out.push_back(i);
-    return out;
+std::size_t shard_run_count(std::size_t total, const shard& s) noexcept {
+    return total >= s.index ? (total - s.index) / s.count + 1 : 0;
 }
 
 } // namespace flm::sweep

@@ -7,6 +7,7 @@ endif()
 
 add_executable(flm_sweep_tests sweep_definition_test.cpp merge_test.cpp)
 target_link_libraries(flm_sweep_tests PRIVATE flm_sweep GTest::gtest_main flm_warnings)
+target_compile_definitions(flm_sweep_tests PRIVATE FLM_FIXTURE_DIR="${FLM_FMU_OUTPUT_DIR}")
 gtest_discover_tests(flm_sweep_tests PROPERTIES LABELS sweep DISCOVERY_TIMEOUT 60)
 
 add_executable(flm_sweep_cli_tests sweep_cli_test.cpp)

@@ -5,12 +5,16 @@
 // the sanitizer tree.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <spawn.h>
 #include <sstream>
 #include <sys/wait.h>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +23,8 @@
 #include "flm/master/number_format.hpp"
 #include "flm/paper/csv.hpp"
 #include "flm/sweep/sampling.hpp"
+
+extern char** environ;
 
 namespace fs = std::filesystem;
 using namespace flm::master;
@@ -87,6 +93,39 @@ protected:
     }
     result sweep(const std::string& args) { return run("sweep lag.ssd" + signals + " " + args); }
     std::string text(const std::string& name) const { return read_file(dir_.path() / name); }
+    // `flm-cosim args` started in the folder, in the background (stderr to bg.txt).
+    pid_t start(const std::string& args) {
+        std::string cmd = "cd '"; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+        cmd += dir_.path().string();
+        cmd += "' && exec '" FLM_COSIM "' ";
+        cmd += args;
+        cmd += " 2> bg.txt";
+        std::string sh = "/bin/sh";
+        std::string c = "-c";
+        char* argv[] = {sh.data(), c.data(), cmd.data(), nullptr};
+        pid_t pid = -1;
+        EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, argv, environ), 0);
+        return pid;
+    }
+    // Lines of a file now.
+    std::size_t lines(const std::string& name) const {
+        const std::string t = exists(name) ? text(name) : std::string();
+        return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
+    }
+    // Starts the sweep, stops it with SIGTERM once `rows` rows are in its sweep.partial.csv, and waits.
+    void interrupt(const std::string& args, const std::string& out, std::size_t rows) {
+        const pid_t pid = start("sweep lag.ssd" + signals + args + " --out " + out);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(100);
+        while (lines(out + "/sweep.partial.csv") < rows + 1 && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        ::kill(pid, SIGTERM);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+            << "the sweep ended before it was stopped";
+        ASSERT_FALSE(exists(out + "/sweep.csv"));
+        ASSERT_TRUE(exists(out + "/sweep.partial.csv"));
+    }
     bool exists(const std::string& name) const { return fs::exists(dir_.path() / name); }
     // sweep.csv as header -> column of fields.
     std::vector<std::map<std::string, std::string>> table(const std::string& name) const {
@@ -125,7 +164,7 @@ TEST_F(sweep_cli, grid_values_reach_each_run) {
     ASSERT_EQ(r.code, 0) << r.err;
     const auto rows = table("out/sweep.csv");
     ASSERT_EQ(rows.size(), 12u);
-    EXPECT_EQ(text("out/sweep.csv").substr(0, 40), "run_index,lag.T,lag.K,Tr_s,Ts_s,OS_pct,e");
+    EXPECT_EQ(text("out/sweep.csv").substr(0, 47), "run_index,lag.T,lag.K,status,Tr_s,Ts_s,OS_pct,e");
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const auto& row = rows[i];
         EXPECT_EQ(num(row.at("run_index")), static_cast<double>(i));
@@ -143,6 +182,7 @@ TEST_F(sweep_cli, grid_values_reach_each_run) {
         } else {
             EXPECT_GT(num(row.at("OS_pct")), 5.0) << i; // y -> 1.1
         }
+        EXPECT_EQ(row.at("status"), "ok");
         EXPECT_EQ(row.at("RI"), "");              // no --nominal
         EXPECT_EQ(row.at("dist_resettle_s"), ""); // no disturbance variables in this system
     }
@@ -161,10 +201,12 @@ TEST_F(sweep_cli, shards_merge_into_the_unsharded_sweep) {
     const std::string nominal = " --nominal lag.T=0.1,lag.K=1";
     ASSERT_EQ(sweep(grid + nominal + " --jobs 2 --out whole").code, 0);
     for (int i = 1; i <= 3; ++i) {
-        const auto r = sweep(grid + nominal + " --jobs 1 --shard " + std::to_string(i) + "/3 --out s" +
-                             std::to_string(i));
+        std::string folder = "s"; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+        folder += std::to_string(i);
+        const auto r =
+            sweep(grid + nominal + " --jobs 1 --shard " + std::to_string(i) + "/3 --out " + folder);
         ASSERT_EQ(r.code, 0) << r.err;
-        EXPECT_EQ(table("s" + std::to_string(i) + "/sweep.csv").size(), 4u);
+        EXPECT_EQ(table(folder + "/sweep.csv").size(), 4u);
     }
     const auto whole = table("whole/sweep.csv");
     EXPECT_EQ(whole[4].at("RI"), "0"); // run 4 is T = 0.1, K = 1
@@ -223,18 +265,164 @@ TEST_F(sweep_cli, samples_are_the_specified_draws_in_every_shard) {
 TEST_F(sweep_cli, a_failed_run_is_not_passed_off_as_complete) {
     ASSERT_EQ(sweep(grid + " --out out").code, 0); // an older complete result in the same folder
     // r = 10 and K = 1e308: K u overflows, the lag's output is not finite, its fmi2DoStep fails.
-    const auto r = sweep(" --set reference.r_final=10 --vary lag.K=1:1e308:2 --out out");
+    const auto r = sweep(" --set reference.r_final=10 --vary lag.K=1:1e308:2 --overwrite --out out");
     EXPECT_EQ(r.code, 4) << r.err;
     EXPECT_NE(r.err.find("1 of 2 runs failed"), std::string::npos) << r.err;
     EXPECT_FALSE(exists("out/sweep.csv")); // also the older one is gone
     const std::string partial = text("out/sweep.partial.csv");
-    EXPECT_NE(partial.find("\n0,1,"), std::string::npos) << partial;
-    EXPECT_NE(partial.find("\n1,1e+308,,,,,,,,,,,,,\n"), std::string::npos) << partial;
-    EXPECT_NE(partial.find("# FAILED: run 1: lag: fmi2DoStep"), std::string::npos) << partial;
+    EXPECT_NE(partial.find("\n0,1,ok,"), std::string::npos) << partial;
+    EXPECT_NE(partial.find("\n1,1e+308,failed,,,,,,,,,,,,,\n# FAILED: run 1: lag: fmi2DoStep"),
+              std::string::npos)
+        << partial;
     EXPECT_NE(partial.find("\n# INCOMPLETE: 1 of 2 runs failed\n"), std::string::npos) << partial;
     const auto m = run("merge out --out merged");
     EXPECT_EQ(m.code, 3);
     EXPECT_NE(m.err.find("did not complete"), std::string::npos) << m.err;
+}
+
+// A run that crosses a stability boundary is a result: status diverged, empty metrics, exit 0.
+TEST_F(sweep_cli, divergence_is_a_result) {
+    // K = 1e7: y -> 1e7 passes the default bound of 1e6; K = 1 settles.
+    auto r = sweep(" --vary lag.K=1:1e7:2 --out out");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto rows = table("out/sweep.csv");
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].at("status"), "ok");
+    EXPECT_EQ(rows[1].at("status"), "diverged");
+    EXPECT_NE(text("out/sweep.csv").find("\n1,1e+07,diverged,,,,,,,,,,,,,\n"), std::string::npos)
+        << text("out/sweep.csv");
+    EXPECT_NE(r.err.find("run 1 diverged: theta = "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(beyond the divergence bound 1e+06)"), std::string::npos) << r.err;
+    // The bound is an option: at 1.05, K = 1.1 (y -> 1.1) diverges as well.
+    r = sweep(" --vary lag.K=0.9:1.1:3 --divergence-bound 1.05 --out bound");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto b = table("bound/sweep.csv");
+    ASSERT_EQ(b.size(), 3u);
+    EXPECT_EQ(b[0].at("status"), "ok");
+    EXPECT_EQ(b[1].at("status"), "ok");
+    EXPECT_EQ(b[2].at("status"), "diverged");
+    EXPECT_EQ(b[2].at("RMSE_rad"), "");
+    EXPECT_NE(text("bound/sweep.manifest").find("\ndivergence_bound=1.05\n"), std::string::npos);
+    EXPECT_EQ(sweep(" --vary lag.K=0.9:1.1:3 --divergence-bound 0 --out zero").code, 2);
+}
+
+// --out must be absent or empty unless --resume or --overwrite: no older result beside a new one.
+TEST_F(sweep_cli, a_used_output_folder_needs_resume_or_overwrite) {
+    ASSERT_EQ(sweep(" --vary lag.T=0.1:0.2:4 --save-series --out out").code, 0);
+    const std::string before = text("out/sweep.csv");
+    auto r = sweep(" --vary lag.T=0.1:0.2:2 --out out");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("is not empty"), std::string::npos) << r.err;
+    EXPECT_EQ(text("out/sweep.csv"), before); // untouched
+    EXPECT_EQ(sweep(" --vary lag.T=0.1:0.2:2 --resume --overwrite --out out").code, 2);
+    // A folder with anything in it counts (a stale series file of an earlier sweep, say).
+    write_file(dir_.path() / "other" / "series" / "run_7.csv", "time\n");
+    EXPECT_EQ(sweep(" --vary lag.T=0.1:0.2:2 --out other").code, 2);
+    // --overwrite removes the old results and series first: no stale run_2.csv, run_3.csv beside the new
+    // sweep.
+    r = sweep(" --vary lag.T=0.1:0.2:2 --overwrite --out out");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(table("out/sweep.csv").size(), 2u);
+    EXPECT_FALSE(exists("out/series"));
+    write_file(dir_.path() / "out" / "notes.txt", "mine"); // not ours: kept
+    ASSERT_EQ(sweep(" --vary lag.T=0.1:0.2:2 --overwrite --out out").code, 0);
+    EXPECT_EQ(text("out/notes.txt"), "mine");
+}
+
+// Every name and type the command line gives is checked before the first run (exit 2, no folder made).
+TEST_F(sweep_cli, options_are_checked_before_any_run) {
+    for (const char* bad : {" --vary lag.T=0.1:0.2:2 --signals V_m=lag.label", // a String
+                            " --vary lag.T=0.1:0.2:2 --signals V_m=lag.exact", // a Boolean
+                            " --vary lag.T=0.1:0.2:2 --signals theta=lag.y,theta=lag.e",
+                            " --vary lag.T=0.1:0.2:2 --disturbance lag.label,lag.T",
+                            " --vary lag.T=0.1:0.2:2 --disturbance lag.K,lag.nope"}) {
+        const auto r = run(std::string("sweep lag.ssd") + bad + " --out o");
+        EXPECT_EQ(r.code, 2) << bad << "\n" << r.err;
+        EXPECT_EQ(r.err.find("run 0"), std::string::npos) << bad << ": a run started\n" << r.err;
+        EXPECT_FALSE(exists("o")) << bad;
+    }
+    const auto r = run("sweep lag.ssd --vary lag.T=0.1:0.2:2 --signals theta=lag.y,theta=lag.e --out o");
+    EXPECT_NE(r.err.find("the role theta is given twice"), std::string::npos) << r.err;
+}
+
+// Streaming and --resume: a sweep stopped by SIGTERM midway keeps its finished rows in sweep.partial.csv, and
+// --resume runs the rest: the final sweep.csv equals the uninterrupted one byte for byte, also per shard.
+TEST_F(sweep_cli, a_sweep_stopped_midway_resumes_to_the_uninterrupted_result) {
+    const std::string spec = " --vary lag.T=0.05:0.2:4 --vary lag.K=0.9:1.1:3 --vary lag.y_0=0:0.1:5"
+                             " --nominal lag.T=0.1,lag.K=1,lag.y_0=0 --step-size 1e-4 --jobs 2";
+    ASSERT_EQ(sweep(spec + " --out whole").code, 0);
+    ASSERT_EQ(table("whole/sweep.csv").size(), 60u);
+
+    interrupt(spec, "cut", 10);
+    const std::size_t kept = table("cut/sweep.partial.csv").size();
+    EXPECT_GE(kept, 10u);
+    EXPECT_LT(kept, 60u);
+    auto r = sweep(spec + " --resume --out cut");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find(std::to_string(60 - kept) + " of 60 runs (shard 1/1, resumed)"), std::string::npos)
+        << r.err; // only what was missing ran
+    EXPECT_EQ(text("cut/sweep.csv"), text("whole/sweep.csv"));
+    EXPECT_FALSE(exists("cut/sweep.partial.csv"));
+    r = sweep(spec + " --resume --out cut");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.err.find("complete already"), std::string::npos) << r.err;
+
+    // Per shard: shard 2/3 stopped and resumed, merged with the others.
+    ASSERT_EQ(sweep(spec + " --shard 1/3 --out s1").code, 0);
+    ASSERT_EQ(sweep(spec + " --shard 3/3 --out s3").code, 0);
+    interrupt(spec + " --shard 2/3", "s2", 5);
+    EXPECT_EQ(run("merge s1 s2 s3 --out merged").code, 3); // not complete yet
+    ASSERT_EQ(sweep(spec + " --shard 2/3 --resume --out s2").code, 0);
+    r = run("merge s1 s2 s3 --out merged");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(text("merged/sweep.csv"), text("whole/sweep.csv"));
+
+    // --resume refuses another sweep's folder.
+    r = sweep(" --vary lag.T=0.05:0.2:4 --step-size 1e-4 --resume --out cut");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("holds another sweep"), std::string::npos) << r.err;
+    EXPECT_EQ(sweep(spec + " --shard 1/3 --resume --out cut").code, 2);
+}
+
+// --resume keeps the complete rows (ok and diverged) and runs only missing, failed and cut-off ones.
+TEST_F(sweep_cli, resume_runs_only_what_is_not_done) {
+    const std::string spec = " --vary lag.K=1:1e7:2 --vary lag.T=0.1:0.2:3 --nominal 0"; // runs 3-5 diverge
+    ASSERT_EQ(sweep(spec + " --out whole").code, 0);
+    const std::string whole = text("whole/sweep.csv");
+    EXPECT_NE(whole.find(",diverged,"), std::string::npos) << whole;
+    // A partial file as an interrupted sweep leaves it: run 1 missing, run 3 failed, run 5's row cut short.
+    std::vector<std::string> rows;
+    {
+        std::istringstream in(whole);
+        std::string line;
+        while (std::getline(in, line))
+            rows.push_back(line);
+    }
+    ASSERT_EQ(rows.size(), 7u);
+    const std::string failed = rows[4].substr(0, rows[4].find(",diverged,")) + ",failed,,,,,,,,,,,,,";
+    std::string partial = rows[0] + "\n" + rows[1] + "\n" + rows[3] + "\n" + failed +
+                          "\n# FAILED: run 3: lag: it broke\n" + rows[5] + "\n" + rows[6].substr(0, 10);
+    fs::create_directories(dir_.path() / "part");
+    fs::copy_file(dir_.path() / "whole" / "sweep.manifest", dir_.path() / "part" / "sweep.manifest");
+    write_file(dir_.path() / "part" / "sweep.partial.csv", partial);
+    const auto r = sweep(spec + " --resume --out part");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("3 of 6 runs (shard 1/1, resumed)"), std::string::npos) << r.err;
+    for (const char* done : {"run 0 ", "run 2 ", "run 4 "}) // kept, the diverged run 4 too
+        EXPECT_EQ(r.err.find(done), std::string::npos) << done << r.err;
+    EXPECT_EQ(text("part/sweep.csv"), whole);
+
+    // A row that is not this sweep's is refused with its line and column.
+    write_file(dir_.path() / "bad" / "sweep.partial.csv", rows[0] + "\n" + rows[1] + "\n");
+    fs::copy_file(dir_.path() / "whole" / "sweep.manifest", dir_.path() / "bad" / "sweep.manifest");
+    std::string edited = text("bad/sweep.partial.csv");
+    edited.replace(edited.find("\n0,1,"), 5, "\n0,2,");
+    write_file(dir_.path() / "bad" / "sweep.partial.csv", edited);
+    const auto b = sweep(spec + " --resume --out bad");
+    EXPECT_EQ(b.code, 3) << b.err;
+    EXPECT_NE(b.err.find("sweep.partial.csv:2: column lag.K: '2' is not the sweep's value 1 for run 0"),
+              std::string::npos)
+        << b.err;
 }
 
 TEST_F(sweep_cli, series_on_request) {

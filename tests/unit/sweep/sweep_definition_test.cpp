@@ -152,8 +152,13 @@ TEST(sweep_shards, disjoint_and_covering) {
             std::multiset<std::size_t> all;
             for (std::size_t i = 1; i <= n; ++i) {
                 const shard s{i, n};
-                for (const auto r : shard_runs(total, s)) {
+                for (std::size_t p = 0; p < shard_run_count(total, s); ++p) {
+                    const std::size_t r = shard_run_index(s, p);
                     EXPECT_TRUE(s.holds(r));
+                    EXPECT_LT(r, total);
+                    if (p > 0) {
+                        EXPECT_GT(r, shard_run_index(s, p - 1)); // ascending
+                    }
                     all.insert(r);
                 }
             }
@@ -162,7 +167,9 @@ TEST(sweep_shards, disjoint_and_covering) {
                 EXPECT_EQ(all.count(r), 1u) << r;
         }
     }
-    EXPECT_EQ(shard_runs(10, {2, 3}), (std::vector<std::size_t>{1, 4, 7}));
+    EXPECT_EQ(shard_run_count(10, {2, 3}), 3u); // 1, 4, 7
+    EXPECT_EQ(shard_run_index({2, 3}, 2), 7u);
+    EXPECT_EQ(shard_run_count(1, {2, 3}), 0u);
 }
 
 TEST(sweep_shards, parse) {

@@ -73,8 +73,13 @@ struct shard {
 /// Parses "i/n" with 1 <= i <= n. Throws error(usage).
 [[nodiscard]] shard parse_shard(std::string_view text);
 
-/// The run indices of `s` among `total`, ascending.
-[[nodiscard]] std::vector<std::size_t> shard_runs(std::size_t total, const shard& s);
+/// How many of `total` runs shard `s` holds.
+[[nodiscard]] std::size_t shard_run_count(std::size_t total, const shard& s) noexcept;
+
+/// The run_index of the `position`-th run (0-based, ascending) of shard `s`.
+[[nodiscard]] constexpr std::size_t shard_run_index(const shard& s, std::size_t position) noexcept {
+    return s.index - 1 + position * s.count;
+}
 
 /// Splits at commas outside [...] (for the linked form and --signals).
 [[nodiscard]] std::vector<std::string> split_names(std::string_view text);
