@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/master/number_format.hpp"
 #include "flm/master/observers.hpp"
 #include "flm/study/sample_store.hpp"
@@ -34,9 +35,6 @@ namespace {
 struct divergence : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
-struct interruption : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 double as_number(const value& v) {
     if (const auto* d = std::get_if<double>(&v))
@@ -57,8 +55,8 @@ public:
     void failed(const failure_info&) override {}
 
     void sample(double t, const std::vector<value>& values) override {
-        if (s_.stop != nullptr && s_.stop->load(std::memory_order_relaxed))
-            throw interruption("interrupted at t=" + format_real(t));
+        if (const int sig = interruption::requested(); sig != 0)
+            throw interrupted_error(sig, t); // also between steps once the algorithm checks it itself
         std::array<double, 4> x{};
         for (std::size_t k = 0; k < 4; ++k) {
             x[k] = as_number(values[s_.signals[k]]);
@@ -144,13 +142,13 @@ scenario_result run_scenario(const prepared_system& system, const scenario& s) {
     scenario_result result;
     const auto began = std::chrono::steady_clock::now();
     try {
-        if (s.stop != nullptr && s.stop->load())
-            throw interruption("interrupted before it started");
+        if (const int sig = interruption::requested(); sig != 0)
+            throw interrupted_error(sig, s.experiment.start_time);
         run_once(system, s, result);
     } catch (const divergence& e) {
         result.status = run_status::diverged;
         result.message = e.what();
-    } catch (const interruption& e) {
+    } catch (const interrupted_error& e) {
         result.status = run_status::interrupted;
         result.message = e.what();
     } catch (const std::exception& e) {

@@ -6,6 +6,7 @@
 
 #include "flm/cli/arguments.hpp"
 #include "flm/master/errors.hpp"
+#include "flm/master/safe_output.hpp"
 #include "flm/study/files.hpp"
 #include "flm/sweep/manifest.hpp"
 #include "flm/sweep/merge.hpp"
@@ -52,10 +53,10 @@ int run_merge(const std::vector<std::string>& argv) {
     if (ec)
         throw error(errc::io_error,
                     out.string() + ": cannot create the output folder (" + ec.message() + ")");
-    auto csv = flm::study::line_file::create_beside(out / "sweep.csv", {});
+    auto csv = flm::study::line_file::replace(out / "sweep.csv");
     const merged_sweep merged = merge_shards(shards, [&](std::string_view line) { csv.write_line(line); });
     fs::remove(out / "sweep.partial.csv", ec);
-    flm::study::write_file(out / "sweep.manifest", format_manifest(merged.definition));
+    write_output(out / "sweep.manifest", format_manifest(merged.definition));
     csv.commit();
     std::cerr << "flm-cosim merge: " << merged.runs << " runs from " << shards.size() << " folders in "
               << (out / "sweep.csv").string() << "\n";

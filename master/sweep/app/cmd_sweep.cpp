@@ -12,6 +12,7 @@
 #include "flm/cli/common.hpp"
 #include "flm/cli/sweep_commands.hpp"
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
 #include "flm/master/number_format.hpp"
 #include "flm/master/ssp_reader.hpp"
 #include "flm/study/files.hpp"
@@ -56,9 +57,11 @@ const char* const description_text =
     "Each run has its own FMU instances; the FMU files are extracted and loaded once and shared. FMUs\n"
     "declaring canBeInstantiatedOnlyOncePerProcess are refused with --jobs > 1 (use --jobs 1, or shards\n"
     "in separate processes).\n"
+    "SIGINT, SIGTERM, SIGHUP: no new run starts, the running ones stop, every finished row is kept in\n"
+    "  sweep.partial.csv (its last line '# INCOMPLETE: interrupted by ...'); exit 128 + the signal.\n"
     "Exit codes: 0 every run ok or diverged; 4 a run failed (sweep.partial.csv names it); 2 usage (also a\n"
     "non-empty --out without --resume or --overwrite); 3 bad system file, or a sweep.partial.csv --resume\n"
-    "cannot continue; 1 output not written.";
+    "cannot continue; 1 output not written; 128 + signal interrupted.";
 
 std::vector<option_spec> sweep_options() {
     return {
@@ -271,22 +274,27 @@ int run_sweep(const std::vector<std::string>& argv) {
     plan.definition_manifest = manifest_of(args, file, plan, signals);
 
     ro.progress = &std::cerr;
+    interruption::install();                     // idempotent; before the runs' threads exist
+    const interruption::graceful_scope graceful; // a signal stops the sweep cleanly, finished rows kept
     const auto o = flm::sweep::run_sweep(plan, ro);
     const std::string where = (ro.out / (o.complete ? "sweep.csv" : "sweep.partial.csv")).string();
     if (o.already_complete) {
         std::cerr << "flm-cosim sweep: " << where << " is complete already: nothing to resume\n";
         return 0;
     }
-    if (o.failed > 0) {
+    if (o.failed > 0 && o.not_run == 0) {
         std::cerr << "flm-cosim sweep: " << o.failed << " of " << o.runs
                   << " runs failed; sweep.csv not written; see " << where
                   << " (flm-cosim sweep ... --resume runs them again)\n";
         return 4;
     }
     if (!o.complete) {
-        std::cerr << "flm-cosim sweep: stopped with " << o.not_run << " of " << o.runs
-                  << " runs not done; see " << where << " (continue with --resume)\n";
-        return 1;
+        std::cerr << "flm-cosim sweep: "
+                  << (o.signal != 0 ? "interrupted by " + interruption::signal_name(o.signal)
+                                    : std::string("stopped"))
+                  << " with " << o.not_run << " of " << o.runs << " runs not done; see " << where
+                  << " (continue with --resume)\n";
+        return o.signal != 0 ? 128 + o.signal : 1;
     }
     if (plan.nominal && !plan.holder.holds(*plan.nominal))
         std::cerr << "flm-cosim sweep: RI left empty: the nominal run " << *plan.nominal

@@ -6,6 +6,8 @@
 #include <ostream>
 
 #include "flm/master/errors.hpp"
+#include "flm/master/interruption.hpp"
+#include "flm/master/safe_output.hpp"
 #include "flm/study/batch.hpp"
 #include "flm/study/files.hpp"
 #include "flm/sweep/sweep_reader.hpp"
@@ -24,10 +26,11 @@ constexpr const char* partial_name = "sweep.partial.csv";
 constexpr const char* manifest_name = "sweep.manifest";
 constexpr const char* series_name = "series";
 
-// Entries of ours in a sweep folder: results, manifest, series, and temporaries `.<name>.tmp-XXXXXX`.
+// Entries of ours in a sweep folder: results, manifest, series, and the temporaries of safe_output.hpp
+// (`<name>.tmp-<random>`) an immediate exit could not remove (SIGKILL).
 bool ours(const std::string& name) {
     for (const char* n : {csv_name, partial_name, manifest_name, series_name})
-        if (name == n || (name.rfind(std::string(".") + n + ".tmp-", 0) == 0))
+        if (name == n || name.rfind(std::string(n) + ".tmp-", 0) == 0)
             return true;
     return false;
 }
@@ -110,7 +113,7 @@ folder_state prepare_folder(const sweep_plan& plan, const sweep_run_options& o) 
         if (ec)
             throw error(errc::io_error,
                         o.out.string() + ": cannot create the output folder (" + ec.message() + ")");
-        study::write_file(o.out / manifest_name, format_manifest(plan.definition_manifest));
+        master::write_output(o.out / manifest_name, format_manifest(plan.definition_manifest));
     }
     if (plan.save_series) {
         fs::create_directories(o.out / series_name, ec);
@@ -135,7 +138,6 @@ study::scenario scenario_of(const sweep_plan& plan, const sweep_run_options& o, 
         s.columns.push_back({plan.signals[k], headers[k]});
     s.disturbance = plan.disturbance;
     s.divergence_bound = plan.divergence_bound;
-    s.stop = o.stop;
     if (plan.save_series) {
         s.series_file = o.out / series_name / ("run_" + std::to_string(run_index) + ".csv");
         std::error_code ec;
@@ -208,7 +210,7 @@ sweep_outcome run_sweep(const sweep_plan& plan, const sweep_run_options& o) {
         copy_cursor.emplace(partial, rules);
     }
     study::line_file file =
-        st.partial ? study::line_file::create_beside(partial, {}) : study::line_file::create(partial, {});
+        st.partial ? study::line_file::replace(partial) : study::line_file::create(partial, {});
     file.write_line(layout.header());
 
     const auto copy_until = [&](std::size_t index) { // the kept rows before run `index`
@@ -292,7 +294,9 @@ sweep_outcome run_sweep(const sweep_plan& plan, const sweep_run_options& o) {
     bo.window = o.window > 0 ? o.window : std::max<std::size_t>(64, 16 * bo.jobs);
     if (plan.nominal && plan.holder.holds(*plan.nominal) && !nominal_done)
         bo.first = *plan.nominal;
-    bo.stop = o.stop;
+    bo.stop = [] {
+        return interruption::requested() != 0;
+    };
     if (o.progress != nullptr)
         *o.progress << "flm-cosim sweep: " << to_run << " of " << plan.runs << " runs (shard "
                     << plan.holder.str() << (st.partial ? ", resumed" : "") << "), " << bo.jobs
@@ -305,8 +309,10 @@ sweep_outcome run_sweep(const sweep_plan& plan, const sweep_run_options& o) {
     if (!out.complete) {
         std::string line = "# INCOMPLETE: ";
         if (out.not_run > 0) {
-            line += (o.stop_reason ? o.stop_reason() : std::string("interrupted")) + ": " +
-                    std::to_string(out.runs - out.not_run) + " of " + std::to_string(out.runs) +
+            out.signal = interruption::requested();
+            line += (out.signal != 0 ? "interrupted by " + interruption::signal_name(out.signal)
+                                     : std::string("interrupted")) +
+                    ": " + std::to_string(out.runs - out.not_run) + " of " + std::to_string(out.runs) +
                     " runs done; continue with --resume";
             if (out.failed > 0)
                 line += "; " + std::to_string(out.failed) + " failed";

@@ -97,7 +97,7 @@ protected:
     pid_t start(const std::string& args) {
         std::string cmd = "cd '"; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
         cmd += dir_.path().string();
-        cmd += "' && exec '" FLM_COSIM "' ";
+        cmd += "' && mkdir -p tmp && TMPDIR=\"$PWD/tmp\" exec '" FLM_COSIM "' ";
         cmd += args;
         cmd += " 2> bg.txt";
         std::string sh = "/bin/sh";
@@ -121,10 +121,17 @@ protected:
         ::kill(pid, SIGTERM);
         int status = 0;
         ::waitpid(pid, &status, 0);
-        ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-            << "the sweep ended before it was stopped";
+        ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+        ASSERT_NE(WEXITSTATUS(status), 0) << "the sweep ended before it was stopped";
+        EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << text("bg.txt");
         ASSERT_FALSE(exists(out + "/sweep.csv"));
-        ASSERT_TRUE(exists(out + "/sweep.partial.csv"));
+        const std::string partial = text(out + "/sweep.partial.csv");
+        const auto last = partial.rfind('\n', partial.size() - 2);
+        EXPECT_EQ(partial.substr(last + 1, 38), "# INCOMPLETE: interrupted by SIGTERM: ") << partial;
+        EXPECT_NE(partial.find("runs done; continue with --resume\n", last), std::string::npos) << partial;
+        for (const auto& e : fs::directory_iterator(dir_.path() / out)) // no temporaries left
+            EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+        EXPECT_TRUE(fs::is_empty(dir_.path() / "tmp")) << "extracted FMUs left in TMPDIR";
     }
     bool exists(const std::string& name) const { return fs::exists(dir_.path() / name); }
     // sweep.csv as header -> column of fields.

@@ -11,13 +11,13 @@
 //     before it has finished, so that every later result can refer to it;
 //   - `finished(key, result)` is called as each result is ready (progress), `deliver(key, result)` in key
 //     order; both under the runner's lock, so they need no locking of their own;
-//   - `stop` set: no new key is taken; running work is expected to end early (the scenarios check the
-//     same flag). Every result of work that was taken is still delivered, in key order, at the end.
+//   - `stop()` true: no new key is taken; running work is expected to end early (the scenarios stop on
+//     the same interruption request). Every result of work that was taken is still delivered, in key
+//     order, at the end.
 // An exception from work, finished or deliver stops the batch and is rethrown after every thread has
 // joined (results not yet delivered are then dropped).
 
 #include <algorithm>
-#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -35,7 +35,7 @@ struct batch_options {
     std::size_t jobs = 1;
     std::size_t window = 64;
     std::optional<std::uint64_t> first;
-    const std::atomic<bool>* stop = nullptr;
+    std::function<bool()> stop; ///< empty: never
 };
 
 template <class Result>
@@ -54,7 +54,7 @@ void run_batch(const batch_options& options, const std::function<std::optional<s
     std::exception_ptr failure;
     const std::size_t window = std::max<std::size_t>(options.window, 1);
     const auto stopping = [&] {
-        return failure != nullptr || (options.stop != nullptr && options.stop->load());
+        return failure != nullptr || (options.stop && options.stop());
     };
     const auto pull = [&] { // under the lock
         pulled = true;

@@ -11,10 +11,10 @@
 //   diverged    a recorded signal became non-finite or larger in magnitude than `divergence_bound`
 //               (in the signal's unit): a result, not a failure; the run stops there, no metrics;
 //   failed      an FMU error, a timeout, a failed read-back or metrics on invalid signals;
-//   interrupted `stop` was set: the run stopped between two output points.
+//   interrupted a signal asked flm-cosim to stop (master::interruption::requested()): the run stopped
+//               between two communication points.
 
 #include <array>
-#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -67,8 +67,6 @@ struct scenario {
     std::vector<master::observer*> observers;
     /// Called after a complete run, before the metrics; an exception from it makes the run failed.
     std::function<void(const run_context&)> after_run;
-    /// Checked at every recorded sample; when set, the run stops (interrupted).
-    const std::atomic<bool>* stop = nullptr;
     /// Samples kept in memory before the spill file (sample_store's block).
     std::size_t memory_block = 65536;
 };

@@ -6,6 +6,10 @@
 // DIR/sweep.csv. Otherwise it stays, ending in `# INCOMPLETE: ...`, with a `# FAILED: run <i>: <why>` line
 // after each failed row, and --resume continues it.
 //
+// SIGINT, SIGTERM or SIGHUP (master::interruption, within a graceful_scope): no new run starts, the
+// running ones stop between two steps, every finished row is written, and the partial file ends in
+// `# INCOMPLETE: interrupted by SIGTERM: k of n runs done; continue with --resume`.
+//
 // The folder (--out), checked before any FMU is loaded:
 //   fresh      absent or empty (any entry refuses it: an older result must not sit beside a new one);
 //   overwrite  sweep.csv, sweep.partial.csv, sweep.manifest, series/ (and temporaries of ours) removed first;
@@ -13,7 +17,6 @@
 //              complete rows of its sweep.partial.csv are kept, failed, missing and cut-off ones run again,
 //              so that the final sweep.csv is the one an uninterrupted sweep writes, byte for byte.
 
-#include <atomic>
 #include <cstddef>
 #include <filesystem>
 #include <iosfwd>
@@ -35,6 +38,7 @@ struct sweep_outcome {
     std::size_t diverged = 0;      ///< new rows
     std::size_t failed = 0;        ///< new rows
     std::size_t not_run = 0;       ///< runs without a row (interrupted)
+    int signal = 0;                ///< the signal that interrupted the sweep, or 0
     bool complete = false;         ///< DIR/sweep.csv written
     bool already_complete = false; ///< --resume found DIR/sweep.csv of this sweep: nothing run
     double seconds = 0.0;
@@ -44,10 +48,7 @@ struct sweep_run_options {
     std::filesystem::path out;
     folder_mode mode = folder_mode::fresh;
     std::size_t jobs = 1;
-    std::size_t window = 0; ///< reorder buffer; 0: 16 rows per job, at least 64
-    const std::atomic<bool>* stop = nullptr;
-    /// Why `stop` was set, for the `# INCOMPLETE:` line ("interrupted by SIGTERM").
-    std::function<std::string()> stop_reason;
+    std::size_t window = 0;           ///< reorder buffer; 0: 16 rows per job, at least 64
     std::ostream* progress = nullptr; ///< one line per run (stderr)
 };
 
