@@ -6,12 +6,15 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <memory>
 #include <spawn.h>
 #include <sstream>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "flm/master/interruption.hpp"
+#include "flm/master/safe_output.hpp"
 #include "flm/paper/csv.hpp"
 
 extern char** environ;
@@ -76,31 +79,79 @@ std::string read_all(const std::filesystem::path& file) {
     return s;
 }
 
-// Runs `exe script` with stdin from /dev/null and stdout+stderr into log_fd; returns the wait status.
-int run_gnuplot(const std::string& exe, const std::filesystem::path& script, int log_fd) {
+// Starts `exe script...` with stdin from /dev/null and stdout+stderr into log_fd, with the signal mask and
+// dispositions flm-cosim had before its interruption thread (so that a Ctrl-C reaches gnuplot too).
+pid_t start_gnuplot(const std::string& exe, const std::vector<std::filesystem::path>& scripts, int log_fd) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, log_fd, 1);
     posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
-    std::string arg0 = exe;
-    std::string arg1 = script.string();
-    char* argv[] = {arg0.data(), arg1.data(), nullptr};
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    master::interruption::reset_signals(attr);
+    std::vector<std::string> args{exe};
+    for (const auto& s : scripts) {
+        args.push_back(s.string());
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) {
+        argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
     pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, exe.c_str(), &actions, nullptr, argv, environ);
+    const int rc = posix_spawnp(&pid, exe.c_str(), &actions, &attr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
     if (rc != 0) {
         throw std::runtime_error("draw_figure: cannot run '" + exe + "' (" + std::strerror(rc) +
                                  "); is gnuplot installed (Debian: gnuplot-nox)?");
     }
+    master::interruption::add_child(pid);
+    return pid;
+}
+
+int wait_for(pid_t pid) {
     int status = 0;
     while (waitpid(pid, &status, 0) < 0) {
         if (errno != EINTR) {
+            master::interruption::forget_child(pid);
             throw std::runtime_error(std::string("draw_figure: waitpid failed: ") + std::strerror(errno));
         }
     }
+    master::interruption::forget_child(pid);
     return status;
 }
+
+// A log file for one gnuplot process, removed with it (also by an immediate exit on a signal).
+class gnuplot_log {
+public:
+    gnuplot_log() {
+        path_ = master::interruption::create_temporary([&]() -> std::filesystem::path {
+            std::string name = (std::filesystem::temp_directory_path() / "flm-gnuplot-XXXXXX").string();
+            fd_ = mkostemp(name.data(), O_CLOEXEC);
+            return fd_ < 0 ? std::filesystem::path() : std::filesystem::path(name);
+        });
+        if (fd_ < 0) {
+            throw std::runtime_error(std::string("draw_figure: cannot create a log file: ") +
+                                     std::strerror(errno));
+        }
+    }
+    ~gnuplot_log() {
+        close(fd_);
+        std::error_code ec;
+        std::filesystem::remove(path_, ec);
+        master::interruption::forget_temporary(path_);
+    }
+    gnuplot_log(const gnuplot_log&) = delete;
+    gnuplot_log& operator=(const gnuplot_log&) = delete;
+    int fd() const { return fd_; }
+    std::string text() const { return read_all(path_); }
+
+private:
+    int fd_ = -1;
+    std::filesystem::path path_;
+};
 
 } // namespace
 
@@ -143,55 +194,68 @@ std::string gnuplot_script(const figure_spec& spec, const std::filesystem::path&
     return s;
 }
 
-void draw_figure(const figure_spec& spec, const std::filesystem::path& png, const gnuplot_options& options) {
-    std::vector<std::pair<int, int>> columns;
-    for (const auto& se : spec.series) {
-        const auto header = header_of(se.file);
-        columns.emplace_back(column_index(header, spec.x_column, se.file),
-                             column_index(header, se.column, se.file));
+void draw_figures(const std::vector<figure_job>& figures, const gnuplot_options& options,
+                  std::size_t processes) {
+    std::vector<std::filesystem::path> scripts;
+    for (const auto& f : figures) {
+        std::vector<std::pair<int, int>> columns;
+        for (const auto& se : f.spec.series) {
+            const auto header = header_of(se.file);
+            columns.emplace_back(column_index(header, f.spec.x_column, se.file),
+                                 column_index(header, se.column, se.file));
+        }
+        auto script_path = f.png;
+        script_path.replace_extension(".gp");
+        master::write_output(script_path, gnuplot_script(f.spec, f.png, columns));
+        std::error_code ec;
+        std::filesystem::remove(f.png, ec); // a stale PNG must not hide a failure
+        scripts.push_back(script_path);
     }
-    const std::string script = gnuplot_script(spec, png, columns);
-    auto script_path = png;
-    script_path.replace_extension(".gp");
-    {
-        std::ofstream out(script_path, std::ios::binary | std::ios::trunc);
-        out << script;
-        if (!out.flush()) {
-            throw std::runtime_error("draw_figure: cannot write the script " + script_path.string());
+    if (figures.empty()) {
+        return;
+    }
+    // Consecutive shares, one gnuplot process each, all running at once.
+    const std::size_t n = std::max<std::size_t>(1, std::min(processes, figures.size()));
+    std::vector<std::unique_ptr<gnuplot_log>> logs;
+    std::vector<pid_t> pids;
+    std::vector<std::string> failures;
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::vector<std::filesystem::path> share(
+            scripts.begin() + static_cast<std::ptrdiff_t>(k * scripts.size() / n),
+            scripts.begin() + static_cast<std::ptrdiff_t>((k + 1) * scripts.size() / n));
+        logs.push_back(std::make_unique<gnuplot_log>());
+        try {
+            pids.push_back(start_gnuplot(options.executable, share, logs.back()->fd()));
+        } catch (const std::exception& e) {
+            failures.push_back(e.what());
+            break;
         }
     }
-    std::error_code ec;
-    std::filesystem::remove(png, ec); // a stale PNG must not hide a failure
+    for (std::size_t k = 0; k < pids.size(); ++k) {
+        const int status = wait_for(pids[k]);
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            const std::string how = WIFEXITED(status)
+                                        ? "exited with status " + std::to_string(WEXITSTATUS(status))
+                                        : "was killed by signal " + std::to_string(WTERMSIG(status));
+            const std::string log = logs[k]->text();
+            failures.push_back("draw_figure: '" + options.executable + "' " + how + " on " +
+                               scripts[k * scripts.size() / n].string() +
+                               (log.empty() ? std::string() : ":\n" + log));
+        }
+    }
+    if (!failures.empty()) {
+        throw std::runtime_error(failures.front());
+    }
+    for (const auto& f : figures) {
+        std::error_code ec;
+        if (!std::filesystem::exists(f.png, ec) || std::filesystem::file_size(f.png, ec) == 0) {
+            throw std::runtime_error("draw_figure: gnuplot finished but wrote no PNG at " + f.png.string());
+        }
+    }
+}
 
-    std::string log_template = (std::filesystem::temp_directory_path() / "flm-gnuplot-XXXXXX").string();
-    const int log_fd = mkostemp(log_template.data(), O_CLOEXEC);
-    if (log_fd < 0) {
-        throw std::runtime_error(std::string("draw_figure: cannot create a log file: ") +
-                                 std::strerror(errno));
-    }
-    const std::filesystem::path log_path = log_template;
-    int status = 0;
-    try {
-        status = run_gnuplot(options.executable, script_path, log_fd);
-    } catch (...) {
-        close(log_fd);
-        std::filesystem::remove(log_path, ec);
-        throw;
-    }
-    close(log_fd);
-    const std::string log = read_all(log_path);
-    std::filesystem::remove(log_path, ec);
-
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string how = WIFEXITED(status)
-                                    ? "exited with status " + std::to_string(WEXITSTATUS(status))
-                                    : "was killed by signal " + std::to_string(WTERMSIG(status));
-        throw std::runtime_error("draw_figure: '" + options.executable + "' " + how + " on " +
-                                 script_path.string() + (log.empty() ? std::string() : ":\n" + log));
-    }
-    if (!std::filesystem::exists(png, ec) || std::filesystem::file_size(png, ec) == 0) {
-        throw std::runtime_error("draw_figure: gnuplot finished but wrote no PNG at " + png.string());
-    }
+void draw_figure(const figure_spec& spec, const std::filesystem::path& png, const gnuplot_options& options) {
+    draw_figures({{spec, png}}, options, 1);
 }
 
 } // namespace flm::paper

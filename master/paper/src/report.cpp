@@ -260,6 +260,11 @@ std::string make_report(const report_inputs& in, const paper_values& values) {
          "sample at "
          "t_d is post-jump). \"not settled\" = still outside its band at the last sample. Controllers keep "
          "their design length at every plant length (LQR: 0.50 m, Hinf-designed: 0.65 m).\n\n";
+    if (!in.plant_solver.empty())
+        s += "Plant solver: `" + in.plant_solver +
+             "` (the plant FMU's parameter `solver`, read back after every run: `cvode` is SUNDIALS CVODE at "
+             "its "
+             "tolerances, `exact_hold` the exact solution with the inputs held over each step).\n\n";
     s += "Controllers: **LQR** (Eq. 4-7, designed in the FMU), **PD-Hinf** (the paper's PD/H-infinity: PD of "
          "Table "
          "2 plus Eq. 16 driven by alpha), and beyond the paper **Hinf-designed** (our robust H-infinity "

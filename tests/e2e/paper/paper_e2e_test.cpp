@@ -345,3 +345,53 @@ TEST(PaperE2E, AFailedRunWritesOnlyThePartialMetricsAndExitsWith4) {
 }
 
 } // namespace
+
+namespace {
+
+std::string paper_command(const fs::path& out, const std::string& options, const fs::path& err) {
+    return std::string("'") + FLM_COSIM + "' paper --no-figures --jobs 2 --set plant.solver=exact_hold " +
+           options + " --out '" + out.string() + "' 2>'" + err.string() + "'";
+}
+
+} // namespace
+
+// A run that crosses a stability boundary is named in metrics.partial.csv with why; nothing is passed off as
+// a result. Hinf-designed (designed at 0.65 m) on a 0.30 m link: V_m grows beyond 1e6 V; the paper study used
+// to write its metrics (OS = 7e8 %) into metrics.csv and exit 0.
+TEST(PaperE2E, ADivergingRunIsNamedAndNotPassedOffAsAResult) {
+    const fs::path work = fs::path(FLM_E2E_WORK) / "diverging";
+    fs::remove_all(work);
+    fs::create_directories(work);
+    const fs::path out = work / "results";
+    EXPECT_EQ(run_command(paper_command(out, "--controllers Hinf-designed --lengths 0.5 --set plant.L=0.3",
+                                        work / "stderr.txt")),
+              4)
+        << slurp(work / "stderr.txt");
+    EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+    EXPECT_FALSE(fs::exists(out / "report.md"));
+    const std::string partial = slurp(out / "metrics.partial.csv");
+    EXPECT_NE(partial.find("# FAILED: Hinf-designed_L050_nodist: diverged: V_m = "), std::string::npos)
+        << partial;
+    EXPECT_NE(partial.find("(beyond the divergence bound 1e+06)"), std::string::npos) << partial;
+    EXPECT_NE(partial.find("\n# INCOMPLETE: "), std::string::npos) << partial;
+}
+
+// The files of `paper` are written through temporaries with unpredictable names: a symlink planted where
+// the old fixed temporary name was (coupling.csv.tmp) is not written through.
+TEST(PaperE2E, APlantedTemporaryIsNotWrittenThrough) {
+    const fs::path work = fs::path(FLM_E2E_WORK) / "planted";
+    fs::remove_all(work);
+    const fs::path out = work / "results";
+    fs::create_directories(out);
+    std::ofstream(work / "victim.txt") << "keep me\n";
+    for (const char* name : {"coupling.csv.tmp", "metrics.csv.tmp", "report.md.tmp", "eigenvalues.csv.tmp"})
+        fs::create_symlink(work / "victim.txt", out / name);
+    ASSERT_EQ(run_command(paper_command(out, "--controllers LQR --lengths 0.5", work / "stderr.txt")), 0)
+        << slurp(work / "stderr.txt");
+    EXPECT_EQ(slurp(work / "victim.txt"), "keep me\n");
+    for (const char* name : {"coupling.csv", "metrics.csv", "report.md", "eigenvalues.csv"}) {
+        EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(out / name))) << name;
+        EXPECT_TRUE(fs::is_symlink(out / (std::string(name) + ".tmp"))) << name; // left as it was
+    }
+    EXPECT_NE(slurp(out / "report.md").find("Plant solver: `exact_hold`"), std::string::npos);
+}

@@ -74,6 +74,8 @@ struct report_inputs {
     double output_interval = 2e-3;
     double alpha_threshold = default_alpha_threshold;
     double sampled_data_bound_rad = 1e-6;
+    /// The plant solver that produced the numbers, read back from the plant FMUs (parameter `solver`).
+    std::string plant_solver;
     std::vector<std::string> failed_runs; ///< never non-empty when a report is written; kept for tests
 };
 
