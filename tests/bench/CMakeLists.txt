@@ -1,13 +1,9 @@
-# Benchmarks. Tests (label bench, light, never timed): the null FMU passes
-# `flm-cosim check`, `flm-cosim bench` runs with tiny sizes and prints its table, and the peak memory
-# of a null-FMU run is constant in run length. Google Benchmark programs (fmu_step_bench): only in a
+# Benchmarks. Tests (label bench, light, never timed): the bench's null FMU (master/bench/null_fmu, part of
+# the main build) passes `flm-cosim check`, `flm-cosim bench` runs with tiny sizes and prints its table,
+# and the peak memory of a null-FMU run is constant in run length. Google Benchmark programs (fmu_step_bench): only in a
 # release-like tree without sanitizers (FLM_BUILD_BENCHMARKS=ON, FLM_SANITIZE empty).
 # `bash tests/bench/run.sh` builds and runs everything and prints one summary.
-if(NOT TARGET fixture_null_fmu OR NOT TARGET flm_bench)
-  message(STATUS "tests/bench: skipped (needs tests/unit/master's fixtures and master/bench)")
-  return()
-endif()
-set(null_fmu "$<TARGET_FILE_DIR:fixture_null_fmu>/../out/null_fmu.fmu")
+set(null_fmu "${PROJECT_BINARY_DIR}/bench/null_fmu.fmu")
 if(FLM_SANITIZE STREQUAL "")
   set(sanitized 0)
 else()
@@ -21,7 +17,7 @@ target_compile_definitions(flm_bench_tests PRIVATE
   FLM_NULL_FMU="${null_fmu}"
   FLM_BENCH_SANITIZED=${sanitized}
   FLM_BENCH_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
-add_dependencies(flm_bench_tests flm-cosim flm_master_fixtures)
+add_dependencies(flm_bench_tests flm-cosim flm_bench_null)
 # The small paper timing needs the generated systems and every FMU; in a sanitizer tree it is left to
 # tests/e2e/paper (which runs the paper there anyway), so that these tests stay light to build.
 if(TARGET flm_paper_ssp AND FLM_SANITIZE STREQUAL "")

@@ -79,8 +79,9 @@ TEST(null_fmu, two_instances_exchange_values_and_record_every_nth_step) {
 }
 
 TEST(flm_cosim_bench, runs_with_tiny_sizes_and_prints_its_table) {
-    const result r = cosim("smoke", std::string("bench --null-fmu '") + FLM_NULL_FMU +
-                                        "' --steps 2000 --repeat 1 --long-steps 20000 --no-paper");
+    // The default null FMU is the build's own (bench/null_fmu.fmu beside bin/), no test fixture.
+    const result r =
+        cosim("smoke", "bench --only null-memory,overhead --steps 2000 --repeat 1 --long-steps 20000");
     ASSERT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("flm-cosim bench on "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("CPUs (nproc)"), std::string::npos) << r.out;
@@ -91,39 +92,62 @@ TEST(flm_cosim_bench, runs_with_tiny_sizes_and_prints_its_table) {
           "CSV streaming every step (2000 steps, 2001 samples)", "2000 steps, CSV every 1000th",
           "20000 steps, CSV every 1000th", "<= 100 ns/step"})
         EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
-    EXPECT_EQ(r.out.find("flm-cosim paper"), std::string::npos) << "--no-paper still timed the paper";
+    EXPECT_EQ(r.out.find("flm-cosim paper"), std::string::npos) << "--only still timed the paper";
+    EXPECT_EQ(r.out.find("sweep"), std::string::npos) << "--only still timed a sweep";
+}
+
+TEST(flm_cosim_bench, lists_its_measurements_and_refuses_unknown_ones) {
+    const result help = cosim("help", "bench --help");
+    ASSERT_EQ(help.code, 0);
+    for (const char* m :
+         {"null-memory:", "overhead:", "paper:", "sweep-throughput:", "sweep-memory:", "long-sweep-run:"})
+        EXPECT_NE(help.out.find(m), std::string::npos) << m << "\n" << help.out;
+    const result bad = cosim("unknown", "bench --only nothing");
+    EXPECT_EQ(bad.code, 2) << bad.err;
+    EXPECT_NE(bad.err.find("no measurement 'nothing'"), std::string::npos) << bad.err;
 }
 
 #if FLM_BENCH_HAVE_PAPER
 TEST(flm_cosim_bench, times_a_small_paper_suite) {
-    const result r = cosim("paper", std::string("bench --null-fmu '") + FLM_NULL_FMU +
-                                        "' --steps 200 --repeat 1 --long-steps 2000 --paper-jobs 1,2"
-                                        " --paper-option=--controllers=PD --paper-option=--lengths=0.5"
-                                        " --paper-option=--stop-time=2.1");
+    const result r = cosim("paper", "bench --only paper --paper-jobs 1,2 --paper-option=--controllers=PD"
+                                    " --paper-option=--lengths=0.5 --paper-option=--stop-time=2.1");
     ASSERT_EQ(r.code, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("flm-cosim paper --no-figures --jobs 1 (simulation and metrics)"), std::string::npos)
-        << r.out;
-    EXPECT_NE(r.out.find("flm-cosim paper --no-figures --jobs 2 (simulation and metrics)"), std::string::npos)
-        << r.out;
-    EXPECT_NE(r.out.find("< 2 s"), std::string::npos) << r.out;
+    for (const char* row :
+         {"flm-cosim paper --jobs 1, shipped defaults, --no-figures",
+          "flm-cosim paper --jobs 2, shipped defaults, --no-figures",
+          "flm-cosim paper --jobs 2, shipped defaults, with the figures",
+          "flm-cosim paper --jobs 2, --set plant.solver=cvode, --no-figures",
+          "flm-cosim paper --jobs 2, --set plant.solver=exact_hold, --no-figures", "< 2 s", "< 3 s"})
+        EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+}
+
+// The sweep measurements with tiny sizes: each runs its sweeps to a row of the table.
+TEST(flm_cosim_bench, measures_sweeps) {
+    const result r =
+        cosim("sweeps", "bench --only sweep-throughput,sweep-memory,long-sweep-run --sweep-runs 2"
+                        " --memory-runs 5,20 --long-run-time 1");
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    for (const char* row :
+         {"plant.solver=cvode, 2 runs of 5 s, --jobs 1", "plant.solver=exact_hold, 2 runs of 5 s, --jobs 2",
+          "runs/s per core", "x the --jobs 1 rate", "after 5 and 20 runs", "difference < 5.0 MiB",
+          "one sweep run of 1 s at 0.1 ms", "< 20.0 MiB"})
+        EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
 }
 #endif
 
 TEST(flm_cosim_bench, reports_a_failed_paper_run) {
-    const result r = cosim("paper_fails", std::string("bench --null-fmu '") + FLM_NULL_FMU +
-                                              "' --steps 200 --repeat 1 --long-steps 2000 --paper-jobs 1"
-                                              " --paper-option=--lengths=0.3");
+    const result r = cosim("paper_fails", "bench --only paper --paper-jobs 1 --paper-option=--lengths=0.3");
     EXPECT_EQ(r.code, 4) << r.out << r.err;
     EXPECT_NE(r.out.find("failed (exit 2)"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("--lengths"), std::string::npos) << r.err; // the paper's own message, quoted
 }
 
 TEST(flm_cosim_bench, refuses_a_missing_null_fmu_and_bad_sizes) {
-    const result missing = cosim("missing", "bench --null-fmu no_such.fmu --no-paper");
+    const result missing = cosim("missing", "bench --null-fmu no_such.fmu --only overhead");
     EXPECT_EQ(missing.code, 3) << missing.err;
     EXPECT_NE(missing.err.find("no_such.fmu"), std::string::npos) << missing.err;
     const result bad =
-        cosim("bad", std::string("bench --null-fmu '") + FLM_NULL_FMU + "' --steps 1.5 --no-paper");
+        cosim("bad", std::string("bench --null-fmu '") + FLM_NULL_FMU + "' --steps 1.5 --only overhead");
     EXPECT_EQ(bad.code, 2) << bad.err;
 }
 

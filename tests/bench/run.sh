@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The benchmarks in one command: builds what they need (release tree), runs `flm-cosim bench`
-# (master overhead on the null FMU, CSV streaming, peak memory of a long run, `flm-cosim paper`
-# with --jobs 1 and 2) and the Google Benchmark program fmu_step_bench (each FMU's fmi2DoStep with
-# changing inputs), and prints one summary, also written to <build>/bench/summary.txt.
+# The benchmarks in one command: builds what they need (release tree), runs `flm-cosim bench` (its
+# table: master overhead on the null FMU, CSV streaming, peak memory of a long run, `flm-cosim paper`
+# as shipped, with the figures and with each plant solver, sweep throughput and scaling, sweep memory)
+# and the Google Benchmark program fmu_step_bench (each FMU's fmi2DoStep with changing inputs), and
+# prints one summary, also written to <build>/bench/summary.txt.
 #   bash tests/bench/run.sh [--quick] [BUILD_DIR]     (default BUILD_DIR: build/, configured if needed)
 # --quick: smaller sizes (a smoke run; figures are noisier). Figures are measurements on this
 # machine at this moment: the summary names the machine and its load. Nothing here asserts a time.
@@ -30,23 +31,19 @@ if [ "$type" != Release ] || [ -n "$sanitize" ]; then
   exit 2
 fi
 echo "== build (benchmark targets in $build)"
-cmake --build "$build" --target flm-cosim flm_master_fixtures flm_paper_ssp fmu_step_bench -j"$(nproc)"
+cmake --build "$build" --target flm-cosim flm_bench_null flm_paper_ssp fmu_step_bench -j"$(nproc)"
 
 out="$build/bench"
 mkdir -p "$out"
-null_fmu="$build/tests/unit/master/fixtures/out/null_fmu.fmu"
-bench_args=(--null-fmu "$null_fmu")
+bench_args=()
 gbench_args=()
 if [ "$quick" = 1 ]; then
-  bench_args+=(--steps 200000 --repeat 3 --long-steps 1000000)
+  bench_args+=(--steps 200000 --repeat 3 --long-steps 1000000 --sweep-runs 2 --memory-runs 100,1000 --long-run-time 20)
   gbench_args+=(--benchmark_min_time=0.1)
 fi
 
 echo "== flm-cosim bench"
 "$build/bin/flm-cosim" bench "${bench_args[@]}" | tee "$out/flm-cosim-bench.txt"
-echo "== flm-cosim bench, paper suite with the plant's exact_hold solver (the other rows repeat)"
-"$build/bin/flm-cosim" bench "${bench_args[@]}" --paper-option=--set=plant.solver=exact_hold |
-  tee "$out/flm-cosim-bench-exact-hold.txt"
 echo "== fmu_step_bench (Google Benchmark)"
 "$build/tests/bench/fmu_step_bench" "${gbench_args[@]}" | tee "$out/fmu_step_bench.txt"
 
@@ -56,8 +53,6 @@ echo "== fmu_step_bench (Google Benchmark)"
        "load average $(cut -d' ' -f1-3 /proc/loadavg) (at the end)"
   echo
   sed -n '/^| measurement/,/^$/p' "$out/flm-cosim-bench.txt"
-  echo "paper suite with plant.solver=exact_hold:"
-  grep -i '^| *flm-cosim paper' "$out/flm-cosim-bench-exact-hold.txt" || true
   echo
   sed -n '/^FMU steps/,$p' "$out/fmu_step_bench.txt"
 } > "$out/summary.txt"

@@ -18,6 +18,7 @@
 #include "flm/paper/report.hpp"
 #include "flm/paper/scenarios.hpp"
 #include "flm/paper/study.hpp"
+#include "flm/study/files.hpp"
 
 namespace flm::cosim_app {
 
@@ -34,14 +35,6 @@ std::vector<std::string> split_list(const std::string& text) {
         if (!item.empty())
             out.push_back(item);
     return out;
-}
-
-fs::path default_ssp_dir() {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (ec)
-        return "examples/paper";
-    return exe.parent_path().parent_path() / "examples" / "paper"; // build/bin/.. /examples/paper
 }
 
 std::vector<paper::paper_run> selected_runs(const parsed_args& args) {
@@ -76,7 +69,8 @@ int run_paper(const std::vector<std::string>& argv) {
         {"controllers", "A,B,...", "only these of LQR, PD-Hinf, Hinf-designed, PD (default: all)"},
         {"lengths", "L,...", "only these link lengths in m, of 0.50, 0.75, 1.00 (default: all)"},
         {"ssp-dir", "DIR",
-         "folder of the generated <run_id>.ssp (default: <folder of flm-cosim>/../examples/paper)"},
+         "folder of the generated <run_id>.ssp (default: <folder of flm-cosim>/../examples/paper in a build, "
+         "../share/flm-fmu/paper installed)"},
         {"paper-values", "FILE", "the paper's printed values (default: <ssp-dir>/paper_values.csv)"},
         {"no-figures", nullptr, "do not draw the figures"},
         {"set", "INSTANCE.NAME=VALUE",
@@ -114,7 +108,8 @@ int run_paper(const std::vector<std::string>& argv) {
         st.jobs = static_cast<std::size_t>(*j);
     }
     st.runs = selected_runs(args);
-    st.ssp_dir = args.text("ssp-dir").value_or(default_ssp_dir().string());
+    st.ssp_dir = args.text("ssp-dir").value_or(
+        flm::study::data_file("examples/paper", "share/flm-fmu/paper").string());
     st.configure = [&args](system_structure& sys) {
         apply_sets(sys, args, "");
     };

@@ -25,6 +25,17 @@ namespace {
 
 } // namespace
 
+fs::path data_file(const fs::path& build_relative, const fs::path& installed_relative) {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec)
+        return build_relative;
+    const fs::path prefix = exe.parent_path().parent_path(); // .../bin/flm-cosim
+    if (fs::exists(prefix / build_relative, ec) || !fs::exists(prefix / installed_relative, ec))
+        return prefix / build_relative;
+    return prefix / installed_relative;
+}
+
 std::string read_file(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in)

@@ -12,6 +12,12 @@
 
 namespace flm::study {
 
+/// Data shipped with flm-cosim, relative to its own executable: `<prefix>/<build_relative>` in a build tree
+/// (build/bin/flm-cosim: build/examples/paper), else `<prefix>/<installed_relative>` in an installed
+/// prefix (<prefix>/bin/flm-cosim: <prefix>/share/flm-fmu/paper). The build tree's path when neither exists.
+[[nodiscard]] std::filesystem::path data_file(const std::filesystem::path& build_relative,
+                                              const std::filesystem::path& installed_relative);
+
 /// Reads a whole file. Throws master::error(bad_input_file) naming it.
 [[nodiscard]] std::string read_file(const std::filesystem::path& file);
 
