@@ -105,7 +105,7 @@ paper::run_sample sample_store::at(std::size_t i) const {
 
 void sample_store::scan(const std::function<void(const paper::run_sample&)>& f) const {
     if (spilled_ > 0) {
-        std::vector<paper::run_sample> buffer(std::min(block_, spilled_));
+        std::vector<paper::run_sample> buffer(std::min(read_block, spilled_));
         for (std::size_t first = 0; first < spilled_; first += buffer.size()) {
             const std::size_t count = std::min(buffer.size(), spilled_ - first);
             read_exact(fd_, buffer.data(), count * sample_bytes, first * sample_bytes, folder_);

@@ -80,16 +80,22 @@ std::vector<variable_id> check_varied(const system_structure& sys, const sweep_d
             const auto& var = sys.variable(resolve_option(sys, t.str(), "--vary " + v.text));
             if (def.mode == sweep_mode::samples && var.type != var_type::real)
                 throw error(errc::usage, "--vary " + t.str() + ": only Real variables can be sampled");
+            // Settable and of a type that takes numbers: one value in a trial copy. A Real takes every
+            // value of the axis; an Integer only whole ones, each checked (without the copy: a grid may
+            // have 10^8 points).
             system_structure trial = sys;
-            const std::size_t n = def.mode == sweep_mode::grid ? v.count : 2;
-            for (std::size_t i = 0; i < n; ++i) {
-                const double x =
-                    def.mode == sweep_mode::grid ? grid_value(v, i) : (i == 0 ? v.start : v.stop);
-                try {
-                    trial.set_parameter(t, typed_value(trial, t, x));
-                } catch (const error& e) {
-                    throw error(errc::usage, "--vary " + v.text + ": " + e.what());
-                }
+            const std::size_t n = def.mode == sweep_mode::grid ? v.count : 1;
+            try {
+                trial.set_parameter(t, typed_value(trial, t, v.start));
+                if (var.type == var_type::integer)
+                    for (std::size_t i = 0; i < n; ++i) {
+                        const double x = grid_value(v, i);
+                        if (x != std::floor(x) || std::abs(x) > 2147483647.0)
+                            throw error(errc::usage, t.str() + " is an Integer: the value " + format_real(x) +
+                                                         " is not whole");
+                    }
+            } catch (const error& e) {
+                throw error(errc::usage, "--vary " + v.text + ": " + e.what());
             }
         }
     }

@@ -1,16 +1,20 @@
 // `flm-cosim paper` end to end. The CTest fixture flm_paper_e2e_run has written FLM_PAPER_RESULTS
 // (all 24 runs in the release tree; one length, 0.75 m, in the sanitizer tree: FLM_PAPER_SUBSET).
 // Expectations and their tolerances come from the issue; the paper's values from paper_values.csv.
+#include <chrono>
 #include <cmath>
 #include <complex>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <spawn.h>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,6 +22,8 @@
 #include "flm/paper/csv.hpp"
 #include "flm/paper/metrics.hpp"
 #include "flm/paper/paper_values.hpp"
+
+extern char** environ;
 
 namespace {
 
@@ -349,8 +355,8 @@ TEST(PaperE2E, AFailedRunWritesOnlyThePartialMetricsAndExitsWith4) {
 namespace {
 
 std::string paper_command(const fs::path& out, const std::string& options, const fs::path& err) {
-    return std::string("'") + FLM_COSIM + "' paper --no-figures --jobs 2 --set plant.solver=exact_hold " +
-           options + " --out '" + out.string() + "' 2>'" + err.string() + "'";
+    return std::string("'") + FLM_COSIM + "' paper --no-figures --set plant.solver=exact_hold " + options +
+           " --out '" + out.string() + "' 2>'" + err.string() + "'";
 }
 
 } // namespace
@@ -363,9 +369,10 @@ TEST(PaperE2E, ADivergingRunIsNamedAndNotPassedOffAsAResult) {
     fs::remove_all(work);
     fs::create_directories(work);
     const fs::path out = work / "results";
-    EXPECT_EQ(run_command(paper_command(out, "--controllers Hinf-designed --lengths 0.5 --set plant.L=0.3",
-                                        work / "stderr.txt")),
-              4)
+    EXPECT_EQ(
+        run_command(paper_command(out, "--jobs 2 --controllers Hinf-designed --lengths 0.5 --set plant.L=0.3",
+                                  work / "stderr.txt")),
+        4)
         << slurp(work / "stderr.txt");
     EXPECT_FALSE(fs::exists(out / "metrics.csv"));
     EXPECT_FALSE(fs::exists(out / "report.md"));
@@ -386,7 +393,8 @@ TEST(PaperE2E, APlantedTemporaryIsNotWrittenThrough) {
     std::ofstream(work / "victim.txt") << "keep me\n";
     for (const char* name : {"coupling.csv.tmp", "metrics.csv.tmp", "report.md.tmp", "eigenvalues.csv.tmp"})
         fs::create_symlink(work / "victim.txt", out / name);
-    ASSERT_EQ(run_command(paper_command(out, "--controllers LQR --lengths 0.5", work / "stderr.txt")), 0)
+    ASSERT_EQ(
+        run_command(paper_command(out, "--jobs 2 --controllers LQR --lengths 0.5", work / "stderr.txt")), 0)
         << slurp(work / "stderr.txt");
     EXPECT_EQ(slurp(work / "victim.txt"), "keep me\n");
     for (const char* name : {"coupling.csv", "metrics.csv", "report.md", "eigenvalues.csv"}) {
@@ -394,4 +402,41 @@ TEST(PaperE2E, APlantedTemporaryIsNotWrittenThrough) {
         EXPECT_TRUE(fs::is_symlink(out / (std::string(name) + ".tmp"))) << name; // left as it was
     }
     EXPECT_NE(slurp(out / "report.md").find("Plant solver: `exact_hold`"), std::string::npos);
+}
+
+// SIGTERM (a scheduler's time limit) stops the study cleanly: the finished runs are kept in
+// metrics.partial.csv, marked as interrupted, no temporary or extracted FMU is left, exit 128 + 15.
+TEST(PaperE2E, ASignalStopsTheStudyCleanly) {
+    const fs::path work = fs::path(FLM_E2E_WORK) / "interrupted";
+    fs::remove_all(work);
+    fs::create_directories(work / "tmp");
+    const fs::path out = work / "results";
+    const fs::path err = work / "stderr.txt";
+    std::string cmd = "TMPDIR='"; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+    cmd += (work / "tmp").string();
+    cmd += "' exec ";
+    cmd += paper_command(out, "--jobs 1", err);
+    std::string sh = "/bin/sh";
+    std::string c = "-c";
+    char* argv[] = {sh.data(), c.data(), cmd.data(), nullptr};
+    pid_t pid = -1;
+    ASSERT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, argv, environ), 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+    int status = 0;
+    bool ended = false; // before the signal: a failure of the test's set-up, reported below
+    while (slurp(err).find("[2/24]") == std::string::npos && std::chrono::steady_clock::now() < deadline &&
+           !(ended = ::waitpid(pid, &status, WNOHANG) == pid))
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_FALSE(ended) << "the study ended before the signal: " << slurp(err);
+    ::kill(pid, SIGTERM);
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << slurp(err);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << slurp(err);
+    EXPECT_FALSE(fs::exists(out / "metrics.csv"));
+    const std::string partial = slurp(out / "metrics.partial.csv");
+    EXPECT_NE(partial.find("\nLQR_L050_nodist,"), std::string::npos) << partial; // the first runs
+    EXPECT_NE(partial.find("# INCOMPLETE: interrupted by SIGTERM: "), std::string::npos) << partial;
+    for (const auto& e : fs::directory_iterator(out))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    EXPECT_TRUE(fs::is_empty(work / "tmp")) << "extracted FMUs or spill files left in TMPDIR";
 }

@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <spawn.h>
 #include <sstream>
@@ -112,12 +113,25 @@ protected:
         const std::string t = exists(name) ? text(name) : std::string();
         return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
     }
+    // Resident set size of a process now, KiB.
+    static long long rss_kib(pid_t pid) {
+        std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+        std::string line;
+        while (std::getline(in, line))
+            if (line.rfind("VmRSS:", 0) == 0)
+                return std::stoll(line.substr(6));
+        return -1;
+    }
     // Starts the sweep, stops it with SIGTERM once `rows` rows are in its sweep.partial.csv, and waits.
-    void interrupt(const std::string& args, const std::string& out, std::size_t rows) {
+    // `rss` gets the sweep's resident set size just before the signal.
+    void interrupt(const std::string& args, const std::string& out, std::size_t rows,
+                   long long* rss = nullptr) {
         const pid_t pid = start("sweep lag.ssd" + signals + args + " --out " + out);
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(100);
         while (lines(out + "/sweep.partial.csv") < rows + 1 && std::chrono::steady_clock::now() < deadline)
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (rss != nullptr)
+            *rss = rss_kib(pid);
         ::kill(pid, SIGTERM);
         int status = 0;
         ::waitpid(pid, &status, 0);
@@ -389,6 +403,17 @@ TEST_F(sweep_cli, a_sweep_stopped_midway_resumes_to_the_uninterrupted_result) {
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("holds another sweep"), std::string::npos) << r.err;
     EXPECT_EQ(sweep(spec + " --shard 1/3 --resume --out cut").code, 2);
+}
+
+// A grid of 10^8 points (the largest allowed) starts at once and streams its rows with little memory: nothing
+// is allocated per run up front (it used to allocate every row first and end in "out of memory").
+TEST_F(sweep_cli, a_huge_grid_streams_with_little_memory) {
+    long long rss = 0;
+    interrupt(" --vary lag.T=0.1:0.2:100000000 --stop-time 0.01", "huge", 20, &rss);
+    EXPECT_GT(rss, 0);
+    EXPECT_LT(rss, 64 * 1024) << "KiB resident after 20 runs"; // two FMUs and a few runs' buffers
+    EXPECT_GE(table("huge/sweep.partial.csv").size(), 20u);
+    EXPECT_NE(text("huge/sweep.manifest").find("\nruns=100000000\n"), std::string::npos);
 }
 
 // --resume keeps the complete rows (ok and diverged) and runs only missing, failed and cut-off ones.

@@ -33,8 +33,11 @@ public:
     /// Samples written to the spill file so far (0 while the run fits the block).
     [[nodiscard]] std::size_t spilled() const noexcept { return spilled_; }
 
-    /// 65536 samples: 2.5 MiB, a 6.5 s run recorded every 0.1 ms.
-    static constexpr std::size_t default_block = 65536;
+    /// 16384 samples: 640 KiB, a 1.6 s run recorded every 0.1 ms (the paper's 2501-sample runs stay in
+    /// memory).
+    static constexpr std::size_t default_block = 16384;
+    /// Samples read from the spill file at a time by scan().
+    static constexpr std::size_t read_block = 4096;
 
 private:
     void spill();

@@ -27,6 +27,7 @@
 #include "flm/master/slave.hpp"
 #include "flm/master/system.hpp"
 #include "flm/paper/metrics.hpp"
+#include "flm/study/sample_store.hpp"
 
 namespace flm::study {
 
@@ -68,7 +69,7 @@ struct scenario {
     /// Called after a complete run, before the metrics; an exception from it makes the run failed.
     std::function<void(const run_context&)> after_run;
     /// Samples kept in memory before the spill file (sample_store's block).
-    std::size_t memory_block = 65536;
+    std::size_t memory_block = sample_store::default_block;
 };
 
 enum class run_status { ok, diverged, failed, interrupted };

@@ -62,8 +62,8 @@ struct sweep_plan {
 [[nodiscard]] master::variable_ref resolve_option(const master::system_structure& sys,
                                                   const std::string& name, const std::string& option);
 
-/// Every target of the definition resolved and set to each of its axis' values in a trial copy (all COUNT
-/// grid values; for samples the range's ends, Reals only). Throws error(usage) naming the --vary.
+/// Every target of the definition resolved, settable, of a type that takes numbers (samples: Real only),
+/// and for an Integer every grid value whole. Throws error(usage) naming the --vary.
 [[nodiscard]] std::vector<master::variable_id> check_varied(const master::system_structure& sys,
                                                             const sweep_definition& def);
 
