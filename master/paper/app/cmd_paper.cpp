@@ -95,6 +95,8 @@ int run_paper(const std::vector<std::string>& argv) {
     }
     if (!args.positional.empty())
         throw error(errc::usage, "usage: " + usage);
+    interruption::install();                     // idempotent; before any thread exists
+    const interruption::graceful_scope graceful; // a signal stops the work cleanly, what is done is kept
     paper::study_settings st;
     st.out = args.text("out").value_or("results");
     st.output_interval = args.real("output-interval").value_or(2e-3);
@@ -123,8 +125,6 @@ int run_paper(const std::vector<std::string>& argv) {
     }
     paper::check_study_times(st);
 
-    interruption::install();                     // idempotent; before the runs' threads exist
-    const interruption::graceful_scope graceful; // a signal stops the study cleanly, finished runs kept
     const auto outcome = paper::run_study(st, std::cerr);
     const auto files = paper::write_study(st, outcome, *values);
     if (!files.complete) {

@@ -218,6 +218,8 @@ int run_sweep(const std::vector<std::string>& argv) {
     }
     if (args.positional.size() != 1)
         throw error(errc::usage, "usage: " + usage);
+    interruption::install();                     // idempotent; before any thread exists
+    const interruption::graceful_scope graceful; // a signal stops the work cleanly, what is done is kept
     const auto out_text = args.text("out");
     if (!out_text || out_text->empty())
         throw error(errc::usage, "--out DIR is required");
@@ -274,8 +276,6 @@ int run_sweep(const std::vector<std::string>& argv) {
     plan.definition_manifest = manifest_of(args, file, plan, signals);
 
     ro.progress = &std::cerr;
-    interruption::install();                     // idempotent; before the runs' threads exist
-    const interruption::graceful_scope graceful; // a signal stops the sweep cleanly, finished rows kept
     const auto o = flm::sweep::run_sweep(plan, ro);
     const std::string where = (ro.out / (o.complete ? "sweep.csv" : "sweep.partial.csv")).string();
     if (o.already_complete) {

@@ -301,8 +301,19 @@ sweep_outcome run_sweep(const sweep_plan& plan, const sweep_run_options& o) {
         *o.progress << "flm-cosim sweep: " << to_run << " of " << plan.runs << " runs (shard "
                     << plan.holder.str() << (st.partial ? ", resumed" : "") << "), " << bo.jobs
                     << " in parallel, results in " << o.out.string() << "\n";
-    study::run_batch<run_result>(bo, next, work, on_finished, deliver);
-    copy_until(plan.runs); // every kept row after the last run of this invocation
+    try {
+        study::run_batch<run_result>(bo, next, work, on_finished, deliver);
+        copy_until(plan.runs); // every kept row after the last run of this invocation
+    } catch (const std::exception& e) {
+        try { // the rows so far stay, marked (a full disk may refuse even this: the rows are there anyway)
+            std::string line = master::incomplete_line(std::string("stopped by an error: ") + e.what());
+            line.pop_back(); // write_line adds the newline
+            file.write_line(line);
+            file.commit();
+        } catch (const std::exception&) {
+        }
+        throw;
+    }
 
     out.not_run = out.runs - (out.kept + out.ok + out.diverged + out.failed);
     out.complete = out.not_run == 0 && out.failed == 0;
@@ -312,8 +323,8 @@ sweep_outcome run_sweep(const sweep_plan& plan, const sweep_run_options& o) {
             out.signal = interruption::requested();
             line += (out.signal != 0 ? "interrupted by " + interruption::signal_name(out.signal)
                                      : std::string("interrupted")) +
-                    ": " + std::to_string(out.runs - out.not_run) + " of " + std::to_string(out.runs) +
-                    " runs done; continue with --resume";
+                    ": " + std::to_string(out.kept + out.ok + out.diverged) + " of " +
+                    std::to_string(out.runs) + " runs done; continue with --resume";
             if (out.failed > 0)
                 line += "; " + std::to_string(out.failed) + " failed";
         } else {

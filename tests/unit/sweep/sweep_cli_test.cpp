@@ -96,6 +96,7 @@ protected:
     std::string text(const std::string& name) const { return read_file(dir_.path() / name); }
     // `flm-cosim args` started in the folder, in the background (stderr to bg.txt).
     pid_t start(const std::string& args) {
+        fs::remove(dir_.path() / "bg.txt"); // not the last one's
         std::string cmd = "cd '"; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
         cmd += dir_.path().string();
         cmd += "' && mkdir -p tmp && TMPDIR=\"$PWD/tmp\" exec '" FLM_COSIM "' ";
@@ -125,10 +126,13 @@ protected:
     // Starts the sweep, stops it with SIGTERM once `rows` rows are in its sweep.partial.csv, and waits.
     // `rss` gets the sweep's resident set size just before the signal.
     void interrupt(const std::string& args, const std::string& out, std::size_t rows,
-                   long long* rss = nullptr) {
+                   long long* rss = nullptr, const std::string& started = " in parallel, results in ") {
         const pid_t pid = start("sweep lag.ssd" + signals + args + " --out " + out);
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(100);
-        while (lines(out + "/sweep.partial.csv") < rows + 1 && std::chrono::steady_clock::now() < deadline)
+        // Until the sweep has started its runs (its first line on stderr) and written `rows` rows.
+        while ((lines(out + "/sweep.partial.csv") < rows + 1 ||
+                text("bg.txt").find(started) == std::string::npos) &&
+               std::chrono::steady_clock::now() < deadline)
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         if (rss != nullptr)
             *rss = rss_kib(pid);
@@ -378,9 +382,13 @@ TEST_F(sweep_cli, a_sweep_stopped_midway_resumes_to_the_uninterrupted_result) {
     const std::size_t kept = table("cut/sweep.partial.csv").size();
     EXPECT_GE(kept, 10u);
     EXPECT_LT(kept, 60u);
+    // A resume stopped at once loses nothing the interrupted sweep kept (it writes beside the old file).
+    interrupt(spec + " --resume", "cut", kept);
+    EXPECT_GE(table("cut/sweep.partial.csv").size(), kept);
+    const std::size_t before = table("cut/sweep.partial.csv").size();
     auto r = sweep(spec + " --resume --out cut");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.err.find(std::to_string(60 - kept) + " of 60 runs (shard 1/1, resumed)"), std::string::npos)
+    EXPECT_NE(r.err.find(std::to_string(60 - before) + " of 60 runs (shard 1/1, resumed)"), std::string::npos)
         << r.err; // only what was missing ran
     EXPECT_EQ(text("cut/sweep.csv"), text("whole/sweep.csv"));
     EXPECT_FALSE(exists("cut/sweep.partial.csv"));
