@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "flm/bench/paper_timing.hpp"
+#include "flm/bench/child_process.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/fmu_archive.hpp"
 #include "flm/master/number_format.hpp"
