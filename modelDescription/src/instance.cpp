@@ -335,7 +335,9 @@ status instance::fail(const char* fn, std::exception_ptr e) noexcept {
         const char* cat = s == status::fatal     ? "logStatusFatal"
                           : s == status::discard ? "logStatusWarning"
                                                  : "logStatusError";
-        log(s == status::discard ? status::warning : s, cat, std::string(fn) + ": " + what);
+        // The message names the function once: most of the checks already begin with it.
+        const std::string prefix = std::string(fn) + ": ";
+        log(s == status::discard ? status::warning : s, cat, what.rfind(prefix, 0) == 0 ? what : prefix + what);
     } catch (...) {
     }
     return s;

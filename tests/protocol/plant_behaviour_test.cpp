@@ -301,6 +301,9 @@ TEST(plant_parameters, values_outside_the_admitted_ranges_are_refused) {
         ASSERT_EQ(s.step(0, 1e-4), fmi2OK);
         EXPECT_EQ(s.set("V_m", 1e308), fmi2Error);
         EXPECT_TRUE(s.sink().has_error_mentioning("'V_m' = 1e+308 is outside [-120, 120]"));
+        // The message names the function once (it used to read "fmi2SetReal: fmi2SetReal: 'V_m' ...").
+        EXPECT_TRUE(s.sink().has_error_mentioning("fmi2SetReal: 'V_m'"));
+        EXPECT_FALSE(s.sink().contains("fmi2SetReal: fmi2SetReal"));
     }
 }
 

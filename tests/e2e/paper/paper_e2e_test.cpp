@@ -362,8 +362,9 @@ std::string paper_command(const fs::path& out, const std::string& options, const
 } // namespace
 
 // A run that crosses a stability boundary is named in metrics.partial.csv with why; nothing is passed off as
-// a result. Hinf-designed (designed at 0.65 m) on a 0.30 m link: V_m grows beyond 1e6 V; the paper study used
-// to write its metrics (OS = 7e8 %) into metrics.csv and exit 0.
+// a result. Hinf-designed (designed at 0.65 m) on a 0.30 m link: V_m grows without bound; the paper study
+// used to write its metrics (OS = 7e8 %) into metrics.csv and exit 0. The plant refuses a V_m beyond its
+// admitted range (|V_m| <= 120 V) before the master's divergence bound (1e6) is reached.
 TEST(PaperE2E, ADivergingRunIsNamedAndNotPassedOffAsAResult) {
     const fs::path work = fs::path(FLM_E2E_WORK) / "diverging";
     fs::remove_all(work);
@@ -377,9 +378,10 @@ TEST(PaperE2E, ADivergingRunIsNamedAndNotPassedOffAsAResult) {
     EXPECT_FALSE(fs::exists(out / "metrics.csv"));
     EXPECT_FALSE(fs::exists(out / "report.md"));
     const std::string partial = slurp(out / "metrics.partial.csv");
-    EXPECT_NE(partial.find("# FAILED: Hinf-designed_L050_nodist: diverged: V_m = "), std::string::npos)
+    EXPECT_NE(partial.find("# FAILED: Hinf-designed_L050_nodist: plant: fmi2SetReal at t="), std::string::npos)
         << partial;
-    EXPECT_NE(partial.find("(beyond the divergence bound 1e+06)"), std::string::npos) << partial;
+    EXPECT_NE(partial.find("fmi2SetReal: 'V_m' = -120.3"), std::string::npos) << partial;
+    EXPECT_NE(partial.find("is outside [-120, 120]"), std::string::npos) << partial;
     EXPECT_NE(partial.find("\n# INCOMPLETE: "), std::string::npos) << partial;
 }
 

@@ -13,7 +13,7 @@ namespace {
 TEST(DocumentationWriter, TheModelsTextComesBeforeTheVariableTable) {
     flm_test::open_model m;
     (void)m.parameter("K_p", &m.r[0]).unit("V/rad").describe("gain <V per rad>");
-    const flm::fmu::generation_info gen{"1.0", "flm-fmu 1.0"};
+    const flm::fmu::generation_info gen{"1.0", "flm-fmu 1.0", "", ""};
     const std::string fragment = "<h2>Equations</h2>\n<pre>V_m = K_p (r - theta)</pre>";
     const std::string html =
         flm::fmu::write_documentation(flm_test::small_info(), m.variables(), gen, fragment);
@@ -30,7 +30,7 @@ TEST(DocumentationWriter, WithoutTextThePageStillHasTheTable) {
     flm_test::open_model m;
     (void)m.parameter("K_p", &m.r[0]);
     const std::string html =
-        flm::fmu::write_documentation(flm_test::small_info(), m.variables(), {"1.0", "flm-fmu 1.0"});
+        flm::fmu::write_documentation(flm_test::small_info(), m.variables(), {"1.0", "flm-fmu 1.0", "", ""});
     EXPECT_NE(html.find("<td>K_p</td>"), std::string::npos) << html;
     EXPECT_EQ(html.find("<h2>Equations</h2>"), std::string::npos);
 }

@@ -273,10 +273,11 @@ TEST(Rules, UnitsOnlyOnRealVariables) {
         auto s = spec_for(causality::parameter, variability::fixed, initial_kind::unspecified, "n");
         s.type = t;
         EXPECT_NO_THROW(flm::fmu::validate_declaration(s));
-        s.unit = "s";
+        // std::string(...) moves in: GCC 12 reports a false -Wrestrict on assigning a literal here.
+        s.unit = std::string("s");
         expect_rejected(s, "unit");
         s.unit.clear();
-        s.display_unit = "deg";
+        s.display_unit = std::string("deg");
         expect_rejected(s, "unit");
     }
 }
