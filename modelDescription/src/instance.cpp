@@ -337,7 +337,8 @@ status instance::fail(const char* fn, std::exception_ptr e) noexcept {
                                                  : "logStatusError";
         // The message names the function once: most of the checks already begin with it.
         const std::string prefix = std::string(fn) + ": ";
-        log(s == status::discard ? status::warning : s, cat, what.rfind(prefix, 0) == 0 ? what : prefix + what);
+        log(s == status::discard ? status::warning : s, cat,
+            what.rfind(prefix, 0) == 0 ? what : prefix + what);
     } catch (...) {
     }
     return s;

@@ -142,8 +142,9 @@ void variable_table::validate() const {
             throw declaration_error("variable '" + v.spec.name + "': start value is not finite");
         // A start value outside [min, max] could be neither set nor restored from an FMU state.
         if (has_start && (type_of(v.ref) == var_type::real || type_of(v.ref) == var_type::integer)) {
-            const double start = type_of(v.ref) == var_type::real ? *std::get<double*>(v.ref)
-                                                                  : static_cast<double>(*std::get<int*>(v.ref));
+            const double start = type_of(v.ref) == var_type::real
+                                     ? *std::get<double*>(v.ref)
+                                     : static_cast<double>(*std::get<int*>(v.ref));
             if ((v.spec.min && start < *v.spec.min) || (v.spec.max && start > *v.spec.max)) {
                 throw declaration_error("variable '" + v.spec.name + "': start value " + value_text(v.ref) +
                                         " lies outside [min, max]");

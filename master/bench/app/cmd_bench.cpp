@@ -260,8 +260,8 @@ std::vector<row> model_load(context& c) {
     };
     // The absolute target is for 200,000 variables; other sizes are held to the scaling only.
     const bool at_200k = larger.variables == 200'000;
-    c.notes.push_back("modelDescription.xml load: least CPU time of this thread over " + std::to_string(repeat) +
-                      " loads (wall beside it); the targets are on CPU time.");
+    c.notes.push_back("modelDescription.xml load: least CPU time of this thread over " +
+                      std::to_string(repeat) + " loads (wall beside it); the targets are on CPU time.");
     return {{label(smaller), fmt("%.2f s CPU", smaller.cpu_seconds) + fmt(" (wall %.2f)", smaller.seconds)},
             {label(larger),
              fmt("%.2f s CPU", larger.cpu_seconds) + fmt(" (wall %.2f, ", larger.seconds) +
@@ -325,17 +325,18 @@ std::vector<row> csv_writer(context& c) {
 
 std::vector<row> yardstick(context& c) {
     // The dahlquist fixture is built with the tests (build/tests/.../fixtures/out); or give its path.
-    const fs::path fmu = c.args.text("dahlquist-fmu").value_or(
-        (self_exe().parent_path().parent_path() / "tests" / "unit" / "master" / "fixtures" / "out" /
-         "dahlquist.fmu")
-            .string());
-    const fs::path c_loop = c.args.text("c-loop").value_or((self_exe().parent_path() / "flm-dahlquist-loop").string());
+    const fs::path fmu = c.args.text("dahlquist-fmu")
+                             .value_or((self_exe().parent_path().parent_path() / "tests" / "unit" / "master" /
+                                        "fixtures" / "out" / "dahlquist.fmu")
+                                           .string());
+    const fs::path c_loop =
+        c.args.text("c-loop").value_or((self_exe().parent_path() / "flm-dahlquist-loop").string());
     const long long steps = whole_number(c.args, "yardstick-steps", 100'000, 1);
     const int repeat = static_cast<int>(whole_number(c.args, "repeat", 5, 1));
     std::error_code ec;
     if (!fs::is_regular_file(fmu, ec) || !fs::is_regular_file(c_loop, ec))
-        return {{"simulate dahlquist / C loop",
-                 "not measured: " + fmu.string() + " or " + c_loop.string() + " missing (built with the tests)"}};
+        return {{"simulate dahlquist / C loop", "not measured: " + fmu.string() + " or " + c_loop.string() +
+                                                    " missing (built with the tests)"}};
     const auto y = bench::measure_dahlquist_yardstick(self_exe(), c_loop, fmu, c.scratch, steps, repeat);
     c.notes.push_back("simulate / C loop: medians of the whole processes (start-up, extraction and XML "
                       "included for flm-cosim), the C loop printing every row with printf(\"%.16g\").");
@@ -344,9 +345,9 @@ std::vector<row> yardstick(context& c) {
              fmt("%.2fx", y.cpu_ratio()) + fmt(" (%.1f ms", 1e3 * y.simulate_cpu_seconds) +
                  fmt(" / %.1f ms)", 1e3 * y.loop_cpu_seconds),
              fmt("<= %.1fx", yardstick_target), verdict(y.cpu_ratio() <= yardstick_target)},
-            {"the same, wall time",
-             fmt("%.2fx", y.wall_ratio()) + fmt(" (%.1f ms", 1e3 * y.simulate_seconds) +
-                 fmt(" / %.1f ms)", 1e3 * y.loop_seconds)}};
+            {"the same, wall time", fmt("%.2fx", y.wall_ratio()) +
+                                        fmt(" (%.1f ms", 1e3 * y.simulate_seconds) +
+                                        fmt(" / %.1f ms)", 1e3 * y.loop_seconds)}};
 }
 
 // --- The paper's study as shipped, with the figures, and with each plant solver.
@@ -490,7 +491,8 @@ const std::vector<measurement>& measurements() {
         {"overhead", "the master's cost per step on two null-FMU instances, in memory and to CSV", overhead},
         {"model-load", "load time of generated modelDescription.xml files of N and 2N variables", model_load},
         {"system-build", "time to read and build chains of N/2 and N null-FMU components", system_build},
-        {"csv-writer", "the CSV writer alone on rows of time + 1 Real, beside the formatting floor", csv_writer},
+        {"csv-writer", "the CSV writer alone on rows of time + 1 Real, beside the formatting floor",
+         csv_writer},
         {"yardstick", "flm-cosim simulate of the dahlquist fixture against a plain C loop over its binary",
          yardstick},
         {"paper", "flm-cosim paper: --jobs 1 and 2, with the figures, and with each plant solver", paper},
@@ -541,7 +543,8 @@ int run_bench(const std::vector<std::string>& argv) {
         {"repeat", "R", "overhead: runs per figure; the median is reported (default 5)"},
         {"long-steps", "N", "null-memory: steps of the long run; the short run has N/10 (default 10000000)"},
         {"model-load-variables", "N",
-         "model-load: variables of the smaller generated modelDescription.xml; the larger has 2N (default 100000)"},
+         "model-load: variables of the smaller generated modelDescription.xml; the larger has 2N (default "
+         "100000)"},
         {"system-components", "N", "system-build: components of the larger chain (default 16000)"},
         {"csv-rows", "N", "csv-writer: rows written (default 1000000)"},
         {"dahlquist-fmu", "FILE", "yardstick: the dahlquist fixture FMU (default: the build's test fixture)"},
@@ -596,8 +599,8 @@ int run_bench(const std::vector<std::string>& argv) {
         return (only.empty() || std::find(only.begin(), only.end(), m.name) != only.end()) &&
                std::find(skip.begin(), skip.end(), m.name) == skip.end();
     };
-    for (const char* n : {"steps", "repeat", "long-steps", "sweep-runs", "long-run-time", "model-load-variables",
-                          "system-components", "csv-rows", "yardstick-steps"})
+    for (const char* n : {"steps", "repeat", "long-steps", "sweep-runs", "long-run-time",
+                          "model-load-variables", "system-components", "csv-rows", "yardstick-steps"})
         (void)whole_number(args, n, 1, 1); // every size checked before the first measurement
     (void)whole_list(args, "paper-jobs", {1});
     const bool need_null = std::any_of(measurements().begin(), measurements().end(), [&](const auto& m) {

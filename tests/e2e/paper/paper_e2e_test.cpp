@@ -378,7 +378,8 @@ TEST(PaperE2E, ADivergingRunIsNamedAndNotPassedOffAsAResult) {
     EXPECT_FALSE(fs::exists(out / "metrics.csv"));
     EXPECT_FALSE(fs::exists(out / "report.md"));
     const std::string partial = slurp(out / "metrics.partial.csv");
-    EXPECT_NE(partial.find("# FAILED: Hinf-designed_L050_nodist: plant: fmi2SetReal at t="), std::string::npos)
+    EXPECT_NE(partial.find("# FAILED: Hinf-designed_L050_nodist: plant: fmi2SetReal at t="),
+              std::string::npos)
         << partial;
     EXPECT_NE(partial.find("fmi2SetReal: 'V_m' = -120.3"), std::string::npos) << partial;
     EXPECT_NE(partial.find("is outside [-120, 120]"), std::string::npos) << partial;

@@ -120,7 +120,7 @@ struct system_file {
     std::vector<ssp_component> components; ///< every FMU component, nested ones included, in document order
     std::vector<ssp_system> systems;       ///< the top-level system first, then nested ones in document order
     std::vector<ssp_connection> connections;
-    std::vector<unit> units; ///< ssd:Units
+    std::vector<unit> units;                            ///< ssd:Units
     std::vector<std::filesystem::path> parameter_files; ///< every .ssv and .ssm read
     std::optional<double> start_time;
     std::optional<double> stop_time;
