@@ -26,7 +26,7 @@ if(TARGET flm_paper_ssp AND FLM_SANITIZE STREQUAL "")
 else()
   target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=0)
 endif()
-gtest_discover_tests(flm_bench_tests PROPERTIES LABELS bench TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_bench_tests TEST_PREFIX "bench." PROPERTIES LABELS bench TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 if(FLM_BUILD_BENCHMARKS AND FLM_SANITIZE STREQUAL "" AND TARGET flm_test_harness)
   add_executable(fmu_step_bench fmu_step_bench.cpp)

@@ -17,4 +17,4 @@ if(NOT FLM_SANITIZE STREQUAL "")
 endif()
 # Building the test builds the folders it reads.
 add_dependencies(crosscheck_test crosscheck)
-gtest_discover_tests(crosscheck_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS crosscheck)
+gtest_discover_tests(crosscheck_test TEST_PREFIX "crosscheck." DISCOVERY_MODE PRE_TEST PROPERTIES LABELS crosscheck)

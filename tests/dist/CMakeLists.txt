@@ -102,13 +102,13 @@ dist_test(dist.old_glibc_root COMMAND bash ${here}/run_in_old_root.sh ${FLM_DIST
 set(win_env "FLM_PROTOCOL_FMU_LIST=Z:${out}/fmus-win64.txt;FLM_DIST_RESULTS=Z:${out}/results/win64")
 set(linux_env "FLM_PROTOCOL_FMU_LIST=${out}/fmus-linux64.txt")
 foreach(suite protocol state_replay)
-  dist_test(win64.${suite} COMMAND bash ${here}/wine_run.sh ${wine_prefix}
+  dist_test(dist.win64.${suite} COMMAND bash ${here}/wine_run.sh ${wine_prefix}
             ${FLM_DIST_WIN64_TESTS}/dist_${suite}_test.exe ENV ${win_env})
-  dist_test(linux64.${suite} COMMAND dist_${suite}_test ENV ${linux_env})
+  dist_test(dist.linux64.${suite} COMMAND dist_${suite}_test ENV ${linux_env})
 endforeach()
-dist_test(win64.closed_loops COMMAND bash ${here}/wine_run.sh ${wine_prefix}
+dist_test(dist.win64.closed_loops COMMAND bash ${here}/wine_run.sh ${wine_prefix}
           ${FLM_DIST_WIN64_TESTS}/dist_closed_loop_test.exe ENV ${win_env} SETUP win64_results)
-dist_test(linux64.closed_loops_vs_win64 COMMAND dist_closed_loop_test REQUIRES win64_results
+dist_test(dist.linux64.closed_loops_vs_win64 COMMAND dist_closed_loop_test REQUIRES win64_results
           ENV "${linux_env};FLM_DIST_RESULTS=${out}/results/linux64;FLM_DIST_COMPARE_WITH=${out}/results/win64")
 # wine runs one test program at a time in its prefix: no two wine tests side by side.
-set_tests_properties(win64.protocol win64.state_replay win64.closed_loops PROPERTIES RESOURCE_LOCK wine)
+set_tests_properties(dist.win64.protocol dist.win64.state_replay dist.win64.closed_loops PROPERTIES RESOURCE_LOCK wine)

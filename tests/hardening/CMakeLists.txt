@@ -11,7 +11,7 @@ if(TARGET flm-cosim AND TARGET fixture_guid_checker AND NOT FLM_SANITIZE STREQUA
     FLM_GUID_CHECKER_SO="$<TARGET_FILE:fixture_guid_checker>"
     FLM_GUID_CHECKER_XML="${PROJECT_SOURCE_DIR}/tests/fixtures/guid_checker/modelDescription.xml")
   add_dependencies(hostile_files_test flm-cosim fixture_guid_checker)
-  gtest_discover_tests(hostile_files_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
+  gtest_discover_tests(hostile_files_test TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
 endif()
 
 # What flm-cosim does to its output files (devices in a private mount namespace, FIFOs, links,
@@ -23,7 +23,7 @@ if(TARGET flm-cosim AND NOT FLM_SANITIZE STREQUAL "thread")
     target_compile_definitions(${t} PRIVATE FLM_COSIM="$<TARGET_FILE:flm-cosim>"
       FLM_FIXTURE_DIR="${PROJECT_BINARY_DIR}/tests/unit/master/fixtures/out")
     add_dependencies(${t} flm-cosim flm_master_fixtures)
-    gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
+    gtest_discover_tests(${t} TEST_PREFIX "hardening." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
   endforeach()
 endif()
 
@@ -37,4 +37,4 @@ get_property(flm_hardening_fmus GLOBAL PROPERTY FLM_FMUS)
 foreach(id ${flm_hardening_fmus})
   add_dependencies(concurrency_test ${id}_fmu)
 endforeach()
-gtest_discover_tests(concurrency_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)
+gtest_discover_tests(concurrency_test TEST_PREFIX "hardening." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)

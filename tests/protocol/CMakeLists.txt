@@ -41,22 +41,22 @@ foreach(id ${fmus})
   add_test(NAME protocol.${id} COMMAND protocol_test --gtest_filter=*/${id})
   set_tests_properties(protocol.${id} PROPERTIES LABELS protocol)
   if(FLM_SANITIZE STREQUAL "")
-    add_test(NAME binary.${id} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_binary.sh
+    add_test(NAME protocol.binary.${id} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_binary.sh
              ${PROJECT_BINARY_DIR}/fmu_staging/${id}/binaries/linux64/${id}.so)
-    set_tests_properties(binary.${id} PROPERTIES LABELS protocol)
+    set_tests_properties(protocol.binary.${id} PROPERTIES LABELS protocol)
   endif()
 endforeach()
 
-# The FMI 3.0 suite over every FMI 3.0 twin (protocol3.<id>), and the two interfaces of one
-# binary compared bit for bit on the same inputs (fmi3_identity.<id>).
+# The FMI 3.0 suite over every FMI 3.0 twin (protocol.protocol3.<id>), and the two interfaces of one
+# binary compared bit for bit on the same inputs (protocol.fmi3_identity.<id>).
 foreach(suite protocol3 fmi3_identity)
   add_executable(${suite}_test ${suite}_test.cpp)
   target_link_libraries(${suite}_test PRIVATE flm_test_harness GTest::gtest_main flm_warnings)
   target_compile_definitions(${suite}_test PRIVATE FLM_SHARED_DIR="${FLM_SHARED_DIR}")
   foreach(id ${fmus3})
     add_dependencies(${suite}_test ${id}_fmu ${id}_fmu3)
-    add_test(NAME ${suite}.${id} COMMAND ${suite}_test --gtest_filter=*/${id})
-    set_tests_properties(${suite}.${id} PROPERTIES LABELS protocol)
+    add_test(NAME protocol.${suite}.${id} COMMAND ${suite}_test --gtest_filter=*/${id})
+    set_tests_properties(protocol.${suite}.${id} PROPERTIES LABELS protocol)
   endforeach()
 endforeach()
 
@@ -68,9 +68,9 @@ endforeach()
 foreach(id ${fmus})
   add_dependencies(misuse_at_scale_test ${id}_fmu)
   add_dependencies(state_replay_test ${id}_fmu)
-  add_test(NAME protocol_scale.${id} COMMAND misuse_at_scale_test --gtest_filter=*/${id})
-  add_test(NAME state_replay.${id} COMMAND state_replay_test --gtest_filter=*/${id})
-  set_tests_properties(protocol_scale.${id} state_replay.${id} PROPERTIES LABELS protocol)
+  add_test(NAME protocol.protocol_scale.${id} COMMAND misuse_at_scale_test --gtest_filter=*/${id})
+  add_test(NAME protocol.state_replay.${id} COMMAND state_replay_test --gtest_filter=*/${id})
+  set_tests_properties(protocol.protocol_scale.${id} protocol.state_replay.${id} PROPERTIES LABELS protocol)
 endforeach()
 
 # Model-specific behaviour through the FMI interface, beside the generic suite.
@@ -78,7 +78,7 @@ function(flm_behaviour_test name fmu)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE flm_test_harness GTest::gtest_main flm_warnings ${ARGN})
   add_dependencies(${name} ${fmu}_fmu)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS protocol)
+  gtest_discover_tests(${name} TEST_PREFIX "protocol." DISCOVERY_MODE PRE_TEST PROPERTIES LABELS protocol)
 endfunction()
 if(TARGET flm_plant_fmu)
   flm_behaviour_test(plant_behaviour_test flm_plant flm_plant_model flm_design)

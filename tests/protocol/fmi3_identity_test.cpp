@@ -1,5 +1,5 @@
 // One binary, two interfaces: every FMU run through FMI 2.0 and through FMI 3.0 on the same inputs
-// gives the same values, bit for bit (ctest fmi3_identity.<id>). Both runs set the PROTOCOL hints,
+// gives the same values, bit for bit (ctest protocol.fmi3_identity.<id>). Both runs set the PROTOCOL hints,
 // drive every Real input with its own sinusoid, save and restore an FMU state half way, and after
 // initialisation and after every step read every variable of the table (Real/Float64,
 // Integer/Int32, Boolean, String) by name; FMI 3.0's time equals fmi2's last successful time.

@@ -1,4 +1,4 @@
-// Misuse at scale, for every FMU the build makes (ctest: protocol_scale.<id>): huge,
+// Misuse at scale, for every FMU the build makes (ctest: protocol.protocol_scale.<id>): huge,
 // tiny, denormal and non-advancing steps; 10^6 steps; 1000 instantiate/free cycles; NaN and
 // +-Inf to every Real input and parameter in every state that accepts a value. Beside the call-
 // sequence table of protocol_test.cpp, which already tries every fmi2 function in every state on

@@ -1,5 +1,5 @@
 // The FMI 3.0 protocol suite: the checks of protocol_test, through fmi3*, over every FMI 3.0 twin
-// the build makes (build/fmus/fmi3/<id>.fmu, ctest protocol3.<id>), on the real unzipped artifact.
+// the build makes (build/fmus/fmi3/<id>.fmu, ctest protocol.protocol3.<id>), on the real unzipped artifact.
 
 #include <algorithm>
 #include <cmath>
@@ -1168,7 +1168,7 @@ std::string read_bytes(const std::string& path) {
 }
 
 // One binary per model: the FMI 3.0 archive carries the very .so of the FMI 2.0 archive (whose
-// exports binary.<id> checks), under FMI 3.0's platform name.
+// exports protocol.binary.<id> checks), under FMI 3.0's platform name.
 TEST_P(protocol3, the_binary_is_the_fmi2_archives_binary) {
     loaded_fmu& v2 = twin();
     const std::string so2 = v2.dir() + "/binaries/linux64/" + v2.md().model_identifier + ".so";

@@ -1,4 +1,4 @@
-// State replay, for every FMU with canGetAndSetFMUstate (ctest: state_replay.<id>).
+// State replay, for every FMU with canGetAndSetFMUstate (ctest: protocol.state_replay.<id>).
 // protocol_test's fmu_state_contract saves once and continues with the same inputs; here a run
 // with inputs that change every step is saved at several points (right after initialisation,
 // early, middle, late), and from each point:

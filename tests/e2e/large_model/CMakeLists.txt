@@ -16,4 +16,4 @@ target_compile_definitions(flm_large_model_tests PRIVATE
   FLM_ANY_VR_SO="$<TARGET_FILE:fixture_any_vr>"
   FLM_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(flm_large_model_tests flm-cosim fixture_any_vr)
-gtest_discover_tests(flm_large_model_tests PROPERTIES LABELS e2e TIMEOUT 240 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_large_model_tests TEST_PREFIX "e2e." PROPERTIES LABELS e2e TIMEOUT 240 DISCOVERY_TIMEOUT 60)

@@ -6,4 +6,4 @@ target_compile_definitions(flm_cosim_e2e_tests PRIVATE
   FLM_FIXTURE_DIR="${FLM_FIXTURE_DIR}"
   FLM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(flm_cosim_e2e_tests flm-cosim flm_master_fixtures)
-gtest_discover_tests(flm_cosim_e2e_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_cosim_e2e_tests TEST_PREFIX "e2e." PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)

@@ -14,16 +14,16 @@ if(NOT FLM_SANITIZE STREQUAL "")
 else()
   set(subset 0)
 endif()
-add_test(NAME flm_paper_e2e_run COMMAND flm-cosim ${paper_args})
-set_tests_properties(flm_paper_e2e_run PROPERTIES LABELS e2e FIXTURES_SETUP flm_paper_results TIMEOUT 900)
+add_test(NAME e2e.flm_paper_e2e_run COMMAND flm-cosim ${paper_args})
+set_tests_properties(e2e.flm_paper_e2e_run PROPERTIES LABELS e2e FIXTURES_SETUP flm_paper_results TIMEOUT 900)
 # The same runs with the plant's other solver, CVODE (the shipped default is exact_hold), figures aside.
 set(cvode_results ${CMAKE_CURRENT_BINARY_DIR}/results_cvode)
 list(TRANSFORM paper_args REPLACE "^${results}$" "${cvode_results}")
-add_test(NAME flm_paper_e2e_run_cvode
+add_test(NAME e2e.flm_paper_e2e_run_cvode
   COMMAND flm-cosim ${paper_args} --no-figures --set plant.solver=cvode)
-set_tests_properties(flm_paper_e2e_run_cvode PROPERTIES
+set_tests_properties(e2e.flm_paper_e2e_run_cvode PROPERTIES
   LABELS e2e FIXTURES_SETUP flm_paper_results RESOURCE_LOCK flm_paper_cpu TIMEOUT 900)
-set_tests_properties(flm_paper_e2e_run PROPERTIES RESOURCE_LOCK flm_paper_cpu)
+set_tests_properties(e2e.flm_paper_e2e_run PROPERTIES RESOURCE_LOCK flm_paper_cpu)
 
 add_executable(flm_paper_e2e_tests paper_e2e_test.cpp)
 cmake_path(SET values_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../examples/paper/paper_values.csv")
@@ -40,7 +40,7 @@ target_compile_definitions(flm_paper_e2e_tests PRIVATE
   FLM_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
 target_link_libraries(flm_paper_e2e_tests PRIVATE flm_paper_metrics GTest::gtest_main flm_warnings)
 add_dependencies(flm_paper_e2e_tests flm-cosim flm_paper_ssp)
-gtest_discover_tests(flm_paper_e2e_tests
+gtest_discover_tests(flm_paper_e2e_tests TEST_PREFIX "e2e."
   PROPERTIES LABELS e2e FIXTURES_REQUIRED flm_paper_results TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
@@ -51,5 +51,5 @@ target_compile_definitions(flm_paper_solvers_tests PRIVATE
   FLM_PAPER_RESULTS="${results}" FLM_PAPER_CVODE_RESULTS="${cvode_results}" FLM_PAPER_SUBSET=${subset})
 target_link_libraries(flm_paper_solvers_tests PRIVATE flm_paper_metrics GTest::gtest_main flm_warnings)
 add_dependencies(flm_paper_solvers_tests flm-cosim flm_paper_ssp)
-gtest_discover_tests(flm_paper_solvers_tests
+gtest_discover_tests(flm_paper_solvers_tests TEST_PREFIX "e2e."
   PROPERTIES LABELS e2e FIXTURES_REQUIRED flm_paper_results TIMEOUT 600 DISCOVERY_TIMEOUT 60)

@@ -1,4 +1,4 @@
-// `flm-cosim paper` end to end. The CTest fixture flm_paper_e2e_run has written FLM_PAPER_RESULTS
+// `flm-cosim paper` end to end. The CTest fixture e2e.flm_paper_e2e_run has written FLM_PAPER_RESULTS
 // (all 24 runs in the release tree; one length, 0.75 m, in the sanitizer tree: FLM_PAPER_SUBSET).
 // Expectations and their tolerances come from the issue; the paper's values from paper_values.csv.
 #include <chrono>

@@ -10,4 +10,4 @@ target_include_directories(fuzz_regression_test PRIVATE ${fuzz})
 target_link_libraries(fuzz_regression_test PRIVATE flm_master flm_plant_objects flm_fmu_entry
                       GTest::gtest_main flm_warnings)
 target_compile_definitions(fuzz_regression_test PRIVATE FLM_FUZZ_DIR="${fuzz}")
-gtest_discover_tests(fuzz_regression_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fuzz_regression_test TEST_PREFIX "fuzz." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

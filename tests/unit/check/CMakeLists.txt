@@ -51,7 +51,7 @@ add_dependencies(flm_check_tests ${check_libs} ${check_fmu_targets})
 if(TARGET flm_master_fixtures)
   add_dependencies(flm_check_tests flm_master_fixtures)
 endif()
-gtest_discover_tests(flm_check_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_check_tests TEST_PREFIX "check." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(flm_check_cli_tests check_cli_test.cpp)
 target_include_directories(flm_check_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/master)
@@ -59,4 +59,4 @@ target_link_libraries(flm_check_cli_tests PRIVATE flm_master GTest::gtest_main f
 target_compile_definitions(flm_check_cli_tests PRIVATE ${check_definitions}
   FLM_COSIM="$<TARGET_FILE:flm-cosim>")
 add_dependencies(flm_check_cli_tests flm-cosim ${check_libs} ${check_fmu_targets})
-gtest_discover_tests(flm_check_cli_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_check_cli_tests TEST_PREFIX "check." PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)

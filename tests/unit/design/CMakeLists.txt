@@ -10,4 +10,4 @@ add_executable(flm_design_tests
   zoh_test.cpp
   flm_designs_test.cpp)
 target_link_libraries(flm_design_tests PRIVATE flm_paper_designs GTest::gtest_main flm_warnings)
-gtest_discover_tests(flm_design_tests PROPERTIES LABELS unit)
+gtest_discover_tests(flm_design_tests TEST_PREFIX "design." PROPERTIES LABELS unit)

@@ -22,4 +22,4 @@ target_compile_definitions(flm_isolation_tests PRIVATE
   FLM_PAPER_SSD="${PROJECT_SOURCE_DIR}/examples/paper/LQR_L050_nodist.ssd"
   FLM_HAVE_PAPER_FMUS=${isolation_paper_fmus})
 add_dependencies(flm_isolation_tests flm-cosim flm_master_fixtures)
-gtest_discover_tests(flm_isolation_tests PROPERTIES LABELS isolation DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_isolation_tests TEST_PREFIX "isolation." PROPERTIES LABELS isolation DISCOVERY_TIMEOUT 60)

@@ -23,6 +23,6 @@ target_compile_definitions(flm_master_tests PRIVATE
   FLM_FIXTURE_DIR="${FLM_FIXTURE_DIR}"
   FLM_FIXTURE_LIB_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures/lib")
 add_dependencies(flm_master_tests flm_master_fixtures)
-gtest_discover_tests(flm_master_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_master_tests TEST_PREFIX "master." PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../e2e/master ${CMAKE_CURRENT_BINARY_DIR}/e2e)

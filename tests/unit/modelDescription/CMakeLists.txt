@@ -8,21 +8,21 @@ set(md_test_lag_so "${PROJECT_BINARY_DIR}/fmu_staging/flm_test_lag/binaries/linu
 foreach(name rules guid state_io number_format file_uri indexed_variables)
   add_executable(md_${name}_test ${name}_test.cpp)
   target_link_libraries(md_${name}_test PRIVATE flm_fmu_core GTest::gtest_main flm_warnings)
-  gtest_discover_tests(md_${name}_test PROPERTIES LABELS unit)
+  gtest_discover_tests(md_${name}_test TEST_PREFIX "modelDescription." PROPERTIES LABELS unit)
 endforeach()
 
 add_executable(md_xml_writer_test xml_writer_test.cpp)
 target_compile_definitions(md_xml_writer_test PRIVATE FLM_FMI2_SCHEMA="${md_schema}")
 target_link_libraries(md_xml_writer_test PRIVATE flm_fmu_xml LibXml2::LibXml2 GTest::gtest_main flm_warnings)
-gtest_discover_tests(md_xml_writer_test PROPERTIES LABELS unit)
+gtest_discover_tests(md_xml_writer_test TEST_PREFIX "modelDescription." PROPERTIES LABELS unit)
 add_executable(md_fmi3_xml_writer_test fmi3_xml_writer_test.cpp)
 target_compile_definitions(md_fmi3_xml_writer_test PRIVATE FLM_FMI3_SCHEMA="${md_schema3}")
 target_link_libraries(md_fmi3_xml_writer_test PRIVATE flm_fmu_xml LibXml2::LibXml2 GTest::gtest_main flm_warnings)
-gtest_discover_tests(md_fmi3_xml_writer_test PROPERTIES LABELS unit)
+gtest_discover_tests(md_fmi3_xml_writer_test TEST_PREFIX "modelDescription." PROPERTIES LABELS unit)
 
 add_executable(md_documentation_writer_test documentation_writer_test.cpp)
 target_link_libraries(md_documentation_writer_test PRIVATE flm_fmu_xml GTest::gtest_main flm_warnings)
-gtest_discover_tests(md_documentation_writer_test PROPERTIES LABELS unit)
+gtest_discover_tests(md_documentation_writer_test TEST_PREFIX "modelDescription." PROPERTIES LABELS unit)
 
 # The artifact test links the model's object code, so it compares the zip with the very table
 # that produced it, and needs the packaged FMU and the describe tool to exist.
@@ -47,7 +47,7 @@ target_compile_definitions(md_artifact_test PRIVATE
 target_link_libraries(md_artifact_test PRIVATE ${md_test_lag_objects} flm_fmu_core PkgConfig::LIBZIP LibXml2::LibXml2
                       GTest::gtest_main flm_warnings)
 add_dependencies(md_artifact_test flm_test_lag_fmu flm_test_lag_fmu3 flm_test_lag_describe)
-gtest_discover_tests(md_artifact_test PROPERTIES LABELS unit)
+gtest_discover_tests(md_artifact_test TEST_PREFIX "modelDescription." PROPERTIES LABELS unit)
 
 # abi_test.c is C99 on purpose (what a C importer compiles); flm_warnings supplies
 # -Wall -Wextra -Wpedantic (and -Werror outside the sanitizer tree, as for every target).
@@ -56,12 +56,12 @@ set_target_properties(md_abi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED O
 target_compile_definitions(md_abi_test PRIVATE FLM_TEST_LAG_SO="${md_test_lag_so}")
 target_link_libraries(md_abi_test PRIVATE flm_fmi2_headers flm_warnings ${CMAKE_DL_LIBS})
 add_dependencies(md_abi_test flm_test_lag)
-add_test(NAME md_abi_test COMMAND md_abi_test)
-set_tests_properties(md_abi_test PROPERTIES LABELS unit)
+add_test(NAME modelDescription.md_abi_test COMMAND md_abi_test)
+set_tests_properties(modelDescription.md_abi_test PROPERTIES LABELS unit)
 add_executable(md_abi3_test abi3_test.c)
 set_target_properties(md_abi3_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_definitions(md_abi3_test PRIVATE FLM_TEST_LAG_SO="${md_test_lag_so}")
 target_link_libraries(md_abi3_test PRIVATE flm_fmi3_headers flm_warnings ${CMAKE_DL_LIBS})
 add_dependencies(md_abi3_test flm_test_lag)
-add_test(NAME md_abi3_test COMMAND md_abi3_test)
-set_tests_properties(md_abi3_test PROPERTIES LABELS unit)
+add_test(NAME modelDescription.md_abi3_test COMMAND md_abi3_test)
+set_tests_properties(modelDescription.md_abi3_test PROPERTIES LABELS unit)

@@ -17,11 +17,11 @@ add_executable(flm_paper_unit_tests
 cmake_path(SET paper_values_csv NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../../examples/paper/paper_values.csv")
 target_compile_definitions(flm_paper_unit_tests PRIVATE FLM_PAPER_VALUES_CSV="${paper_values_csv}")
 target_link_libraries(flm_paper_unit_tests PRIVATE flm_paper_metrics flm_paper_figures GTest::gtest_main flm_warnings)
-gtest_discover_tests(flm_paper_unit_tests PROPERTIES LABELS unit)
+gtest_discover_tests(flm_paper_unit_tests TEST_PREFIX "paper." PROPERTIES LABELS unit)
 
 # The reference loops of the coupling error (they need the design library and the plant model).
 if(TARGET flm_paper_reference)
   add_executable(flm_paper_reference_tests test_reference_loops.cpp)
   target_link_libraries(flm_paper_reference_tests PRIVATE flm_paper_reference GTest::gtest_main flm_warnings)
-  gtest_discover_tests(flm_paper_reference_tests PROPERTIES LABELS unit)
+  gtest_discover_tests(flm_paper_reference_tests TEST_PREFIX "paper." PROPERTIES LABELS unit)
 endif()

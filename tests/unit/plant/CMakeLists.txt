@@ -3,7 +3,7 @@
 foreach(name state_space exact_hold cvode_integrator plant_accuracy)
   add_executable(plant_${name}_test ${name}_test.cpp)
   target_link_libraries(plant_${name}_test PRIVATE flm_cvode flm_design GTest::gtest_main flm_warnings)
-  gtest_discover_tests(plant_${name}_test PROPERTIES LABELS unit)
+  gtest_discover_tests(plant_${name}_test TEST_PREFIX "plant." PROPERTIES LABELS unit)
 endforeach()
 
 # Benchmarks stay out of ctest and of the sanitizer tree (STYLE 6.8).
