@@ -83,6 +83,11 @@ struct hostile_case {
     bool info_reads;  ///< info runs no FMU code: problems of the binary pass it (exit 0)
     std::string check_rule;
 };
+// GoogleTest prints a parameter into the CTest name: the case's name, not its bytes (which hold
+// addresses and change with every build).
+void PrintTo(const hostile_case& c, std::ostream* os) {
+    *os << c.name;
+}
 
 expectation archive_error(const std::string& phrase) {
     return {exit_bad_input, phrase};

@@ -38,6 +38,10 @@ std::string name_of(const ::testing::TestParamInfo<mode>& info) {
     return master::interruption::signal_name(info.param.signal) +
            (info.param.isolate ? "_isolated" : "_in_process");
 }
+// GoogleTest prints a parameter into the CTest name: the mode, not its bytes (padding included).
+void PrintTo(const mode& m, std::ostream* os) {
+    *os << master::interruption::signal_name(m.signal) << (m.isolate ? " isolated" : " in process");
+}
 
 class interrupted_run : public ::testing::TestWithParam<mode> {
 protected:

@@ -1,6 +1,7 @@
 # Every test of a build tree is named <folder>.<rest>, where <folder> is the prefix of the test folder
-# that registers it (tests/README.md lists them), and carries at least one label, so that one piece
-# is run with `ctest -R '^<folder>\.'` and every test with its `-L` label.
+# that registers it (tests/README.md lists them), and does not change from one build to the next,
+# and carries at least one label: one piece runs with `ctest -R '^<folder>\.'`, every test with its
+# `-L` label.
 # Usage: cmake -DCTEST=ctest -DBUILD_DIR=<tree> -DPREFIXES=<p1,p2,...> -P test_names.cmake
 cmake_minimum_required(VERSION 3.25)
 string(REPLACE "," ";" prefixes "${PREFIXES}")
@@ -40,6 +41,10 @@ foreach(name IN LISTS all)
     math(EXPR not_built "${not_built} + 1")
   elseif(NOT name MATCHES "^(${alternatives})\\.[^ ]")
     list(APPEND failures "no folder prefix: ${name}")
+  elseif(name MATCHES "GetParam\\(\\) = [0-9]+-byte object")
+    # A parameter GoogleTest can only dump as bytes (addresses, padding): the name changes with
+    # every build, so `ctest -R <name>` and --rerun-failed miss it. Give its type a PrintTo.
+    list(APPEND failures "name changes with every build (no PrintTo for the parameter): ${name}")
   endif()
 endforeach()
 foreach(name IN LISTS unlabelled)
