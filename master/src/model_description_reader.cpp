@@ -1105,7 +1105,7 @@ void fmi2_reader::structure(xml_element n) {
 // --- XSD (libxml2 xmlSchema, on libxml2's own tree of the same text) ---
 
 struct schema_context {
-    diagnostics_sink* sink;
+    diagnostics_sink* sink = nullptr;
     bool any = false;
 };
 

@@ -220,7 +220,7 @@ struct xml_tree_builder {
         e.line = static_cast<std::uint32_t>(std::max(xmlSAX2GetLineNumber(ctxt), 0));
         e.first_attribute = static_cast<std::uint32_t>(tree.attributes_.size());
         for (int k = 0; k < nb_attributes; ++k) {
-            const xmlChar** a = attributes + 5 * k; // localname, prefix, URI, value, end
+            const xmlChar** a = attributes + 5L * k; // localname, prefix, URI, value, end
             if (a[1] != nullptr)
                 continue; // a namespaced attribute (xsi:..., a tool's own): not FMI's
             const char* aname = reinterpret_cast<const char*>(a[0]);

@@ -226,7 +226,7 @@ void instance::refuse_instantiation(const instance_request& request, const std::
     }
 }
 
-instance* instance::create(instance_request request) noexcept {
+instance* instance::create(const instance_request& request) noexcept {
     try {
         if (request.name == nullptr || is_blank(request.name)) {
             refuse_instantiation(request, "instanceName is NULL, empty or blank");
@@ -303,7 +303,7 @@ status instance::refuse(const char* fn) noexcept {
     return status::error;
 }
 
-status instance::fail(const char* fn, std::exception_ptr e) noexcept {
+status instance::fail(const char* fn, const std::exception_ptr& e) noexcept {
     status s = status::error;
     std::string what = "unknown exception";
     try {

@@ -43,7 +43,7 @@ struct saved_state {
 class instance {
 public:
     /// Returns nullptr (after logging through `request.log` where possible) on failure.
-    static instance* create(instance_request request) noexcept;
+    static instance* create(const instance_request& request) noexcept;
     /// Logs why an instantiation is refused before an instance exists.
     static void refuse_instantiation(const instance_request& request, const std::string& why) noexcept;
     /// The instance behind a handle of `standard`, or nullptr for NULL, a foreign pointer, an
@@ -108,7 +108,7 @@ public:
 private:
     instance(instance_request request, model_info info);
     status refuse(const char* fn) noexcept;
-    status fail(const char* fn, std::exception_ptr e) noexcept;
+    status fail(const char* fn, const std::exception_ptr& e) noexcept;
     void log_call(const char* fn) noexcept;
     [[nodiscard]] bool category_enabled(std::string_view category) const noexcept;
     [[nodiscard]] std::string_view type_name(var_type t) const;

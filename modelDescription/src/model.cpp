@@ -42,12 +42,12 @@ variable_builder model::local(std::string name, double* v) {
     return table_.add(std::move(name), v, causality::local, variability::continuous);
 }
 
-variable_group& variable_group::unit(std::string u) {
+variable_group& variable_group::unit(const std::string& u) {
     for (auto& m : members_)
         m.unit(u);
     return *this;
 }
-variable_group& variable_group::display_unit(std::string u) {
+variable_group& variable_group::display_unit(const std::string& u) {
     for (auto& m : members_)
         m.display_unit(u);
     return *this;

@@ -70,12 +70,12 @@ decimal other_neighbour(const decimal& d, double v) {
 // The shortest digits that read back to v; among equally short ones the nearest to v.
 decimal shortest(double v) {
     for (int n = 1; n <= 17; ++n) {
-        const decimal d = nearest(v, n);
+        decimal d = nearest(v, n);
         if (value_of(d, v < 0) == v)
             return d;
         // At a power of two the gap below v is half the gap above: the nearest decimal may fall
         // just outside while the second nearest (on the wider side) reads back.
-        const decimal o = other_neighbour(d, v);
+        decimal o = other_neighbour(d, v);
         if (value_of(o, v < 0) == v)
             return o;
     }
@@ -127,9 +127,9 @@ std::string format_double_portable(double v) {
         return out;
     }
     if (n > x + 1) {
-        out.append(d.digits, 0, static_cast<std::size_t>(x + 1));
+        out.append(d.digits, 0, static_cast<std::size_t>(x) + 1);
         out += '.';
-        out.append(d.digits, static_cast<std::size_t>(x + 1));
+        out.append(d.digits, static_cast<std::size_t>(x) + 1);
         return out;
     }
     if (n == x + 1)

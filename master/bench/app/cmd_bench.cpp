@@ -39,14 +39,14 @@ constexpr double overhead_target_ns = 100.0;       // target: at most 0.1 us per
 constexpr double paper_target_s = 2.0;             // target: paper suite with --jobs 2 under 2 s, no figures
 constexpr double paper_figures_target_s = 3.0;     // ... and under 3 s with the figures
 constexpr long long memory_growth_kib = 4096;      // "constant": less than 4 MiB more for 10x the steps
-constexpr long long sweep_growth_kib = 5 * 1024;   // RSS after 10^4 and 10^3 runs differ by less than 5 MB
-constexpr long long long_run_peak_kib = 20 * 1024; // one 200 s run at 0.1 ms under 20 MB
-constexpr double model_load_target_s = 2.0;        // target: 200,000 variables load in under 2 s
-constexpr double model_load_scaling = 2.5;         // O(n log n): twice the variables at most 2.5x the time
-constexpr double csv_row_target_ns = 100.0;        // target: a row of time + one Real in at most 100 ns
-constexpr double yardstick_target = 0.7;           // target: simulate at most 0.7x the plain C loop
-constexpr double system_build_target_s = 1.0;      // a system of 16,000 components built in under 1 s
-constexpr double system_build_scaling = 2.5;       // twice the components: at most 2.5x the time
+constexpr long long sweep_growth_kib = 5LL * 1024; // RSS after 10^4 and 10^3 runs differ by less than 5 MB
+constexpr long long long_run_peak_kib = 20LL * 1024; // one 200 s run at 0.1 ms under 20 MB
+constexpr double model_load_target_s = 2.0;          // target: 200,000 variables load in under 2 s
+constexpr double model_load_scaling = 2.5;           // O(n log n): twice the variables at most 2.5x the time
+constexpr double csv_row_target_ns = 100.0;          // target: a row of time + one Real in at most 100 ns
+constexpr double yardstick_target = 0.7;             // target: simulate at most 0.7x the plain C loop
+constexpr double system_build_target_s = 1.0;        // a system of 16,000 components built in under 1 s
+constexpr double system_build_scaling = 2.5;         // twice the components: at most 2.5x the time
 
 fs::path self_exe() {
     std::error_code ec;
@@ -168,7 +168,7 @@ struct measurement {
 // --- The null FMU: the master's own cost per step, and the memory of a long run.
 
 fs::path null_fmu_of(const context& c) {
-    const fs::path f =
+    fs::path f =
         c.args.text("null-fmu")
             .value_or(
                 flm::study::data_file("bench/null_fmu.fmu", "share/flm-fmu/bench/null_fmu.fmu").string());

@@ -57,7 +57,10 @@ child_process::child_process(const std::filesystem::path& program, const std::ve
 child_process::~child_process() {
     if (pid_ > 0) {
         ::kill(pid_, SIGKILL);
-        (void)wait();
+        try {
+            (void)wait();
+        } catch (...) { // nothing can be reported from a destructor; the child is killed and reaped
+        }
     }
 }
 

@@ -60,7 +60,7 @@ system_build_result measure_system_build(const fs::path& null_fmu, const fs::pat
     const fs::path ssd = dir / ("chain" + std::to_string(n) + ".ssd");
     write_chain(ssd, n);
     const auto fmu = master::fmu::load(dir / "null_fmu.fmu");
-    const auto md = std::shared_ptr<const master::model_description>(fmu, &fmu->description());
+    auto md = std::shared_ptr<const master::model_description>(fmu, &fmu->description());
 
     system_build_result best;
     best.components = n;

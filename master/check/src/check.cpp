@@ -87,7 +87,7 @@ std::string sanitize(const std::string& s) {
     return out;
 }
 
-void sink::add(const char* rule_id, std::string location, std::string message) {
+void sink::add(const char* rule_id, const std::string& location, const std::string& message) {
     const rule* r = find_rule(rule_id);
     const severity level = r != nullptr ? r->level : severity::error;
     const std::size_t n = counts_[rule_id]++;

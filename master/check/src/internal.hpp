@@ -19,13 +19,13 @@ std::string sanitize(const std::string& s);
 class sink {
 public:
     explicit sink(report& r) : report_(r) {}
-    void add(const char* rule_id, std::string location, std::string message);
+    void add(const char* rule_id, const std::string& location, const std::string& message);
     /// Caps runaway files: at most this many findings per rule.
     static constexpr std::size_t max_per_rule = 200;
     std::size_t count(std::string_view rule_id) const;
     /// An error of any rule but the XSD's (a schema violation alone does not stop the run).
     bool any_blocking_error() const;
-    void note(std::string text) { report_.notes.push_back(sanitize(text)); }
+    void note(const std::string& text) { report_.notes.push_back(sanitize(text)); }
     report& result() { return report_; }
 
 private:

@@ -157,7 +157,7 @@ std::string run_id_for_condition(const std::string& controller, const std::strin
         throw std::invalid_argument("run_id_for_condition: malformed condition '" + condition + "'");
     const std::string tag = condition.substr(0, 4);
     const std::string rest = condition.substr(4);
-    if (rest != "" && rest != "_dist" && rest != "_nodist")
+    if (!rest.empty() && rest != "_dist" && rest != "_nodist")
         throw std::invalid_argument("run_id_for_condition: malformed condition '" + condition + "'");
     return controller + "_" + tag + (rest == "_dist" ? "_dist" : "_nodist");
 }

@@ -109,7 +109,7 @@ void read_back_and_couple(const study::run_context& c, const memory_recorder& me
     if (c.disturbance_time.has_value() != out.run.disturbance)
         throw error(errc::bad_system, "the plant's disturbance_angle does not match run " + out.run.run_id);
 
-    const auto time = mem.times();
+    const auto& time = mem.times();
     const auto theta = mem.column("theta");
     const auto alpha = mem.column("alpha");
     const auto params = plant_from_fmu(lookup_in(pv));

@@ -63,8 +63,8 @@ enum class declared_as { parameter, calculated_parameter, local };
 /// The variables of one indexed declaration, in declaration order; each call applies to all of them.
 class variable_group {
 public:
-    variable_group& unit(std::string u);
-    variable_group& display_unit(std::string u);
+    variable_group& unit(const std::string& u);
+    variable_group& display_unit(const std::string& u);
     variable_group& describe(const std::string& text);
     variable_group& min(double v);
     variable_group& max(double v);

@@ -9,9 +9,9 @@
 namespace flm::cosim_app {
 
 struct option_spec {
-    const char* name;  ///< without "--"
-    const char* value; ///< metavariable, or nullptr for a flag
-    const char* help;
+    const char* name = nullptr;  ///< without "--"
+    const char* value = nullptr; ///< metavariable, or nullptr for a flag
+    const char* help = nullptr;
     bool repeatable = false;
 };
 
