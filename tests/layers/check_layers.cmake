@@ -99,7 +99,7 @@ endfunction()
 
 # Model and design code: the plant model and its solver, the design libraries, the Table 1
 # variables, the FMU framework and every FMU's object library.
-set(model_code "^(flm_plant_model|flm_cvode|flm_table1_variables|flm_controller_common|flm_fmu_core|flm_fmu_entry|flm_fmu_xml|flm_describe_main|flm_design|flm_paper_designs|flm_paper_reference|.*_objects)$")
+set(model_code "^(flm_plant_model|flm_cvode|flm_table1_variables|flm_controller_common|flm_fmu_core|flm_fmu_entry|flm_fmu_xml|flm_describe_main|flm_design|flm_paper_designs|.*_objects)$")
 # The master: the executable, its core library, the command-line helpers, every subcommand library
 # and the study engine (the paper's own design libraries are design code, not master).
 set(master "^(flm-cosim|flm_(master|cli|check|sweep|bench|study|paper)[a-z_0-9]*)$")
