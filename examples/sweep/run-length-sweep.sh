@@ -16,6 +16,10 @@ ssp_dir=$build/examples/paper
 out=${1:-$root/results/length-sweep}
 jobs=${JOBS:-$(nproc)}
 vary=${VARY:-plant.L=0.3:1.2:91}
+# A loop that leaves the stable region grows until the plant refuses a V_m beyond its admitted 120 V
+# (an FMU error: the sweep would stop as failed). Every stable loop of this sweep peaks at the initial
+# K_theta * r = 100 V, so a |signal| beyond 110 marks the run diverged (a result) before that.
+bound=${DIVERGENCE_BOUND:-110}
 for f in "$cosim" "$ssp_dir/LQR_L050_nodist.ssp" "$ssp_dir/Hinf-designed_L050_nodist.ssp"; do
   [[ -e $f ]] || { echo "run-length-sweep.sh: $f not found: build first (cmake --build build)" >&2; exit 1; }
 done
@@ -24,7 +28,7 @@ mkdir -p "$out"
 for ctrl in LQR Hinf-designed; do
   # The paper's no-disturbance system of this controller; only the plant's L changes.
   "$cosim" sweep "$ssp_dir/${ctrl}_L050_nodist.ssp" --vary "$vary" --nominal plant.L=0.5 \
-    --output-interval 0.002 --jobs "$jobs" --out "$out/$ctrl"
+    --output-interval 0.002 --divergence-bound "$bound" --jobs "$jobs" --out "$out/$ctrl"
 done
 
 # Column number of a header name in a sweep.csv.
@@ -34,15 +38,20 @@ csv_hinf=$out/Hinf-designed/sweep.csv
 L=$(col plant.L "$csv_lqr")
 Ts=$(col Ts_s "$csv_lqr")
 vib=$(col vib_p2p_rad "$csv_lqr")
+status=$(col status "$csv_lqr")
 
 {
   for ctrl in LQR Hinf-designed; do
-    awk -F, -v L="$L" -v Ts="$Ts" -v vib="$vib" -v name="$ctrl" '
+    # Diverged rows have no metrics: they are counted apart, never read as a settling time of 0.
+    awk -F, -v L="$L" -v Ts="$Ts" -v vib="$vib" -v st="$status" -v name="$ctrl" '
       NR == 1 { next }
-      { n++; if ($Ts == "nan") { bad++; list = list sprintf(" %.2f", $L) } else if (!seen || $Ts + 0 > max) { seen = 1; max = $Ts + 0; at = $L } }
+      { n++ }
+      $st != "ok" { div++; dlist = dlist sprintf(" %.2f", $L); next }
+      { if ($Ts == "nan") { bad++; list = list sprintf(" %.2f", $L) } else if (!seen || $Ts + 0 > max) { seen = 1; max = $Ts + 0; at = $L } }
       { if (minv == "" || $vib + 0 < minv) minv = $vib + 0; if ($vib + 0 > maxv) maxv = $vib + 0 }
       END {
-        printf "%s: %d lengths, %d not settled within 2 %% by the end of the run%s\n", name, n, bad, (bad ? ":" list : "")
+        printf "%s: %d lengths, %d diverged%s\n", name, n, div, (div ? ":" dlist : "")
+        printf "%s: %d not settled within 2 %% by the end of the run%s\n", name, bad, (bad ? ":" list : "")
         printf "%s: largest settling time of the settled ones %.3f s at L = %.2f m; alpha p2p %.3f .. %.3f rad\n", name, max, at, minv, maxv
       }' "$out/$ctrl/sweep.csv"
   done

@@ -3,3 +3,5 @@
 add_subdirectory(paper)
 # 200,000 variables through info, simulate and check.
 add_subdirectory(large_model)
+# examples/sweep/run-length-sweep.sh on three lengths.
+add_subdirectory(sweep_example)
