@@ -66,6 +66,7 @@ target_include_directories(flm_version INTERFACE ${PROJECT_BINARY_DIR}/generated
 add_subdirectory(modelDescription)
 add_subdirectory(fmu_plant)
 add_subdirectory(fmu_controllers)
+flm_add_docs_variables() # docs/variables.md from every FMU above
 add_subdirectory(master)
 add_subdirectory(examples)
 if(FLM_BUILD_TESTS)

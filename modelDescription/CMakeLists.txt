@@ -39,4 +39,5 @@ endif()
 
 include(cmake/flm_fmi3_package.cmake)
 include(cmake/flm_add_fmu.cmake)
+include(cmake/flm_docs_variables.cmake)
 add_subdirectory(test_lag)

@@ -3,7 +3,7 @@ include(GoogleTest)
 set(FLM_TEST_DIRS "" CACHE STRING "Test folders to build (empty: all of them)")
 set(flm_all_test_dirs
   unit/modelDescription unit/plant unit/design unit/master unit/check unit/paper unit/study unit/sweep unit/isolation
-  protocol hardening crosscheck e2e bench fuzz/regressions)
+  protocol hardening crosscheck e2e bench fuzz/regressions docs)
 set(flm_test_dirs ${FLM_TEST_DIRS})
 if(NOT flm_test_dirs)
   set(flm_test_dirs ${flm_all_test_dirs})

@@ -109,6 +109,9 @@ function(flm_add_fmu)
 
   set(xml ${stage}/modelDescription.xml)
   set(html ${stage}/documentation/index.html)
+  # The model's section of docs/variables.md (flm_docs_variables.cmake assembles them).
+  set(markdown ${stage}/${id}.md)
+  set_property(GLOBAL APPEND PROPERTY FLM_FMU_MARKDOWN ${markdown})
   set(validate "")
   set(schema ${FLM_SHARED_DIR}/fmi2-schema/fmi2ModelDescription.xsd)
   if(EXISTS ${schema})
@@ -118,10 +121,10 @@ function(flm_add_fmu)
   if(F_DOC)
     set(doc_args --doc ${F_DOC})
   endif()
-  add_custom_command(OUTPUT ${xml} ${html}
+  add_custom_command(OUTPUT ${xml} ${html} ${markdown}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/documentation
-    COMMAND ${id}_describe --xml ${xml} --html ${html} --model-identifier ${id} --version ${PROJECT_VERSION}
-            ${doc_args}
+    COMMAND ${id}_describe --xml ${xml} --html ${html} --markdown ${markdown}
+            --model-identifier ${id} --version ${PROJECT_VERSION} ${doc_args}
     ${validate}
     DEPENDS ${id}_describe flm_xsd_validate ${F_DOC}
     COMMENT "Generating modelDescription.xml for ${id}")

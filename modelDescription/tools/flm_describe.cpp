@@ -1,6 +1,6 @@
 // Build-time tool linked with one model: writes its modelDescription.xml for FMI 2.0 (--xml) and
-// for FMI 3.0 (--fmi3-xml) and documentation/index.html from the compiled variable table of a
-// default-constructed model.
+// for FMI 3.0 (--fmi3-xml), documentation/index.html (--html) and the model's section of
+// docs/variables.md (--markdown) from the compiled variable table of a default-constructed model.
 
 #include <cstdio>
 #include <cstring>
@@ -34,7 +34,7 @@ void write_file(const std::string& path, const std::string& text) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string xml_path, fmi3_xml_path, html_path, doc_path, expect_id, version;
+    std::string xml_path, fmi3_xml_path, html_path, markdown_path, doc_path, expect_id, version;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i];
         if (key == "--xml")
@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
             fmi3_xml_path = argv[i + 1];
         else if (key == "--html")
             html_path = argv[i + 1];
+        else if (key == "--markdown")
+            markdown_path = argv[i + 1];
         else if (key == "--doc")
             doc_path = argv[i + 1];
         else if (key == "--model-identifier")
@@ -54,9 +56,10 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if ((xml_path.empty() && fmi3_xml_path.empty()) || version.empty()) {
+    if ((xml_path.empty() && fmi3_xml_path.empty() && html_path.empty() && markdown_path.empty()) ||
+        version.empty()) {
         std::fprintf(stderr, "usage: flm_describe [--xml FILE] [--fmi3-xml FILE] --version V "
-                             "[--html FILE [--doc FRAGMENT]] "
+                             "[--html FILE [--doc FRAGMENT]] [--markdown FILE] "
                              "[--model-identifier ID]\n");
         return 2;
     }
@@ -77,6 +80,8 @@ int main(int argc, char** argv) {
             write_file(html_path,
                        flm::fmu::write_documentation(info, m->variables(), gen,
                                                      doc_path.empty() ? std::string() : read_file(doc_path)));
+        if (!markdown_path.empty())
+            write_file(markdown_path, flm::fmu::write_variables_markdown(info, m->variables()));
     } catch (const std::exception& e) {
         std::fprintf(stderr, "flm_describe: %s\n", e.what());
         return 1;

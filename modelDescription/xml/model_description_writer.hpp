@@ -35,6 +35,13 @@ struct generation_info {
 [[nodiscard]] std::string write_documentation(const model_info& info, const variable_table& table,
                                               const generation_info& gen, const std::string& model_html = {});
 
+/// The model's section of docs/variables.md (GitHub-flavoured Markdown): a heading with the model
+/// identifier, the model's name and description, then the variable table with the same columns as
+/// documentation/index.html (name, valueReference, causality, variability, type, unit, start, min,
+/// max, description). Cells are escaped so that they render as written: '|', inline markup
+/// characters and line breaks never break the table.
+[[nodiscard]] std::string write_variables_markdown(const model_info& info, const variable_table& table);
+
 /// FMI 2.0 InitialUnknowns and FMI 3.0 InitialUnknown: outputs with initial approx/calculated and
 /// calculated parameters.
 [[nodiscard]] bool is_initial_unknown(const variable_spec& spec);

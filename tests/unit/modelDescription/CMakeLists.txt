@@ -23,6 +23,9 @@ gtest_discover_tests(md_fmi3_xml_writer_test PROPERTIES LABELS unit)
 add_executable(md_documentation_writer_test documentation_writer_test.cpp)
 target_link_libraries(md_documentation_writer_test PRIVATE flm_fmu_xml GTest::gtest_main flm_warnings)
 gtest_discover_tests(md_documentation_writer_test PROPERTIES LABELS unit)
+add_executable(md_variables_markdown_test variables_markdown_test.cpp)
+target_link_libraries(md_variables_markdown_test PRIVATE flm_fmu_xml GTest::gtest_main flm_warnings)
+gtest_discover_tests(md_variables_markdown_test PROPERTIES LABELS unit)
 
 # The artifact test links the model's object code, so it compares the zip with the very table
 # that produced it, and needs the packaged FMU and the describe tool to exist.
