@@ -32,44 +32,45 @@ struct column {
     std::string (*cell)(const variable&);
 };
 
+std::string name_cell(const variable& v) {
+    return v.spec.name;
+}
+std::string value_reference_cell(const variable& v) {
+    return std::to_string(v.spec.value_reference);
+}
+std::string causality_cell(const variable& v) {
+    return std::string(to_string(v.spec.causality));
+}
+std::string variability_cell(const variable& v) {
+    return std::string(to_string(v.spec.variability));
+}
+std::string type_cell(const variable& v) {
+    return std::string(to_string(v.spec.type));
+}
+std::string unit_cell(const variable& v) {
+    return v.spec.unit;
+}
+std::string min_cell(const variable& v) {
+    return bound_cell(v.spec.min);
+}
+std::string max_cell(const variable& v) {
+    return bound_cell(v.spec.max);
+}
+std::string description_cell(const variable& v) {
+    return v.spec.description;
+}
+
 constexpr std::array<column, 10> columns{{
-    {"name", true,
-     [](const variable& v) {
-         return v.spec.name;
-     }},
-    {"valueReference", false,
-     [](const variable& v) {
-         return std::to_string(v.spec.value_reference);
-     }},
-    {"causality", false,
-     [](const variable& v) {
-         return std::string(to_string(v.spec.causality));
-     }},
-    {"variability", false,
-     [](const variable& v) {
-         return std::string(to_string(v.spec.variability));
-     }},
-    {"type", false,
-     [](const variable& v) {
-         return std::string(to_string(v.spec.type));
-     }},
-    {"unit", false,
-     [](const variable& v) {
-         return v.spec.unit;
-     }},
+    {"name", true, name_cell},
+    {"valueReference", false, value_reference_cell},
+    {"causality", false, causality_cell},
+    {"variability", false, variability_cell},
+    {"type", false, type_cell},
+    {"unit", false, unit_cell},
     {"start", false, start_cell},
-    {"min", false,
-     [](const variable& v) {
-         return bound_cell(v.spec.min);
-     }},
-    {"max", false,
-     [](const variable& v) {
-         return bound_cell(v.spec.max);
-     }},
-    {"description", false,
-     [](const variable& v) {
-         return v.spec.description;
-     }},
+    {"min", false, min_cell},
+    {"max", false, max_cell},
+    {"description", false, description_cell},
 }};
 
 /// How one document spells a table: what surrounds the whole, a row, a cell.
