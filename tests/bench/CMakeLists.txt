@@ -21,7 +21,8 @@ add_dependencies(flm_bench_tests flm-cosim flm_bench_null)
 # The small paper timing needs the generated systems and every FMU; in a sanitizer tree it is left to
 # tests/e2e/paper (which runs the paper there anyway), so that these tests stay light to build.
 if(TARGET flm_paper_ssp AND FLM_SANITIZE STREQUAL "")
-  target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=1)
+  target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=1
+    FLM_PAPER_SSP_DIR="${PROJECT_BINARY_DIR}/examples/paper")
   add_dependencies(flm_bench_tests flm_paper_ssp)
 else()
   target_compile_definitions(flm_bench_tests PRIVATE FLM_BENCH_HAVE_PAPER=0)

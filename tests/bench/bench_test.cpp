@@ -7,11 +7,13 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "flm/bench/long_run.hpp"
 #include "flm/bench/null_loop.hpp"
+#include "flm/bench/sweep_bench.hpp"
 #include "flm/master/observers.hpp"
 
 namespace fs = std::filesystem;
@@ -132,6 +134,28 @@ TEST(flm_cosim_bench, measures_sweeps) {
           "runs/s per core", "x the --jobs 1 rate", "after 5 and 20 runs", "difference < 5.0 MiB",
           "one sweep run of 1 s at 0.1 ms", "< 20.0 MiB"})
         EXPECT_NE(r.out.find(row), std::string::npos) << row << "\n" << r.out;
+}
+#endif
+
+#if FLM_BENCH_HAVE_PAPER
+// The peak memory of one sweep run is the child's own: wait4's ru_maxrss of a spawned child also
+// counts its parent's peak, so `bench` reported 169 MiB for a 15 MiB run after its large-model
+// measurements had grown its own memory.
+TEST(sweep_bench, one_run_peak_is_the_childs_own_not_the_benchs) {
+    constexpr std::size_t ballast_bytes = 256u << 20;
+    std::vector<char> ballast(ballast_bytes);
+    for (std::size_t i = 0; i < ballast.size(); i += 4096)
+        ballast[i] = static_cast<char>(i);
+    const fs::path scratch = fs::path(FLM_BENCH_WORK) / "one_run_peak";
+    fs::remove_all(scratch);
+    fs::create_directories(scratch);
+    const flm::bench::sweep_setup s{
+        FLM_COSIM, fs::path(FLM_PAPER_SSP_DIR) / "LQR_L050_nodist.ssp", scratch, {"--stop-time", "2"}};
+    const auto r = flm::bench::one_run(s, "run");
+    ASSERT_EQ(r.exit_code, 0) << flm::bench::tail_of(scratch / "run.log", 8);
+    EXPECT_GT(r.max_rss_kib, 0);
+    EXPECT_LT(r.max_rss_kib, 128 * 1024) << "the child's peak includes the 256 MiB of its parent";
+    EXPECT_NE(ballast[4096], 1); // keeps the ballast alive until after the run
 }
 #endif
 

@@ -64,13 +64,24 @@ child_process::~child_process() {
     }
 }
 
-long long child_process::rss_kib() const {
-    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+namespace {
+// A field of /proc/<pid>/status in KiB ("VmRSS:", "VmHWM:"), 0 when it cannot be read.
+long long status_kib(pid_t pid, const std::string& field) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
     std::string line;
     while (std::getline(in, line))
-        if (line.rfind("VmRSS:", 0) == 0)
-            return std::stoll(line.substr(6));
+        if (line.rfind(field, 0) == 0)
+            return std::stoll(line.substr(field.size()));
     return 0;
+}
+} // namespace
+
+long long child_process::rss_kib() const {
+    return pid_ > 0 ? status_kib(pid_, "VmRSS:") : 0;
+}
+
+long long child_process::peak_rss_kib() const {
+    return pid_ > 0 ? status_kib(pid_, "VmHWM:") : 0;
 }
 
 bool child_process::running() const {

@@ -1,5 +1,6 @@
 #include "flm/bench/sweep_bench.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fstream>
@@ -93,7 +94,19 @@ sweep_memory measure_sweep_memory(const sweep_setup& s, std::size_t points, std:
 }
 
 child_result one_run(const sweep_setup& s, const std::string& name) {
-    return time_sweep(s, 1, 1, name).child;
+    // The peak is VmHWM polled while the child runs: wait4's ru_maxrss of a spawned child also counts
+    // the bench's own peak memory (posix_spawn's child starts in the parent's address space), which
+    // after the model-load and system-build measurements is far larger than a sweep run's.
+    const fs::path out = fresh(s.scratch / name);
+    child_process c(s.flm_cosim, sweep_args(s, "plant.L=0.5:0.5:1", 1, out), s.scratch / (name + ".log"));
+    long long peak = 0;
+    while (c.running()) {
+        peak = std::max(peak, c.peak_rss_kib());
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    child_result r = c.wait();
+    r.max_rss_kib = peak;
+    return r;
 }
 
 } // namespace flm::bench

@@ -15,7 +15,7 @@ struct child_result {
     int signal = 0;            ///< the signal that ended it, when exit_code is -1
     double seconds = 0.0;      ///< wall time
     double cpu_seconds = 0.0;  ///< user + system CPU time of the child (all its threads)
-    long long max_rss_kib = 0; ///< the child's peak resident set size
+    long long max_rss_kib = 0; ///< ru_maxrss: includes the spawning process's peak (see peak_rss_kib)
 };
 
 /// A running child.
@@ -31,6 +31,9 @@ public:
     [[nodiscard]] pid_t pid() const noexcept { return pid_; }
     /// Its resident set size now (VmRSS of /proc/<pid>/status), KiB; 0 once it has ended.
     [[nodiscard]] long long rss_kib() const;
+    /// Its peak resident set size since its exec (VmHWM), KiB; 0 once it has ended. Unlike the
+    /// ru_maxrss of wait4, it does not count the memory of the process that spawned it.
+    [[nodiscard]] long long peak_rss_kib() const;
     /// True while it runs (not yet reaped and not a zombie).
     [[nodiscard]] bool running() const;
     void send(int signal) const;

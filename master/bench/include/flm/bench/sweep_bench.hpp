@@ -49,7 +49,7 @@ struct sweep_memory {
 [[nodiscard]] sweep_memory measure_sweep_memory(const sweep_setup& s, std::size_t points, std::size_t first,
                                                 std::size_t second, std::size_t jobs);
 
-/// One run (a one-point sweep) to its end: the child's peak resident set size is in the result.
+/// One run (a one-point sweep) to its end; max_rss_kib is the child's own peak (VmHWM, polled every 10 ms).
 [[nodiscard]] child_result one_run(const sweep_setup& s, const std::string& name);
 
 } // namespace flm::bench
