@@ -11,8 +11,11 @@ add_library(flm_master STATIC
   src/model_description_reader.cpp
   src/model_description_rules.cpp
   src/platform_binaries.cpp
+  src/shared_library.cpp
   src/fmi2_library.cpp
+  src/fmi3_library.cpp
   src/slave.cpp
+  src/fmi3_slave.cpp
   src/slave_protocol.cpp
   src/slave_server.cpp
   src/isolated_slave.cpp
@@ -29,7 +32,7 @@ add_library(flm_master STATIC
   src/observers/progress_bar.cpp)
 target_include_directories(flm_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(flm_master
-  PUBLIC flm_fmi2_headers LibXml2::LibXml2 PkgConfig::LIBZIP ${CMAKE_DL_LIBS} Threads::Threads
+  PUBLIC flm_fmi2_headers flm_fmi3_headers LibXml2::LibXml2 PkgConfig::LIBZIP ${CMAKE_DL_LIBS} Threads::Threads
   PRIVATE flm_warnings)
 target_compile_features(flm_master PUBLIC cxx_std_20)
 

@@ -55,6 +55,8 @@ foreach(id flm_step ${CONTROLLER_FMU} flm_plant)
   file(COPY_FILE ${FMU_DIR}/${id}.fmu ${STAGE}/resources/${id}.fmu)
   list(APPEND entries resources/${id}.fmu)
 endforeach()
+get_filename_component(output_dir ${OUTPUT} DIRECTORY)
+file(MAKE_DIRECTORY ${output_dir})
 file(REMOVE ${OUTPUT})
 execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf ${OUTPUT} --format=zip "--mtime=2000-01-01 00:00:00 UTC" ${entries}
                 WORKING_DIRECTORY ${STAGE} RESULT_VARIABLE rc)

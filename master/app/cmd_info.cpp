@@ -52,35 +52,70 @@ void print_table(const std::vector<std::vector<std::string>>& rows) {
     }
 }
 
+/// FMI 3.0's platform tuples <arch>-<os> and the file name of a model's binary in each; nullopt
+/// for another folder.
+std::optional<std::string> fmi3_binary_file_name(std::string_view platform, const std::string& id) {
+    for (const char* arch : {"x86_64", "x86", "aarch64", "aarch32"}) {
+        const std::string_view a = arch;
+        if (!platform.starts_with(a) || platform.size() <= a.size() || platform[a.size()] != '-')
+            continue;
+        const std::string_view os = platform.substr(a.size() + 1);
+        if (os == "linux")
+            return id + ".so";
+        if (os == "windows")
+            return id + ".dll";
+        if (os == "darwin")
+            return id + ".dylib";
+    }
+    return std::nullopt;
+}
+
 /// One row per binaries/<platform>/ folder: the model's binary and what its headers say. No code
-/// of the FMU is loaded; a linux binary's newest glibc symbol version is reported.
-void print_platforms(const std::filesystem::path& root, const std::string& id) {
-    const auto platforms = list_platform_binaries(root, id);
+/// of the FMU is loaded; a linux binary's newest glibc symbol version is reported. `fmi3`: the
+/// folders are FMI 3.0's platform tuples (x86_64-linux, ...).
+void print_platforms(const std::filesystem::path& root, const std::string& id, bool fmi3) {
+    auto platforms = list_platform_binaries(root, id);
     std::cout << "platforms (" << platforms.size() << ")\n";
-    for (const auto& p : platforms) {
+    for (auto& p : platforms) {
         const std::string folder = "binaries/" + p.platform + "/";
+        if (fmi3) { // list_platform_binaries knows FMI 2.0's names only
+            p.known_platform = false;
+            if (const auto name = fmi3_binary_file_name(p.platform, id)) {
+                p.known_platform = true;
+                std::error_code ec;
+                if (std::filesystem::is_regular_file(root / folder / *name, ec) && p.file.empty()) {
+                    p.file = root / folder / *name;
+                    p.other_files -= p.other_files > 0 ? 1 : 0;
+                }
+            }
+        }
         const std::string others = p.other_files == 0 ? ""
                                                       : ", " + std::to_string(p.other_files) + " other file" +
                                                             (p.other_files == 1 ? "" : "s");
         if (!p.known_platform) {
-            row(p.platform.c_str(), folder + ": not an FMI 2.0 platform" + others);
+            row(p.platform.c_str(),
+                folder + (fmi3 ? ": not an FMI 3.0 platform" : ": not an FMI 2.0 platform") + others);
             continue;
         }
         if (p.file.empty()) {
-            row(p.platform.c_str(), folder + ": no " + *binary_file_name(p.platform, id) + others);
+            row(p.platform.c_str(),
+                folder + ": no " +
+                    *(fmi3 ? fmi3_binary_file_name(p.platform, id) : binary_file_name(p.platform, id)) +
+                    others);
             continue;
         }
         std::string detail = folder + p.file.filename().string();
-        if (p.platform.rfind("darwin", 0) == 0) {
+        if (p.platform.find("darwin") != std::string::npos) {
             row(p.platform.c_str(), detail + others);
             continue;
         }
         const binary_image img = read_binary_file(p.file);
         detail += ": " + describe(img);
         if (img.kind == binary_image::format::pe) {
+            const char* prefix = fmi3 ? "fmi3" : "fmi2";
             const auto n = std::count_if(img.exports.begin(), img.exports.end(),
-                                         [](const std::string& e) { return e.rfind("fmi2", 0) == 0; });
-            detail += ", " + std::to_string(n) + " fmi2 functions exported";
+                                         [&](const std::string& e) { return e.rfind(prefix, 0) == 0; });
+            detail += ", " + std::to_string(n) + " " + prefix + " functions exported";
         }
         if (img.kind == binary_image::format::elf) {
             const auto* newest = newest_glibc(img);
@@ -124,7 +159,7 @@ int run_info(const std::vector<std::string>& argv) {
     row("file", file.string());
     row("fmiVersion", md.fmi_version);
     row("modelName", md.model_name);
-    row("guid", md.guid);
+    row(md.is_fmi3() ? "instantiationToken" : "guid", md.guid);
     row("description", md.description);
     row("author", md.author);
     row("version", md.version);
@@ -136,14 +171,19 @@ int run_info(const std::vector<std::string>& argv) {
     row("modelIdentifier", cs.model_identifier);
     row("needsExecutionTool", yes(cs.needs_execution_tool));
     row("canHandleVariableCommunicationStepSize", yes(cs.can_handle_variable_communication_step_size));
-    row("canInterpolateInputs", yes(cs.can_interpolate_inputs));
+    if (!md.is_fmi3())
+        row("canInterpolateInputs", yes(cs.can_interpolate_inputs));
     row("maxOutputDerivativeOrder", std::to_string(cs.max_output_derivative_order));
-    row("canRunAsynchronuously", yes(cs.can_run_asynchronuously));
+    if (!md.is_fmi3())
+        row("canRunAsynchronuously", yes(cs.can_run_asynchronuously));
     row("canBeInstantiatedOnlyOncePerProcess", yes(cs.can_be_instantiated_only_once_per_process));
-    row("canNotUseMemoryManagementFunctions", yes(cs.can_not_use_memory_management_functions));
-    row("canGetAndSetFMUstate", yes(cs.can_get_and_set_fmu_state));
-    row("canSerializeFMUstate", yes(cs.can_serialize_fmu_state));
-    row("providesDirectionalDerivative", yes(cs.provides_directional_derivative));
+    if (!md.is_fmi3())
+        row("canNotUseMemoryManagementFunctions", yes(cs.can_not_use_memory_management_functions));
+    // FMI 3.0 spells FMUState with a capital S and pluralises Derivatives.
+    row(md.is_fmi3() ? "canGetAndSetFMUState" : "canGetAndSetFMUstate", yes(cs.can_get_and_set_fmu_state));
+    row(md.is_fmi3() ? "canSerializeFMUState" : "canSerializeFMUstate", yes(cs.can_serialize_fmu_state));
+    row(md.is_fmi3() ? "providesDirectionalDerivatives" : "providesDirectionalDerivative",
+        yes(cs.provides_directional_derivative));
     std::cout << "default experiment\n";
     auto opt = [](const std::optional<double>& x) {
         return x ? format_real(*x) : std::string("-");
@@ -152,7 +192,7 @@ int run_info(const std::vector<std::string>& argv) {
     row("stopTime", opt(md.experiment.stop_time));
     row("stepSize", opt(md.experiment.step_size));
     row("tolerance", opt(md.experiment.tolerance));
-    print_platforms(archive.root(), cs.model_identifier);
+    print_platforms(archive.root(), cs.model_identifier, md.is_fmi3());
     if (!md.types.empty()) {
         std::cout << "types (" << md.types.size() << ")\n";
         for (const auto& t : md.types) {
@@ -169,7 +209,11 @@ int run_info(const std::vector<std::string>& argv) {
         {"name", "vr", "type", "causality", "variability", "initial", "start", "unit", "description"}};
     for (std::size_t i = 0; i < md.variables.size(); ++i) {
         const auto& v = md.variables[i];
-        std::string type = to_string(v.type);
+        // FMI 3.0 names the types by their width; the master reads Float64 as Real, Int32 as Integer.
+        std::string type = !md.is_fmi3()                 ? to_string(v.type)
+                           : v.type == var_type::real    ? "Float64"
+                           : v.type == var_type::integer ? "Int32"
+                                                         : to_string(v.type);
         if (!v.declared_type.empty())
             type += "(" + v.declared_type + ")";
         std::string desc = v.description;

@@ -2,10 +2,10 @@
 
 #include <cstring>
 #include <dlfcn.h>
-#include <fstream>
 #include <string>
 
 #include "flm/master/errors.hpp"
+#include "shared_library.hpp"
 
 namespace flm::master {
 
@@ -27,58 +27,13 @@ const char* fmi2_status_name(fmi2Status s) noexcept {
     return "an invalid status";
 }
 
-namespace {
-
-// Why a file that exists cannot be a linux64 library, when its ELF header tells: glibc reports a
-// library for another machine as "No such file or directory", which misleads.
-std::string elf_problem(const std::filesystem::path& so_path) {
-    static constexpr unsigned char magic[4] = {0x7f, 'E', 'L', 'F'};
-    unsigned char h[20] = {};
-    std::ifstream in(so_path, std::ios::binary);
-    in.read(reinterpret_cast<char*>(h), sizeof h);
-    if (in.gcount() < static_cast<std::streamsize>(sizeof h) || std::memcmp(h, magic, sizeof magic) != 0)
-        return "not an ELF shared library";
-    if (h[4] != 2) // EI_CLASS: ELFCLASS64
-        return "a 32-bit ELF file; linux64 needs a 64-bit library";
-#if defined(__x86_64__)
-    const unsigned lo = h[5] == 1 ? h[18] : h[19], hi = h[5] == 1 ? h[19] : h[18]; // EI_DATA: byte order
-    const unsigned machine = lo | (hi << 8u);
-    if (machine != 62) // EM_X86_64
-        return "built for another machine (ELF e_machine " + std::to_string(machine) +
-               "); linux64 needs x86-64";
-#endif
-    return {};
-}
-
-template <class F>
-void load(void* handle, const std::filesystem::path& file, const char* name, F*& slot, bool required) {
-    dlerror();
-    void* sym = dlsym(handle, name);
-    if (sym == nullptr && required)
-        throw error(errc::dl_load_error, file.string() + ": required function " + name + " is not exported");
-    // POSIX guarantees that a data pointer from dlsym converts to a function pointer.
-    slot = reinterpret_cast<F*>(sym);
-}
-
-} // namespace
-
 fmi2_library::fmi2_library(const std::filesystem::path& so_path, const model_description& md)
     : path_(so_path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(so_path, ec))
-        throw error(errc::dl_load_error, so_path.string() + ": no such shared library (binaries/linux64/" +
-                                             md.co_simulation.model_identifier + ".so is required)");
-    handle_ = dlopen(so_path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle_ == nullptr) {
-        const char* why = dlerror();
-        const std::string detail = why != nullptr ? why : "unknown";
-        const std::string elf = elf_problem(so_path);
-        throw error(errc::dl_load_error, so_path.string() + ": cannot load: " +
-                                             (elf.empty() ? detail : elf + " (" + detail + ")"));
-    }
+    handle_ = detail::open_fmu_binary(so_path, "linux64", md.co_simulation.model_identifier);
     try {
         const auto& cs = md.co_simulation;
         auto& f = fn_;
+        using detail::load;
         load(handle_, path_, "fmi2GetTypesPlatform", f.getTypesPlatform, true);
         load(handle_, path_, "fmi2GetVersion", f.getVersion, true);
         load(handle_, path_, "fmi2SetDebugLogging", f.setDebugLogging, true);

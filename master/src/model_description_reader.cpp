@@ -1,6 +1,9 @@
-// The model-description reader: modelDescription.xml (FMI 2.0) → model_description, every
-// violation of model_description_rules() reported to a sink. The XML is read safely into a
-// compact tree (xml_tree: no DTD, no network); then every element is walked. Each finding says
+// The model-description reader: modelDescription.xml (FMI 2.0, or the FMI 3.0 co-simulation subset
+// that flm-cosim imports) → model_description, every violation of model_description_rules() reported
+// to a sink. An FMI 3.0 document goes through the same walk; its branches (variables named by their
+// type element, value references in <ModelStructure>, <Start> children of Strings) are marked
+// "FMI 3.0", and what the master cannot import is a fatal MD-002 finding naming the feature. The XML is read
+// safely into a compact tree (xml_tree: no DTD, no network); then every element is walked. Each finding says
 // whether it is fatal: whether the master, an importer that runs anyone's FMU, must refuse the
 // description (a value it cannot read, a name it cannot resolve) or can live with it (an output
 // missing from <Outputs>, a start value outside [min, max]), which only `check` reports.
@@ -102,6 +105,38 @@ template <class F> void for_each_token(std::string_view list, F&& f) {
     }
 }
 
+/// FMI 3.0 variable (or, with the suffix "Type", type definition) elements that the master imports,
+/// and the master's type each maps to: Float64 travels as Real, Int32 as Integer.
+std::optional<var_type> fmi3_type(std::string_view element, std::string_view suffix = {}) {
+    if (!suffix.empty()) {
+        if (!element.ends_with(suffix))
+            return std::nullopt;
+        element.remove_suffix(suffix.size());
+    }
+    if (element == "Float64")
+        return var_type::real;
+    if (element == "Int32")
+        return var_type::integer;
+    if (element == "Boolean")
+        return var_type::boolean;
+    if (element == "String")
+        return var_type::string;
+    return std::nullopt;
+}
+
+/// FMI 3.0 types that the master does not import (yet), refused by name.
+bool fmi3_unsupported_type(std::string_view element, std::string_view suffix = {}) {
+    if (!suffix.empty()) {
+        if (!element.ends_with(suffix))
+            return false;
+        element.remove_suffix(suffix.size());
+    }
+    static constexpr std::array<std::string_view, 11> others = {"Float32", "Int8",   "UInt8",      "Int16",
+                                                                "UInt16",  "UInt32", "Int64",      "UInt64",
+                                                                "Binary",  "Clock",  "Enumeration"};
+    return std::find(others.begin(), others.end(), element) != others.end();
+}
+
 struct simple_type_facts {
     var_type type = var_type::real;
     std::optional<double> min, max;
@@ -121,11 +156,11 @@ struct variable_facts {
     std::optional<initial_kind> initial;
 };
 
-class fmi2_reader {
+class description_reader {
 public:
-    fmi2_reader(const detail::xml_tree& tree, model_description& md, diagnostics_sink& sink,
-                const model_description_limits& limits)
-        : tree_(tree), md_(md), sink_(sink), limits_(limits) {}
+    description_reader(const detail::xml_tree& tree, model_description& md, diagnostics_sink& sink,
+                       const reader_options& options)
+        : tree_(tree), md_(md), sink_(sink), limits_(options.limits), accept_fmi3_(options.fmi3) {}
 
     void run();
 
@@ -214,7 +249,7 @@ private:
     template <class W> void check_unit(xml_element n, const W& who);
     void aliases();
     void structure(xml_element n);
-    std::vector<unknown> unknowns(xml_element list, const std::string& list_name,
+    std::vector<unknown> unknowns(const std::vector<xml_element>& items, const std::string& list_name,
                                   const std::vector<char>& knowns, bool initial);
     bool parameter_like(std::size_t index) const {
         const auto& v = md_.variables[index - 1];
@@ -232,23 +267,47 @@ private:
     std::vector<variable_facts> facts_; ///< parallel to md_.variables
     std::size_t dependencies_ = 0;      ///< indices read from all dependencies lists
     bool over_dependency_limit_ = false;
+    bool accept_fmi3_ = true;
+    bool fmi3_ = false; ///< fmiVersion 3.0: the FMI 3.0 branches below
+    /// FMI 3.0: value reference -> 1-based index (value references are unique in FMI 3.0).
+    std::map<value_reference, std::size_t> by_vr_;
+
+    /// FMI 3.0: a feature flm-cosim does not import (fatal). Filed under MD-002, the rule of the FMI
+    /// version the master reads: `check`, which reports rules, never reads FMI 3.0 documents.
+    void unsupported(xml_element at, const std::string& feature) {
+        add("MD-002", at, "FMI 3.0 " + feature + " not supported by flm-cosim yet", true);
+    }
+    /// FMI 3.0: the 1-based index of the variable with value reference `text`, or 0 after a finding.
+    template <class W> std::size_t index_of_vr(xml_element at, std::string_view text, const W& who);
 };
 
-void fmi2_reader::run() {
+void description_reader::run() {
     const xml_element root = tree_.root();
     if (root.name() != "fmiModelDescription") {
         add("MD-002", root, "the root element is <" + text(root.name()) + ">, not <fmiModelDescription>",
             true);
         return;
     }
+    if (auto v = root.attribute("fmiVersion"))
+        fmi3_ = *v == "3.0" || v->starts_with("3.0.");
+    if (fmi3_ && !accept_fmi3_) { // read as FMI 2.0, everything else would be noise
+        md_.fmi_version = text(*root.attribute("fmiVersion"));
+        add("MD-002", root, "fmiVersion is '" + md_.fmi_version + "', not '2.0'", true);
+        return;
+    }
     root_attributes(root);
 
-    static constexpr std::array<std::string_view, 9> sections = {
+    // FMI 3.0 names the vendor section Annotations and adds ScheduledExecution.
+    static constexpr std::array<std::string_view, 10> sections = {
         "UnitDefinitions", "TypeDefinitions", "LogCategories", "DefaultExperiment", "VendorAnnotations",
-        "ModelVariables",  "ModelStructure",  "CoSimulation",  "ModelExchange"};
+        "ModelVariables",  "ModelStructure",  "CoSimulation",  "ModelExchange",     "ScheduledExecution"};
     std::array<xml_element, sections.size()> first{};
     for (const xml_element c : root.children()) {
-        const auto it = std::find(sections.begin(), sections.end(), c.name());
+        const std::string_view section = fmi3_ && c.name() == "Annotations"           ? "VendorAnnotations"
+                                         : fmi3_ && c.name() == "VendorAnnotations"   ? "(FMI 2.0 only)"
+                                         : !fmi3_ && c.name() == "ScheduledExecution" ? "(FMI 3.0 only)"
+                                                                                      : c.name();
+        const auto it = std::find(sections.begin(), sections.end(), section);
         if (it == sections.end()) {
             add("MD-007", c, "unexpected element <" + text(c.name()) + "> in <fmiModelDescription>", false);
             continue;
@@ -266,6 +325,12 @@ void fmi2_reader::run() {
     };
     if (const xml_element cs = get("CoSimulation"))
         co_simulation(cs);
+    else if (fmi3_ && (get("ModelExchange") || get("ScheduledExecution")))
+        add("MD-006", root,
+            std::string("no <CoSimulation> element: an FMI 3.0 ") +
+                (get("ModelExchange") ? "Model Exchange" : "Scheduled Execution") +
+                " FMU; flm-cosim imports FMI 3.0 Co-Simulation only",
+            true);
     else
         add("MD-006", root, "no <CoSimulation> element: not a co-simulation FMU", true);
     if (const xml_element u = get("UnitDefinitions"))
@@ -286,21 +351,22 @@ void fmi2_reader::run() {
         add("MD-007", root, "no <ModelStructure> element", true);
 }
 
-void fmi2_reader::root_attributes(xml_element root) {
+void description_reader::root_attributes(xml_element root) {
     const std::string what = "<fmiModelDescription>";
     if (auto v = required(root, "fmiVersion", what)) {
         md_.fmi_version = text(*v);
-        if (*v != "2.0")
-            add("MD-002", root, "fmiVersion is '" + text(*v) + "', not '2.0'", true);
+        if (*v != "2.0" && !fmi3_)
+            add("MD-002", root, "fmiVersion is '" + text(*v) + "', not '2.0' or '3.0'", true);
     }
     if (auto v = required(root, "modelName", what))
         md_.model_name = text(*v);
-    if (auto guid = root.attribute("guid")) {
+    const char* token = fmi3_ ? "instantiationToken" : "guid"; // FMI 3.0 renamed the guid
+    if (auto guid = root.attribute(token)) {
         md_.guid = text(*guid);
         if (trim(*guid).empty())
-            add("MD-003", root, "guid is empty", false);
+            add("MD-003", root, std::string(token) + " is empty", false);
     } else {
-        add("MD-003", root, what + " lacks the required attribute 'guid'", true);
+        add("MD-003", root, what + " lacks the required attribute '" + token + "'", true);
     }
     md_.description = optional_text(root, "description");
     md_.author = optional_text(root, "author");
@@ -313,10 +379,11 @@ void fmi2_reader::root_attributes(xml_element root) {
             add("MD-005", root,
                 "variableNamingConvention='" + text(*v) + "' is neither 'flat' nor 'structured'", true);
     }
-    md_.number_of_event_indicators = u32_attr(root, "numberOfEventIndicators", what, true);
+    if (!fmi3_)
+        md_.number_of_event_indicators = u32_attr(root, "numberOfEventIndicators", what, true);
 }
 
-void fmi2_reader::co_simulation(xml_element n) {
+void description_reader::co_simulation(xml_element n) {
     auto& cs = md_.co_simulation;
     const std::string what = "<CoSimulation>";
     if (auto id = required(n, "modelIdentifier", what)) {
@@ -331,22 +398,39 @@ void fmi2_reader::co_simulation(xml_element n) {
     cs.needs_execution_tool = bool_attr(n, "needsExecutionTool", what, true);
     cs.can_handle_variable_communication_step_size =
         bool_attr(n, "canHandleVariableCommunicationStepSize", what, true);
-    cs.can_interpolate_inputs = bool_attr(n, "canInterpolateInputs", what, true);
     cs.max_output_derivative_order = static_cast<int>(
         std::min<std::uint32_t>(u32_attr(n, "maxOutputDerivativeOrder", what, true).value_or(0), 1000));
-    cs.can_run_asynchronuously = bool_attr(n, "canRunAsynchronuously", what, true);
     cs.can_be_instantiated_only_once_per_process =
         bool_attr(n, "canBeInstantiatedOnlyOncePerProcess", what, true);
-    cs.can_not_use_memory_management_functions =
-        bool_attr(n, "canNotUseMemoryManagementFunctions", what, true);
-    cs.can_get_and_set_fmu_state = bool_attr(n, "canGetAndSetFMUstate", what, true);
-    cs.can_serialize_fmu_state = bool_attr(n, "canSerializeFMUstate", what, true);
-    cs.provides_directional_derivative = bool_attr(n, "providesDirectionalDerivative", what, true);
+    // FMI 3.0 spells FMUState with a capital S and pluralises Derivatives.
+    const char* get_set = fmi3_ ? "canGetAndSetFMUState" : "canGetAndSetFMUstate";
+    const char* serialize = fmi3_ ? "canSerializeFMUState" : "canSerializeFMUstate";
+    cs.can_get_and_set_fmu_state = bool_attr(n, get_set, what, true);
+    cs.can_serialize_fmu_state = bool_attr(n, serialize, what, true);
+    cs.provides_directional_derivative =
+        bool_attr(n, fmi3_ ? "providesDirectionalDerivatives" : "providesDirectionalDerivative", what, true);
+    if (fmi3_) {
+        // The master instantiates with eventModeUsed and earlyReturnAllowed false and without an
+        // intermediate-update callback, which every FMI 3.0 co-simulation FMU must accept; the
+        // flags are only checked for their type.
+        for (const char* flag :
+             {"providesAdjointDerivatives", "providesPerElementDependencies", "providesIntermediateUpdate",
+              "mightReturnEarlyFromDoStep", "canReturnEarlyAfterIntermediateUpdate", "hasEventMode",
+              "providesEvaluateDiscreteStates"})
+            bool_attr(n, flag, what, true);
+        real_attr(n, "fixedInternalStepSize", what, true);
+        u32_attr(n, "recommendedIntermediateInputSmoothness", what, true);
+    } else {
+        cs.can_interpolate_inputs = bool_attr(n, "canInterpolateInputs", what, true);
+        cs.can_run_asynchronuously = bool_attr(n, "canRunAsynchronuously", what, true);
+        cs.can_not_use_memory_management_functions =
+            bool_attr(n, "canNotUseMemoryManagementFunctions", what, true);
+    }
     if (cs.can_serialize_fmu_state && !cs.can_get_and_set_fmu_state)
-        add("CS-001", n, "canSerializeFMUstate is true but canGetAndSetFMUstate is false", false);
+        add("CS-001", n, std::string(serialize) + " is true but " + get_set + " is false", false);
 }
 
-void fmi2_reader::units(xml_element n) {
+void description_reader::units(xml_element n) {
     for (const xml_element u : n.children()) {
         if (u.name() != "Unit") {
             add("MD-007", u, "unexpected <" + text(u.name()) + "> in <UnitDefinitions>", true);
@@ -394,7 +478,7 @@ void fmi2_reader::units(xml_element n) {
     }
 }
 
-template <class W> void fmi2_reader::check_unit(xml_element n, const W& who) {
+template <class W> void description_reader::check_unit(xml_element n, const W& who) {
     auto unit = n.attribute("unit");
     // The master refuses an undefined unit only when the file defines units at all.
     if (unit && units_.count(*unit) == 0)
@@ -412,13 +496,17 @@ template <class W> void fmi2_reader::check_unit(xml_element n, const W& who) {
     }
 }
 
-void fmi2_reader::types(xml_element n) {
+void description_reader::types(xml_element n) {
     for (const xml_element s : n.children()) {
-        if (s.name() != "SimpleType") {
+        if (fmi3_ && fmi3_unsupported_type(s.name(), "Type")) {
+            unsupported(s, "<" + text(s.name()) + "> type definitions are");
+            continue;
+        }
+        if (fmi3_ ? !fmi3_type(s.name(), "Type") : s.name() != "SimpleType") {
             add("MD-007", s, "unexpected <" + text(s.name()) + "> in <TypeDefinitions>", true);
             continue;
         }
-        auto name = required(s, "name", "<SimpleType>");
+        auto name = required(s, "name", "<" + text(s.name()) + ">");
         if (!name)
             continue;
         const std::string who = "SimpleType '" + text(*name) + "'";
@@ -426,15 +514,16 @@ void fmi2_reader::types(xml_element n) {
             add("MD-010", s, "duplicate SimpleType name '" + text(*name) + "'", true);
             continue;
         }
-        const xml_element e = s.child_count() == 1 ? *s.children().begin() : xml_element();
-        if (!e || !var_type_from_element(text(e.name()))) {
+        // FMI 3.0: the definition is its own type element (<Float64Type name="..." unit="..."/>).
+        const xml_element e = fmi3_ ? s : s.child_count() == 1 ? *s.children().begin() : xml_element();
+        if (!fmi3_ && (!e || !var_type_from_element(text(e.name())))) {
             add("MD-007", s, who + " must contain exactly one of Real, Integer, Boolean, String, Enumeration",
                 true);
             continue;
         }
         type_definition t;
         t.name = text(*name);
-        t.type = *var_type_from_element(text(e.name()));
+        t.type = fmi3_ ? *fmi3_type(s.name(), "Type") : *var_type_from_element(text(e.name()));
         t.quantity = optional_text(e, "quantity");
         t.unit = optional_text(e, "unit");
         t.display_unit = optional_text(e, "displayUnit");
@@ -476,7 +565,7 @@ void fmi2_reader::types(xml_element n) {
     }
 }
 
-void fmi2_reader::log_categories(xml_element n) {
+void description_reader::log_categories(xml_element n) {
     std::set<std::string, std::less<>> names;
     for (const xml_element c : n.children()) {
         if (c.name() != "Category") {
@@ -488,7 +577,7 @@ void fmi2_reader::log_categories(xml_element n) {
     }
 }
 
-void fmi2_reader::default_experiment(xml_element n) {
+void description_reader::default_experiment(xml_element n) {
     auto& e = md_.experiment;
     const std::string what = "<DefaultExperiment>";
     e.start_time = real_attr(n, "startTime", what, true);
@@ -507,18 +596,34 @@ void fmi2_reader::default_experiment(xml_element n) {
         add("MD-023", n, "tolerance " + format_real(*e.tolerance) + " is not positive", false);
 }
 
-void fmi2_reader::variables(xml_element n) {
+void description_reader::variables(xml_element n) {
     md_.variables.reserve(n.child_count());
     facts_.reserve(n.child_count());
     for (const xml_element c : n.children()) {
-        if (c.name() != "ScalarVariable") {
+        if (fmi3_ && fmi3_unsupported_type(c.name())) {
+            unsupported(c, text(c.name()) + " variables are");
+            continue;
+        }
+        if (fmi3_ ? !fmi3_type(c.name()) : c.name() != "ScalarVariable") {
             add("MD-007", c, "unexpected <" + text(c.name()) + "> in <ModelVariables>", true);
             continue;
         }
         read_variable(c);
     }
     if (md_.variables.empty())
-        add("MD-007", n, "<ModelVariables> has no ScalarVariable", false);
+        add("MD-007", n, "<ModelVariables> has no variable", false);
+    if (fmi3_) // FMI 3.0: one variable per value reference (aliases are <Alias> children)
+        for (std::size_t i = 0; i < md_.variables.size(); ++i) {
+            if (!facts_[i].vr_ok)
+                continue;
+            const auto [it, fresh] = by_vr_.emplace(md_.variables[i].vr, i + 1);
+            if (!fresh)
+                add("MD-011", facts_[i].node,
+                    "variable '" + md_.variables[i].name + "' has the valueReference " +
+                        std::to_string(md_.variables[i].vr) + " of '" + md_.variables[it->second - 1].name +
+                        "' (FMI 3.0 value references are unique)",
+                    true);
+        }
     derivatives();
     md_.build_index();
     // Duplicate names: among the variables of one name hash (sorted by name there, so a hostile
@@ -545,10 +650,11 @@ void fmi2_reader::variables(xml_element n) {
     std::sort(duplicates.begin(), duplicates.end());
     for (std::size_t i : duplicates)
         add("MD-009", facts_[i].node, "duplicate variable name '" + md_.variables[i].name + "'", true);
-    aliases();
+    if (!fmi3_)
+        aliases();
 }
 
-void fmi2_reader::read_variable(xml_element n) {
+void description_reader::read_variable(xml_element n) {
     md_.variables.emplace_back();
     facts_.emplace_back();
     scalar_variable& v = md_.variables.back();
@@ -578,7 +684,10 @@ void fmi2_reader::read_variable(xml_element n) {
     v.description = optional_text(n, "description");
 
     bool enums_ok = true;
-    if (auto c = n.attribute("causality")) {
+    if (auto c = n.attribute("causality"); fmi3_ && c == "structuralParameter") {
+        unsupported(n, who() + ": structural parameters are");
+        enums_ok = false;
+    } else if (c) {
         if (auto parsed = causality_from_string(text(*c))) {
             v.causality_ = *parsed;
         } else {
@@ -586,7 +695,28 @@ void fmi2_reader::read_variable(xml_element n) {
             enums_ok = false;
         }
     }
+    // FMI 3.0: the element is the type; its children are <Start> (String), <Dimension>, <Alias>.
+    std::optional<std::string_view> start_text;
+    if (fmi3_) {
+        f.type_node = n;
+        if (n.attribute("clocks"))
+            unsupported(n, who() + ": clocked variables are");
+        for (const xml_element c : n.children()) {
+            if (c.name() == "Annotations")
+                continue;
+            if (c.name() == "Dimension")
+                unsupported(c, who() + ": array variables (<Dimension>) are");
+            else if (c.name() == "Alias")
+                unsupported(c, who() + ": <Alias> elements are");
+            else if (c.name() == "Start" && n.name() == "String" && !start_text)
+                start_text = c.attribute("value").value_or("");
+            else
+                add("MD-007", c, who() + ": unexpected element <" + text(c.name()) + ">", true);
+        }
+    }
     for (const xml_element c : n.children()) {
+        if (fmi3_) // read above
+            break;
         if (c.name() == "Annotations")
             continue;
         if (!var_type_from_element(text(c.name()))) {
@@ -604,7 +734,9 @@ void fmi2_reader::read_variable(xml_element n) {
         return;
     }
     const xml_element t = f.type_node;
-    const var_type type = *var_type_from_element(text(t.name()));
+    const var_type type = fmi3_ ? *fmi3_type(t.name()) : *var_type_from_element(text(t.name()));
+    if (!fmi3_ || type != var_type::string)
+        start_text = t.attribute("start");
     v.type = type;
     f.type_ok = true;
 
@@ -668,7 +800,7 @@ void fmi2_reader::read_variable(xml_element n) {
         v.min = min;
     if (max)
         v.max = max;
-    if (auto s = t.attribute("start")) {
+    if (auto s = start_text) {
         f.has_start = true;
         switch (type) {
         case var_type::real:
@@ -784,7 +916,7 @@ void fmi2_reader::read_variable(xml_element n) {
 }
 
 // derivative="i": a Real variable's index (needs the whole list).
-void fmi2_reader::derivatives() {
+void description_reader::derivatives() {
     const std::size_t count = md_.variables.size();
     for (std::size_t i = 0; i < count; ++i) {
         auto& v = md_.variables[i];
@@ -795,6 +927,10 @@ void fmi2_reader::derivatives() {
         if (!attr)
             continue;
         auto d = parse_u32(*attr);
+        if (d && fmi3_) { // FMI 3.0: the value reference of the state
+            const auto it = by_vr_.find(*d);
+            d = it != by_vr_.end() ? static_cast<std::uint32_t>(it->second) : 0;
+        }
         if (!d) {
             add("MD-005", f.type_node,
                 "variable '" + v.name + "': derivative='" + text(*attr) + "' is not an index", false);
@@ -811,7 +947,7 @@ void fmi2_reader::derivatives() {
     }
 }
 
-void fmi2_reader::aliases() {
+void description_reader::aliases() {
     // Alias sets: same value reference and the same fmi2 value class. Sorted by (class, vr,
     // index) in build_index(), each set is a run whose first member is the first in document
     // order. Variables whose value reference or type could not be read are in no set.
@@ -883,34 +1019,56 @@ void fmi2_reader::aliases() {
     }
 }
 
-std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& list_name,
-                                           const std::vector<char>& knowns, bool initial) {
+template <class W>
+std::size_t description_reader::index_of_vr(xml_element at, std::string_view vr_text, const W& who) {
+    const auto vr = parse_u32(vr_text);
+    if (!vr) {
+        add("MD-005", at, str(who) + ": '" + text(vr_text) + "' is not a value reference", true);
+        return 0;
+    }
+    const auto it = by_vr_.find(*vr);
+    if (it == by_vr_.end()) {
+        add("MS-003", at, str(who) + ": valueReference " + text(vr_text) + " is not a variable's", true);
+        return 0;
+    }
+    return it->second;
+}
+
+/// The entries of one <ModelStructure> list: FMI 2.0 <Unknown index=.. dependencies=(indices)>,
+/// FMI 3.0 <Output valueReference=.. dependencies=(value references)> etc.; both as 1-based indices.
+std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>& items,
+                                                  const std::string& list_name,
+                                                  const std::vector<char>& knowns, bool initial) {
     std::vector<unknown> out;
     const std::size_t count = md_.variables.size();
     std::vector<char> seen(count + 1, 0);
     std::size_t previous = 0;
     const std::string where = "<" + list_name + ">";
-    for (const xml_element u : list.children()) {
-        if (u.name() != "Unknown") {
-            add("MD-007", u, "unexpected <" + text(u.name()) + "> in " + where, true);
-            continue;
+    for (const xml_element u : items) {
+        std::size_t index = 0;
+        if (fmi3_) {
+            auto vr_text = required(u, "valueReference", where);
+            if (!vr_text || (index = index_of_vr(u, *vr_text, where)) == 0)
+                continue;
+        } else {
+            auto index_text = required(u, "index", "<Unknown> in " + where);
+            if (!index_text)
+                continue;
+            auto idx = parse_u32(*index_text);
+            if (!idx) {
+                add("MD-005", u, where + " index='" + text(*index_text) + "' is not an unsigned integer",
+                    true);
+                continue;
+            }
+            if (*idx < 1 || *idx > count) {
+                add("MS-003", u,
+                    where + " index " + text(*index_text) + " is outside 1.." + std::to_string(count) +
+                        " (ScalarVariable indices are 1-based)",
+                    true);
+                continue;
+            }
+            index = *idx;
         }
-        auto index_text = required(u, "index", "<Unknown> in " + where);
-        if (!index_text)
-            continue;
-        auto idx = parse_u32(*index_text);
-        if (!idx) {
-            add("MD-005", u, where + " index='" + text(*index_text) + "' is not an unsigned integer", true);
-            continue;
-        }
-        if (*idx < 1 || *idx > count) {
-            add("MS-003", u,
-                where + " index " + text(*index_text) + " is outside 1.." + std::to_string(count) +
-                    " (ScalarVariable indices are 1-based)",
-                true);
-            continue;
-        }
-        const std::size_t index = *idx;
         auto who = [&] {
             return where + " '" + md_.variables[index - 1].name + "' (index " + std::to_string(index) + ")";
         };
@@ -935,7 +1093,15 @@ std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& 
                     over_dependency_limit_ = true;
                     return false;
                 }
-                auto d = parse_u32(tok);
+                std::optional<std::uint32_t> d;
+                if (fmi3_) { // FMI 3.0: dependencies are value references
+                    if (const std::size_t i = index_of_vr(u, tok, [&] { return who() + ": dependency"; }))
+                        d = static_cast<std::uint32_t>(i);
+                    else
+                        return true;
+                } else {
+                    d = parse_u32(tok);
+                }
                 if (!d) {
                     add("MD-005", u, who() + ": dependency '" + text(tok) + "' is not an unsigned integer",
                         true);
@@ -993,20 +1159,57 @@ std::vector<unknown> fmi2_reader::unknowns(xml_element list, const std::string& 
     return out;
 }
 
-void fmi2_reader::structure(xml_element n) {
+void description_reader::structure(xml_element n) {
+    // FMI 2.0: the lists <Outputs>, <Derivatives>, <InitialUnknowns> of <Unknown>s; FMI 3.0: the
+    // entries <Output>, <ContinuousStateDerivative>, <InitialUnknown> directly in <ModelStructure>.
+    // `outputs` etc. are the FMI 2.0 list (FMI 3.0: the first entry), where findings point.
     xml_element outputs, derivatives, initial;
+    std::vector<xml_element> output_items, derivative_items, initial_items;
     for (const xml_element c : n.children()) {
+        if (fmi3_) {
+            auto* items = c.name() == "Output"                      ? &output_items
+                          : c.name() == "ContinuousStateDerivative" ? &derivative_items
+                          : c.name() == "InitialUnknown"            ? &initial_items
+                                                                    : nullptr;
+            if (items != nullptr)
+                items->push_back(c);
+            else if (c.name() == "ClockedState")
+                unsupported(c, "clocked states (<ClockedState>) are");
+            else if (c.name() != "EventIndicator") // Model Exchange only: not used in co-simulation
+                add("MD-007", c, "unexpected <" + text(c.name()) + "> in <ModelStructure>", true);
+            continue;
+        }
         xml_element* slot = c.name() == "Outputs"           ? &outputs
                             : c.name() == "Derivatives"     ? &derivatives
                             : c.name() == "InitialUnknowns" ? &initial
                                                             : nullptr;
-        if (slot == nullptr)
+        if (slot == nullptr) {
             add("MD-007", c, "unexpected <" + text(c.name()) + "> in <ModelStructure>", true);
-        else if (*slot)
+            continue;
+        }
+        if (*slot) {
             add("MD-007", c, "<" + text(c.name()) + "> appears more than once (the first is read)", false);
-        else
-            *slot = c;
+            continue;
+        }
+        *slot = c;
+        auto& items = slot == &outputs       ? output_items
+                      : slot == &derivatives ? derivative_items
+                                             : initial_items;
+        for (const xml_element u : c.children()) {
+            if (u.name() == "Unknown")
+                items.push_back(u);
+            else
+                add("MD-007", u, "unexpected <" + text(u.name()) + "> in <" + text(c.name()) + ">", true);
+        }
     }
+    if (fmi3_) {
+        outputs = output_items.empty() ? xml_element() : output_items.front();
+        derivatives = derivative_items.empty() ? xml_element() : derivative_items.front();
+        initial = initial_items.empty() ? xml_element() : initial_items.front();
+    }
+    const char* outputs_name = fmi3_ ? "Output" : "Outputs";
+    const char* derivatives_name = fmi3_ ? "ContinuousStateDerivative" : "Derivatives";
+    const char* initial_name = fmi3_ ? "InitialUnknown" : "InitialUnknowns";
     const std::size_t count = md_.variables.size();
     // Continuous states: the variables some derivative attribute points at.
     std::vector<char> state(count + 1, 0);
@@ -1026,7 +1229,7 @@ void fmi2_reader::structure(xml_element n) {
     }
     std::vector<char> listed_output(count + 1, 0);
     if (outputs) {
-        md_.outputs = unknowns(outputs, "Outputs", knowns, false);
+        md_.outputs = unknowns(output_items, outputs_name, knowns, false);
         for (const auto& u : md_.outputs) {
             listed_output[u.index] = 1;
             if (md_.variables[u.index - 1].causality_ != causality::output)
@@ -1044,7 +1247,7 @@ void fmi2_reader::structure(xml_element n) {
                 false);
     std::vector<char> listed_derivative(count + 1, 0);
     if (derivatives) {
-        md_.derivatives = unknowns(derivatives, "Derivatives", knowns, false);
+        md_.derivatives = unknowns(derivative_items, derivatives_name, knowns, false);
         for (const auto& u : md_.derivatives) {
             listed_derivative[u.index] = 1;
             if (md_.variables[u.index - 1].type != var_type::real ||
@@ -1082,7 +1285,7 @@ void fmi2_reader::structure(xml_element n) {
         }
         return;
     }
-    md_.initial_unknowns = unknowns(initial, "InitialUnknowns", initial_knowns, true);
+    md_.initial_unknowns = unknowns(initial_items, initial_name, initial_knowns, true);
     std::vector<char> listed(count + 1, 0);
     for (const auto& u : md_.initial_unknowns)
         listed[u.index] = 1;
@@ -1199,7 +1402,7 @@ model_description read_text(std::string_view xml, std::string* owned, const std:
         validate_schema(xml, display, *options.schema, sink);
     if (owned != nullptr)
         std::string().swap(*owned);
-    fmi2_reader(*tree, md, sink, options.limits).run();
+    description_reader(*tree, md, sink, options).run();
     return md;
 }
 

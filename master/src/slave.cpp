@@ -5,10 +5,12 @@
 #include <iostream>
 #include <mutex>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
+#include "slave_internal.hpp"
 
 namespace flm::master {
 
@@ -51,10 +53,13 @@ namespace {
 // Library errors name the extracted copy, a temporary path the user never saw (and that is gone
 // by the time the message is read): name the binary inside the .fmu file instead, as the XML
 // errors do ("model.fmu/binaries/linux64/x.so: ...").
-fmi2_library open_library(const std::filesystem::path& fmu_file, const std::filesystem::path& root,
-                          const model_description& md) {
+template <class Library>
+std::optional<Library> open_library(const std::filesystem::path& fmu_file, const std::filesystem::path& root,
+                                    const model_description& md) {
+    if (md.is_fmi3() != std::is_same_v<Library, fmi3_library>)
+        return std::nullopt; // the other standard's library
     try {
-        return fmi2_library::open_in(root, md);
+        return Library::open_in(root, md);
     } catch (const error& e) {
         std::string what = e.what();
         const std::string from = root.string() + "/", to = fmu_file.string() + "/";
@@ -70,7 +75,8 @@ fmu::fmu(const std::filesystem::path& fmu_file)
     : archive_(fmu_file, "modelDescription.xml"),
       md_(parse_model_description(archive_.root() / "modelDescription.xml",
                                   fmu_file.string() + "/modelDescription.xml")),
-      lib_(open_library(fmu_file, archive_.root(), md_)) {}
+      lib_(open_library<fmi2_library>(fmu_file, archive_.root(), md_)),
+      lib3_(open_library<fmi3_library>(fmu_file, archive_.root(), md_)) {}
 
 namespace {
 
@@ -78,18 +84,21 @@ namespace {
 std::mutex once_mutex;
 std::set<std::string> once_guids;
 
-struct log_context {
-    std::string instance;
-    log_level threshold = log_level::warning;
-    std::function<void(log_level, const std::string&)> sink;
-    std::string last_error; // the FMU's last error message, quoted in exceptions
-    const char* call = "";  // the fmi2 function being called, set before each call
-    // The first call during which the FMU logged an error (fmi2Error or fmi2Fatal) and its message:
-    // an FMU that logs an error but returns fmi2OK fails later in another call, and the message must
-    // name the call that failed first.
-    std::string first_error_call;
-    std::string first_error;
-};
+} // namespace
+
+bool detail::register_only_instance(const std::string& guid) {
+    std::lock_guard lock(once_mutex);
+    return once_guids.insert(guid).second;
+}
+
+void detail::release_only_instance(const std::string& guid) {
+    std::lock_guard lock(once_mutex);
+    once_guids.erase(guid);
+}
+
+namespace {
+
+using detail::log_context;
 
 void fmu_logger(fmi2ComponentEnvironment env, fmi2String instance_name, fmi2Status status,
                 fmi2String category, fmi2String message, ...) {
@@ -149,8 +158,7 @@ public:
                 std::cout << line << '\n' << std::flush;
             };
         if (md_.co_simulation.can_be_instantiated_only_once_per_process) {
-            std::lock_guard lock(once_mutex);
-            if (!once_guids.insert(md_.guid).second)
+            if (!detail::register_only_instance(md_.guid))
                 throw fmu_error(
                     errc::model_error, name_, "fmi2Instantiate", 0.0,
                     "FMU '" + md_.model_name + "' (" + fmu_->file().string() +
@@ -501,8 +509,7 @@ private:
 
     void release_once() {
         if (once_registered_) {
-            std::lock_guard lock(once_mutex);
-            once_guids.erase(md_.guid);
+            detail::release_only_instance(md_.guid);
             once_registered_ = false;
         }
     }
@@ -530,6 +537,8 @@ private:
 std::unique_ptr<slave> make_fmu_slave(std::shared_ptr<const fmu> f, const std::string& instance_name,
                                       const slave_options& options) {
     FLM_INPUT_CHECK(f != nullptr);
+    if (f->description().is_fmi3())
+        return detail::make_fmi3_slave(std::move(f), instance_name, options);
     return std::make_unique<fmu_slave>(std::move(f), instance_name, options);
 }
 

@@ -291,7 +291,8 @@ report run_check(const fs::path& fmu_file, const options& opts) {
         return r;
     }
     if (!md.usable) {
-        out.note("binary and run stages skipped: no usable <CoSimulation> modelIdentifier");
+        out.note(md.md.is_fmi3() ? "binary and run stages skipped: an FMI 3.0 FMU"
+                                 : "binary and run stages skipped: no usable <CoSimulation> modelIdentifier");
         return r;
     }
     // The FMU's code runs only when its description is sound: a master would refuse it anyway.

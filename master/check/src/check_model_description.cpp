@@ -31,7 +31,13 @@ description_result check_model_description(const std::filesystem::path& xml, con
         reader.schema = *opts.schema_dir / "fmi2ModelDescription.xsd";
     else
         out.note("XSD validation (XS-001) skipped: no --schema DIR");
+    reader.fmi3 = false; // the rules are FMI 2.0's
     result.md = master::read_model_description(xml, display, findings, reader);
+    if (result.md.is_fmi3()) {
+        out.note("an FMI 3.0 FMU: flm-cosim check has rules for FMI 2.0 only, so nothing else was checked "
+                 "(flm-cosim info, simulate and run import FMI 3.0 co-simulation FMUs: docs/fmi3.md)");
+        return result; // not usable: no binary or run stage
+    }
     result.usable = !result.md.co_simulation.model_identifier.empty() && out.count("MD-001") == 0 &&
                     out.count("MD-006") == 0 && out.count("MD-008") == 0;
     return result;

@@ -71,7 +71,12 @@ int run_paper(const std::vector<std::string>& argv) {
         {"ssp-dir", "DIR",
          "folder of the generated <run_id>.ssp (default: <folder of flm-cosim>/../examples/paper in a build, "
          "../share/flm-fmu/paper installed)"},
-        {"paper-values", "FILE", "the paper's printed values (default: <ssp-dir>/paper_values.csv)"},
+        {"fmi", "2|3",
+         "run the systems of the FMI 2.0 FMUs (2, default) or of their FMI 3.0 twins (3: the systems in the "
+         "fmi3 folder of the default --ssp-dir; not with --ssp-dir)"},
+        {"paper-values", "FILE",
+         "the paper's printed values (default: <ssp-dir>/paper_values.csv; with --fmi 3 that of the FMI "
+         "2.0 folder)"},
         {"no-figures", nullptr, "do not draw the figures"},
         {"set", "INSTANCE.NAME=VALUE",
          "set a parameter in every system before initialisation (repeatable), e.g. plant.solver=exact_hold",
@@ -110,13 +115,21 @@ int run_paper(const std::vector<std::string>& argv) {
         st.jobs = static_cast<std::size_t>(*j);
     }
     st.runs = selected_runs(args);
-    st.ssp_dir = args.text("ssp-dir").value_or(
-        flm::study::data_file("examples/paper", "share/flm-fmu/paper").string());
+    const std::string fmi = args.text("fmi").value_or("2");
+    if (fmi != "2" && fmi != "3")
+        throw error(errc::usage, "--fmi: expected 2 or 3, not '" + fmi + "'");
+    if (fmi == "3" && args.text("ssp-dir"))
+        throw error(errc::usage, "--fmi 3 selects the default --ssp-dir's fmi3 folder; give one of them");
+    const fs::path default_dir = flm::study::data_file("examples/paper", "share/flm-fmu/paper");
+    st.ssp_dir = args.text("ssp-dir").value_or(default_dir.string());
+    if (fmi == "3")
+        st.ssp_dir = default_dir / "fmi3"; // the same systems on the FMI 3.0 FMUs
+    const fs::path values_dir = fmi == "3" ? default_dir : st.ssp_dir;
     st.configure = [&args](system_structure& sys) {
         apply_sets(sys, args, "");
     };
     const fs::path values_file =
-        args.text("paper-values").value_or((st.ssp_dir / "paper_values.csv").string());
+        args.text("paper-values").value_or((values_dir / "paper_values.csv").string());
     std::optional<paper::paper_values> values;
     try {
         values = paper::paper_values::load(values_file);

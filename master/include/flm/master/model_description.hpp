@@ -1,5 +1,6 @@
 #pragma once
-// Model-description layer: modelDescription.xml (FMI 2.0) → plain structs, by one reader that
+// Model-description layer: modelDescription.xml (FMI 2.0, or FMI 3.0 co-simulation with scalar
+// Float64, Int32, Boolean and String variables: docs/fmi3.md) → plain structs, by one reader that
 // reports every finding to a diagnostics sink (diagnostics.hpp). The master stops at the first
 // fatal one (parse_model_description); `flm-cosim check` lists them all.
 
@@ -21,7 +22,8 @@ namespace detail {
 struct model_description_access; // the reader's use of the sorted indices
 } // namespace detail
 
-/// Base type of a variable. Enumeration values travel through fmi2Get/SetInteger.
+/// Base type of a variable. Enumeration values travel through fmi2Get/SetInteger. FMI 3.0 Float64
+/// variables are `real`, Int32 `integer` (so that connections between FMI 2.0 and 3.0 FMUs match).
 enum class var_type { real, integer, boolean, string, enumeration };
 enum class causality { parameter, calculated_parameter, input, output, local, independent };
 enum class variability { constant, fixed, tunable, discrete, continuous };
@@ -126,7 +128,9 @@ struct model_description {
     std::string display_name;   ///< how messages name it ("plant.fmu/modelDescription.xml")
     std::string fmi_version;
     std::string model_name;
-    std::string guid;
+    std::string guid; ///< FMI 2.0 guid, or FMI 3.0 instantiationToken
+    /// fmiVersion "3.0": the FMU is loaded through the fmi3* functions.
+    bool is_fmi3() const noexcept { return fmi_version.starts_with("3."); }
     std::string description;
     std::string author;
     std::string version;
@@ -185,13 +189,17 @@ struct reader_options {
     /// cannot be read or parsed throws error(usage).
     std::optional<std::filesystem::path> schema;
     model_description_limits limits;
+    /// Read fmiVersion="3.0" documents (the FMI 3.0 subset of docs/fmi3.md); false: an FMI 3.0
+    /// document is one MD-002 finding and nothing else is read (`check`, whose rules are FMI 2.0's).
+    bool fmi3 = true;
 };
 
 /// Reads a modelDescription.xml and reports every violation of model_description_rules() to
 /// `sink`, in document order (at most one MD-001 finding, after which nothing else is read).
 /// Returns what could be read: unknown values keep their defaults, so a description with fatal
-/// findings must not be used to run an FMU. The FMI version is read first; only "2.0" is known
-/// (another version is an MD-002 finding and the rest is read as FMI 2.0). Throws only what
+/// findings must not be used to run an FMU. The FMI version is read first; "2.0" and "3.0" are
+/// known (another version is an MD-002 finding and the rest is read as FMI 2.0); what of FMI 3.0
+/// the master does not import is a fatal MD-002 finding naming the feature. Throws only what
 /// `sink` throws, error(usage) for a bad `options.schema`, and std::bad_alloc.
 /// `display` names the file in messages (e.g. "plant.fmu/modelDescription.xml"); default `file`.
 model_description read_model_description(const std::filesystem::path& file, const std::string& display,

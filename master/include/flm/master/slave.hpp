@@ -1,5 +1,6 @@
 #pragma once
-// Slave layer: one FMU instance. The only layer that sees fmi2Status; above it, exceptions.
+// Slave layer: one FMU instance. The only layer that sees fmi2Status and fmi3Status; above it,
+// exceptions.
 
 #include <cstdarg>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "flm/master/fmi2_library.hpp"
+#include "flm/master/fmi3_library.hpp"
 #include "flm/master/fmu_archive.hpp"
 #include "flm/master/model_description.hpp"
 
@@ -70,17 +72,23 @@ public:
     const std::filesystem::path& file() const noexcept { return archive_.source(); }
     const std::filesystem::path& root() const noexcept { return archive_.root(); }
     const model_description& description() const noexcept { return md_; }
-    const fmi2_library& library() const noexcept { return lib_; }
+    /// The FMI 2.0 library. Precondition: !description().is_fmi3().
+    const fmi2_library& library() const noexcept { return *lib_; }
+    /// The FMI 3.0 library (binaries/x86_64-linux). Precondition: description().is_fmi3().
+    const fmi3_library& library3() const noexcept { return *lib3_; }
 
 private:
     explicit fmu(const std::filesystem::path& fmu_file);
     extracted_archive archive_; // destroyed last: the library is closed before its folder goes
     model_description md_;
-    fmi2_library lib_;
+    std::optional<fmi2_library> lib_;  ///< FMI 2.0 FMUs
+    std::optional<fmi3_library> lib3_; ///< FMI 3.0 FMUs
 };
 
 /// Instantiates `f` under `instance_name` (fmi2Instantiate with calloc/free, stepFinished NULL, a
-/// logger that formats printf-style messages, and a percent-encoded file:/// resource URI).
+/// logger that formats printf-style messages, and a percent-encoded file:/// resource URI; an FMI 3.0
+/// FMU: fmi3InstantiateCoSimulation without event mode, early return or intermediate update, and
+/// the resources folder's path with a trailing '/').
 /// Refuses a second live instance of an FMU that declares canBeInstantiatedOnlyOncePerProcess.
 std::unique_ptr<slave> make_fmu_slave(std::shared_ptr<const fmu> f, const std::string& instance_name,
                                       const slave_options& options = {});

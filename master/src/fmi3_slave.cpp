@@ -1,0 +1,407 @@
+// The FMI 3.0 co-simulation slave: the only code that sees fmi3Status. It drives an FMU through the
+// FMI 3.0 co-simulation states this master uses (Instantiated, Initialization Mode, Step Mode,
+// Terminated), with event mode, early return and intermediate update all off, and offers the same
+// interface as the FMI 2.0 slave: Float64 variables are the master's Reals, Int32 its Integers.
+
+#include <cstdlib>
+#include <iostream>
+#include <vector>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/number_format.hpp"
+#include "slave_internal.hpp"
+
+namespace flm::master::detail {
+
+namespace {
+
+void fmi3_logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category,
+                 fmi3String message) noexcept {
+    auto* ctx = static_cast<log_context*>(env);
+    if (ctx == nullptr)
+        return;
+    try {
+        const std::string text = message != nullptr ? message : "(null)";
+        log_level level = log_level::info;
+        if (status == fmi3Warning)
+            level = log_level::warning;
+        else if (status == fmi3Error || status == fmi3Fatal || status == fmi3Discard)
+            level = log_level::error;
+        if (level == log_level::error)
+            ctx->last_error = text;
+        if ((status == fmi3Error || status == fmi3Fatal) && ctx->first_error_call.empty()) {
+            ctx->first_error_call = ctx->call;
+            ctx->first_error = text;
+        }
+        if (level > ctx->threshold)
+            return;
+        std::string line = ctx->instance + " [" + fmi3_status_name(status) + "]";
+        if (category != nullptr && *category != '\0')
+            line += std::string(" ") + category;
+        line += ": " + text;
+        ctx->sink(level, line);
+    } catch (...) {
+        // A logger must never throw into the FMU's C code.
+    }
+}
+
+const char* boolean_name(fmi3Boolean b) {
+    return b ? "fmi3True" : "fmi3False";
+}
+
+class fmi3_slave final : public slave {
+public:
+    fmi3_slave(std::shared_ptr<const fmu> f, std::string instance_name, const slave_options& options)
+        : fmu_(std::move(f)), fn_(fmu_->library3().functions()), md_(fmu_->description()),
+          name_(std::move(instance_name)), trace_(options.trace_fmi), trace_sink_(options.trace_sink) {
+        log_.instance = name_;
+        log_.threshold = options.level;
+        log_.sink = options.log_sink ? options.log_sink : [](log_level, const std::string& line) {
+            std::cerr << line << '\n';
+        };
+        if (!trace_sink_)
+            trace_sink_ = [](const std::string& line) {
+                std::cout << line << '\n' << std::flush;
+            };
+        if (md_.co_simulation.can_be_instantiated_only_once_per_process) {
+            if (!register_only_instance(md_.guid))
+                throw fmu_error(
+                    errc::model_error, name_, "fmi3InstantiateCoSimulation", 0.0,
+                    "FMU '" + md_.model_name + "' (" + fmu_->file().string() +
+                        ") declares canBeInstantiatedOnlyOncePerProcess and is already instantiated "
+                        "in this process");
+            once_registered_ = true;
+        }
+        // FMI 3.0: the resources folder as a native path with a trailing separator.
+        const std::string resources = std::filesystem::absolute(fmu_->root() / "resources").string() + "/";
+        const fmi3Boolean logging_on = options.level >= log_level::debug;
+        log_.call = "fmi3InstantiateCoSimulation";
+        instance_ =
+            fn_.instantiateCoSimulation(name_.c_str(), md_.guid.c_str(), resources.c_str(), false, logging_on,
+                                        false, false, nullptr, 0, &log_, fmi3_logger, nullptr);
+        if (trace_)
+            trace(
+                "fmi3InstantiateCoSimulation(instanceName=\"" + name_ + "\", instantiationToken=\"" +
+                md_.guid + "\", resourcePath=\"" + resources +
+                "\", visible=fmi3False, loggingOn=" + boolean_name(logging_on) +
+                ", eventModeUsed=fmi3False, earlyReturnAllowed=fmi3False, nRequiredIntermediateVariables=0, "
+                "intermediateUpdate=NULL) -> " +
+                (instance_ != nullptr ? "instance" : "NULL"));
+        if (instance_ == nullptr) {
+            release_once();
+            throw fmu_error(errc::model_error, name_, "fmi3InstantiateCoSimulation", 0.0,
+                            "returned NULL for " + fmu_->file().string() +
+                                (log_.last_error.empty() ? std::string() : ": " + log_.last_error));
+        }
+    }
+
+    // fmi3Terminate only from Step Mode (also after a step that asked to end the simulation); an
+    // instance that never reached Step Mode, or that returned fmi3Error, gets fmi3FreeInstance alone;
+    // after fmi3Fatal nothing may be called.
+    ~fmi3_slave() override {
+        if (instance_ != nullptr && state_ != state::fatal) {
+            if (state_ == state::step_mode) {
+                log_.call = "fmi3Terminate";
+                const fmi3Status s = fn_.terminate(instance_);
+                if (trace_)
+                    trace(std::string("fmi3Terminate() -> ") + fmi3_status_name(s));
+            }
+            log_.call = "fmi3FreeInstance";
+            fn_.freeInstance(instance_);
+            if (trace_)
+                trace("fmi3FreeInstance()");
+        }
+        release_once();
+    }
+
+    fmi3_slave(const fmi3_slave&) = delete;
+    fmi3_slave& operator=(const fmi3_slave&) = delete;
+
+    const std::string& name() const override { return name_; }
+    const model_description& description() const override { return md_; }
+
+    // FMI 3.0 has no fmi3SetupExperiment: the times go to fmi3EnterInitializationMode.
+    void setup_experiment(double start, std::optional<double> stop,
+                          std::optional<double> tolerance) override {
+        time_ = start;
+        stop_ = stop;
+        tolerance_ = tolerance;
+    }
+
+    void enter_initialization_mode() override {
+        log_.call = "fmi3EnterInitializationMode";
+        const fmi3Status s =
+            fn_.enterInitializationMode(instance_, tolerance_.has_value(), tolerance_.value_or(0.0), time_,
+                                        stop_.has_value(), stop_.value_or(0.0));
+        if (trace_)
+            trace("fmi3EnterInitializationMode(toleranceDefined=" +
+                  std::string(boolean_name(tolerance_.has_value())) + ", tolerance=" +
+                  format_real(tolerance_.value_or(0.0)) + ", startTime=" + format_real(time_) +
+                  ", stopTimeDefined=" + boolean_name(stop_.has_value()) +
+                  ", stopTime=" + format_real(stop_.value_or(0.0)) + ") -> " + fmi3_status_name(s));
+        check(s, "fmi3EnterInitializationMode");
+        state_ = state::initialization;
+    }
+
+    void exit_initialization_mode() override {
+        log_.call = "fmi3ExitInitializationMode";
+        const fmi3Status s = fn_.exitInitializationMode(instance_);
+        if (trace_)
+            trace(std::string("fmi3ExitInitializationMode() -> ") + fmi3_status_name(s));
+        check(s, "fmi3ExitInitializationMode");
+        state_ = state::step_mode; // eventModeUsed = false: straight into Step Mode
+    }
+
+    // terminateSimulation = true ends the run at the start of this step, as fmi2Discard with
+    // fmi2Terminated does for FMI 2.0 (the samples up to t are complete); with fmi3OK or fmi3Warning
+    // the FMU is still in Step Mode and gets fmi3Terminate. earlyReturn = true is an error: the
+    // instance was made with earlyReturnAllowed = false.
+    step_result do_step(double t, double h) override {
+        fmi3Boolean event_handling_needed = false, terminate_simulation = false, early_return = false;
+        fmi3Float64 last_successful_time = t;
+        log_.call = "fmi3DoStep";
+        const fmi3Status s = fn_.doStep(instance_, t, h, true, &event_handling_needed, &terminate_simulation,
+                                        &early_return, &last_successful_time);
+        if (trace_)
+            trace("fmi3DoStep(currentCommunicationPoint=" + format_real(t) + ", communicationStepSize=" +
+                  format_real(h) + ", noSetFMUStatePriorToCurrentPoint=fmi3True) -> " + fmi3_status_name(s) +
+                  " eventHandlingNeeded=" + boolean_name(event_handling_needed) + " terminateSimulation=" +
+                  boolean_name(terminate_simulation) + " earlyReturn=" + boolean_name(early_return) +
+                  " lastSuccessfulTime=" + format_real(last_successful_time));
+        time_ = t;
+        if ((s == fmi3OK || s == fmi3Warning || s == fmi3Discard) && terminate_simulation)
+            return step_result::terminated; // Discard: Step Mode after a discarded step, Terminate allowed
+        check(s, "fmi3DoStep");
+        if (early_return) {
+            state_ = state::error;
+            fail("fmi3DoStep",
+                 "returned early (earlyReturn = fmi3True at t=" + format_real(last_successful_time) +
+                     "), although the instance was made with earlyReturnAllowed = fmi3False");
+        }
+        time_ = t + h;
+        return step_result::done;
+    }
+
+    void terminate() override {
+        if (state_ != state::step_mode)
+            return;
+        log_.call = "fmi3Terminate";
+        const fmi3Status s = fn_.terminate(instance_);
+        if (trace_)
+            trace(std::string("fmi3Terminate() -> ") + fmi3_status_name(s));
+        state_ = state::terminated;
+        check(s, "fmi3Terminate");
+    }
+
+    // Float64 variables without tracing go to the FMU in one call, as the FMI 2.0 slave does.
+    void get(std::span<const std::size_t> indices, std::span<value> out) override {
+        FLM_INPUT_CHECK(indices.size() == out.size());
+        if (gather_reals(indices)) {
+            real_scratch_.resize(indices.size());
+            log_.call = "fmi3GetFloat64";
+            check(fn_.getFloat64(instance_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data(),
+                                 real_scratch_.size()),
+                  "fmi3GetFloat64");
+            for (std::size_t k = 0; k < indices.size(); ++k)
+                out[k] = real_scratch_[k];
+            return;
+        }
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            FLM_INPUT_CHECK(indices[k] < md_.variables.size());
+            get_one(md_.variables[indices[k]], out[k]);
+        }
+    }
+
+    void set(std::span<const std::size_t> indices, std::span<const value> values) override {
+        FLM_INPUT_CHECK(indices.size() == values.size());
+        if (gather_reals(indices)) {
+            real_scratch_.resize(indices.size());
+            bool all_double = true;
+            for (std::size_t k = 0; k < values.size() && all_double; ++k) {
+                const auto* r = std::get_if<double>(&values[k]);
+                all_double = r != nullptr;
+                if (all_double)
+                    real_scratch_[k] = *r;
+            }
+            if (all_double) {
+                log_.call = "fmi3SetFloat64";
+                check(fn_.setFloat64(instance_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data(),
+                                     real_scratch_.size()),
+                      "fmi3SetFloat64");
+                return;
+            }
+        }
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            FLM_INPUT_CHECK(indices[k] < md_.variables.size());
+            set_one(md_.variables[indices[k]], values[k]);
+        }
+    }
+
+private:
+    enum class state { instantiated, initialization, step_mode, terminated, error, fatal };
+
+    bool gather_reals(std::span<const std::size_t> indices) {
+        if (trace_)
+            return false;
+        vr_scratch_.resize(indices.size());
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real)
+                return false;
+            vr_scratch_[k] = md_.variables[indices[k]].vr;
+        }
+        return true;
+    }
+
+    void get_one(const scalar_variable& v, value& out) {
+        const fmi3ValueReference vr = v.vr;
+        switch (v.type) {
+        case var_type::real: {
+            fmi3Float64 x = 0;
+            call("fmi3GetFloat64", fn_.getFloat64(instance_, &vr, 1, &x, 1), vr,
+                 [&] { return format_real(x); });
+            out = x;
+            break;
+        }
+        case var_type::integer:
+        case var_type::enumeration: { // the reader maps no FMI 3.0 type to enumeration
+            fmi3Int32 x = 0;
+            call("fmi3GetInt32", fn_.getInt32(instance_, &vr, 1, &x, 1), vr,
+                 [&] { return std::to_string(x); });
+            out = static_cast<int>(x);
+            break;
+        }
+        case var_type::boolean: {
+            fmi3Boolean x = false;
+            call("fmi3GetBoolean", fn_.getBoolean(instance_, &vr, 1, &x, 1), vr,
+                 [&] { return std::string(boolean_name(x)); });
+            out = x;
+            break;
+        }
+        case var_type::string: {
+            fmi3String x = nullptr;
+            log_.call = "fmi3GetString";
+            const fmi3Status s = fn_.getString(instance_, &vr, 1, &x, 1);
+            std::string copy = x != nullptr ? x : "";
+            call("fmi3GetString", s, vr, [&] { return "\"" + copy + "\""; });
+            out = std::move(copy);
+            break;
+        }
+        }
+    }
+
+    void set_one(const scalar_variable& v, const value& x) {
+        const fmi3ValueReference vr = v.vr;
+        switch (v.type) {
+        case var_type::real: {
+            const fmi3Float64 r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
+            call("fmi3SetFloat64", fn_.setFloat64(instance_, &vr, 1, &r, 1), vr,
+                 [&] { return format_real(r); });
+            break;
+        }
+        case var_type::integer:
+        case var_type::enumeration: {
+            const fmi3Int32 i = expect<int>(x, v);
+            call("fmi3SetInt32", fn_.setInt32(instance_, &vr, 1, &i, 1), vr,
+                 [&] { return std::to_string(i); });
+            break;
+        }
+        case var_type::boolean: {
+            const fmi3Boolean b = expect<bool>(x, v);
+            call("fmi3SetBoolean", fn_.setBoolean(instance_, &vr, 1, &b, 1), vr,
+                 [&] { return std::string(boolean_name(b)); });
+            break;
+        }
+        case var_type::string: {
+            const std::string& str = expect<std::string>(x, v);
+            const fmi3String p = str.c_str();
+            call("fmi3SetString", fn_.setString(instance_, &vr, 1, &p, 1), vr,
+                 [&] { return "\"" + str + "\""; });
+            break;
+        }
+        }
+    }
+
+    template <class T> const T& expect(const value& x, const scalar_variable& v) const {
+        if (!std::holds_alternative<T>(x))
+            throw error(errc::usage, name_ + "." + v.name + ": value '" + to_string(x) + "' is not of type " +
+                                         to_string(v.type));
+        return std::get<T>(x);
+    }
+
+    /// One get or set of one variable: traced when asked (`values` formats the value, only then),
+    /// then checked. Arguments are evaluated before the call, so log_.call names it afterwards.
+    template <class Values> void call(const char* fn, fmi3Status s, fmi3ValueReference vr, Values&& values) {
+        if (!trace_ && s == fmi3OK)
+            return;
+        if (trace_)
+            trace(std::string(fn) + "(vr=[" + std::to_string(vr) + "], nvr=1) -> " + fmi3_status_name(s) +
+                  " value=[" + values() + "]");
+        check(s, fn);
+    }
+
+    void trace(const std::string& call) const { trace_sink_("[fmi3] " + name_ + ": " + call); }
+
+    [[noreturn]] void fail(const char* fn, const std::string& what) {
+        if (!log_.first_error_call.empty() && log_.first_error_call != fn)
+            throw fmu_error(errc::model_error, name_, log_.first_error_call, time_,
+                            "logged an error but returned fmi3OK or fmi3Warning: " + log_.first_error + " (" +
+                                fn + " then " + what + ")");
+        throw fmu_error(errc::model_error, name_, fn, time_, what);
+    }
+
+    // The one place where fmi3Status becomes an exception, and the state the FMU is then in.
+    void check(fmi3Status s, const char* fn) {
+        if (s == fmi3OK || s == fmi3Warning)
+            return;
+        const std::string said = log_.last_error.empty() ? std::string() : ": " + log_.last_error;
+        log_.last_error.clear();
+        switch (s) {
+        case fmi3OK:
+        case fmi3Warning:
+            return;
+        case fmi3Discard: // from fmi3DoStep: still Step Mode, which allows fmi3Terminate
+            if (std::string_view(fn) != "fmi3DoStep")
+                state_ = state::error;
+            fail(fn, "returned fmi3Discard" + said);
+        case fmi3Error:
+            state_ = state::error;
+            fail(fn, "returned fmi3Error" + said);
+        case fmi3Fatal:
+            state_ = state::fatal;
+            fail(fn, "returned fmi3Fatal" + said);
+        }
+        state_ = state::error;
+        fail(fn, "returned the invalid status " + std::to_string(static_cast<int>(s)));
+    }
+
+    void release_once() {
+        if (once_registered_) {
+            release_only_instance(md_.guid);
+            once_registered_ = false;
+        }
+    }
+
+    std::shared_ptr<const fmu> fmu_;
+    const fmi3_functions& fn_;
+    const model_description& md_;
+    std::string name_;
+    bool trace_;
+    std::function<void(const std::string&)> trace_sink_;
+    log_context log_;
+    fmi3Instance instance_ = nullptr;
+    state state_ = state::instantiated;
+    bool once_registered_ = false;
+    double time_ = 0.0;
+    std::optional<double> stop_, tolerance_;
+    std::vector<fmi3ValueReference> vr_scratch_;
+    std::vector<fmi3Float64> real_scratch_;
+};
+
+} // namespace
+
+std::unique_ptr<slave> make_fmi3_slave(std::shared_ptr<const fmu> f, const std::string& instance_name,
+                                       const slave_options& options) {
+    return std::make_unique<fmi3_slave>(std::move(f), instance_name, options);
+}
+
+} // namespace flm::master::detail
