@@ -356,7 +356,8 @@ void description_reader::root_attributes(xml_element root) {
     if (auto v = required(root, "fmiVersion", what)) {
         md_.fmi_version = text(*v);
         if (*v != "2.0" && !fmi3_)
-            add("MD-002", root, "fmiVersion is '" + text(*v) + "', not '2.0' or '3.0'", true);
+            add("MD-002", root,
+                "fmiVersion is '" + text(*v) + "', not '2.0'" + (accept_fmi3_ ? " or '3.0'" : ""), true);
     }
     if (auto v = required(root, "modelName", what))
         md_.model_name = text(*v);

@@ -26,3 +26,4 @@ add_dependencies(flm_master_tests flm_master_fixtures)
 gtest_discover_tests(flm_master_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../e2e/master ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+add_subdirectory(fmi3)

@@ -1,0 +1,268 @@
+// The model-description reader on FMI 3.0 text: the co-simulation subset the master imports, and
+// every FMI 3.0 feature it refuses, each with the file, the line and the feature named.
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/model_description.hpp"
+
+using namespace flm::master;
+
+namespace {
+
+const std::string display = "m.fmu/modelDescription.xml";
+
+// Line 1: XML declaration; line 2: root; line 3: CoSimulation (or `section`); then `body` from line 4.
+std::string
+document(const std::string& body, const std::string& section = R"(<CoSimulation modelIdentifier="m"/>)",
+         const std::string& root_attrs = R"(fmiVersion="3.0" modelName="m" instantiationToken="{t}")") {
+    return "<?xml version=\"1.0\"?>\n<fmiModelDescription " + root_attrs + ">\n" + section + "\n" + body +
+           "\n</fmiModelDescription>\n";
+}
+
+// Variables from line 5 on (line 4: <ModelVariables>).
+std::string variables(const std::string& vars, const std::string& structure = "<ModelStructure/>") {
+    return "<ModelVariables>\n" + vars + "\n</ModelVariables>\n" + structure;
+}
+
+const std::string time_var =
+    R"(<Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>)";
+
+const std::string good = document(
+    R"(<UnitDefinitions><Unit name="rad"><BaseUnit rad="1"/></Unit></UnitDefinitions>
+<TypeDefinitions><Float64Type name="Angle" unit="rad" min="-4" max="4"/></TypeDefinitions>
+<DefaultExperiment startTime="0" stopTime="2" stepSize="0.01"/>
+<ModelVariables>
+<Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
+<Float64 name="u" valueReference="1" causality="input" start="0.5" unit="rad" min="-1" max="1"/>
+<Int32 name="n" valueReference="2" causality="parameter" variability="fixed" start="3" min="0" max="10"/>
+<Boolean name="b" valueReference="3" causality="input" start="true"/>
+<String name="s" valueReference="4" causality="parameter" variability="fixed"><Start value="hello"/></String>
+<Float64 name="y" valueReference="10" causality="output" declaredType="Angle"/>
+<Float64 name="x" valueReference="11" causality="local"/>
+<Float64 name="der_x" valueReference="12" causality="local" derivative="11"/>
+</ModelVariables>
+<ModelStructure>
+<Output valueReference="10" dependencies="1 3"/>
+<ContinuousStateDerivative valueReference="12"/>
+<InitialUnknown valueReference="10"/>
+<InitialUnknown valueReference="11"/>
+<InitialUnknown valueReference="12"/>
+</ModelStructure>)",
+    R"(<CoSimulation modelIdentifier="m" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" hasEventMode="true" providesIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>)");
+
+struct collecting_sink : diagnostics_sink {
+    std::vector<diagnostic> all;
+    void report(const diagnostic& d) override { all.push_back(d); }
+};
+
+// Expects the master to refuse `text` with "display:line: ..." containing `fragment`.
+void expect_refused(const std::string& text, long line, const std::string& fragment) {
+    try {
+        parse_model_description_text(text, display);
+        ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const error& e) {
+        EXPECT_EQ(e.code(), errc::bad_model_description);
+        const std::string msg = e.what();
+        EXPECT_EQ(msg.rfind(display + ":" + std::to_string(line) + ": ", 0), 0u) << msg;
+        EXPECT_NE(msg.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << msg;
+    }
+}
+
+TEST(fmi3_model_description, reads_the_co_simulation_subset) {
+    collecting_sink sink;
+    const auto md = read_model_description_text(good, display, sink);
+    for (const auto& d : sink.all)
+        EXPECT_FALSE(d.fatal) << d.line << ": " << d.message;
+    EXPECT_TRUE(md.is_fmi3());
+    EXPECT_EQ(md.fmi_version, "3.0");
+    EXPECT_EQ(md.guid, "{t}"); // the instantiationToken
+    EXPECT_EQ(md.co_simulation.model_identifier, "m");
+    EXPECT_TRUE(md.co_simulation.can_handle_variable_communication_step_size);
+    EXPECT_TRUE(md.co_simulation.can_get_and_set_fmu_state);
+    EXPECT_TRUE(md.co_simulation.can_serialize_fmu_state);
+    EXPECT_EQ(md.experiment.step_size, 0.01);
+    EXPECT_EQ(md.experiment.stop_time, 2.0);
+    ASSERT_EQ(md.variables.size(), 8u);
+    const auto& t = md.variables[0];
+    EXPECT_EQ(t.causality_, causality::independent);
+    EXPECT_EQ(t.type, var_type::real);
+    const auto* u = md.find("u");
+    ASSERT_NE(u, nullptr);
+    EXPECT_EQ(u->type, var_type::real); // Float64 travels as the master's Real
+    EXPECT_EQ(u->start, value(0.5));
+    EXPECT_EQ(u->min, -1.0);
+    EXPECT_EQ(u->max, 1.0);
+    EXPECT_EQ(u->unit, "rad");
+    EXPECT_EQ(u->line, 9);
+    const auto* n = md.find("n");
+    ASSERT_NE(n, nullptr);
+    EXPECT_EQ(n->type, var_type::integer); // Int32 as Integer
+    EXPECT_EQ(n->start, value(3));
+    EXPECT_EQ(n->max, 10.0);
+    EXPECT_EQ(n->initial, initial_kind::exact);
+    EXPECT_EQ(md.find("b")->type, var_type::boolean);
+    EXPECT_EQ(md.find("b")->start, value(true));
+    EXPECT_EQ(md.find("b")->variability_, variability::discrete); // FMI 3.0's default for non-Float
+    EXPECT_EQ(md.find("s")->type, var_type::string);
+    EXPECT_EQ(md.find("s")->start, value(std::string("hello"))); // from <Start value=...>
+    const auto* y = md.find("y");
+    ASSERT_NE(y, nullptr);
+    EXPECT_EQ(y->unit, "rad"); // from the Float64Type
+    EXPECT_EQ(y->min, -4.0);
+    EXPECT_EQ(y->initial, initial_kind::calculated);
+    EXPECT_EQ(md.find("der_x")->derivative_of, md.index_of("x")); // derivative= a value reference
+    // <ModelStructure>: value references become the master's 1-based indices.
+    ASSERT_EQ(md.outputs.size(), 1u);
+    EXPECT_EQ(md.outputs[0].index, md.index_of("y"));
+    ASSERT_TRUE(md.outputs[0].dependencies.has_value());
+    EXPECT_EQ(*md.outputs[0].dependencies, (std::vector<std::size_t>{md.index_of("u"), md.index_of("b")}));
+    EXPECT_TRUE(md.output_depends_on(md.index_of("y"), md.index_of("u")));
+    EXPECT_FALSE(md.output_depends_on(md.index_of("y"), md.index_of("n")));
+    ASSERT_EQ(md.derivatives.size(), 1u);
+    EXPECT_EQ(md.derivatives[0].index, md.index_of("der_x"));
+    ASSERT_EQ(md.initial_unknowns.size(), 3u);
+    EXPECT_EQ(md.initial_unknowns[2].index, md.index_of("der_x"));
+    // The master's reader accepts it too.
+    EXPECT_NO_THROW(parse_model_description_text(good, display));
+}
+
+TEST(fmi3_model_description, an_output_without_dependencies_attribute_depends_on_everything) {
+    const auto md = parse_model_description_text(
+        document(variables(
+            time_var + "\n" +
+                R"(<Float64 name="u" valueReference="1" causality="input" start="0"/>
+<Float64 name="y" valueReference="2" causality="output"/>)",
+            R"(<ModelStructure><Output valueReference="2"/><Output valueReference="2" dependencies=""/></ModelStructure>)")),
+        display);
+    ASSERT_EQ(md.outputs.size(), 2u); // listed twice: a finding for check, not fatal
+    EXPECT_FALSE(md.outputs[0].dependencies.has_value());
+    EXPECT_TRUE(md.outputs[1].dependencies->empty());
+}
+
+struct refused_type {
+    const char* element;
+};
+
+class fmi3_refused_types : public ::testing::TestWithParam<refused_type> {};
+
+TEST_P(fmi3_refused_types, are_refused_naming_the_type_and_line) {
+    const std::string element = GetParam().element;
+    expect_refused(document(variables(time_var + "\n<" + element +
+                                      R"( name="v" valueReference="1" causality="local"/>)")),
+                   6, "FMI 3.0 " + element + " variables are not supported by flm-cosim yet");
+}
+
+INSTANTIATE_TEST_SUITE_P(every_type_but_float64_int32_boolean_string, fmi3_refused_types,
+                         ::testing::Values(refused_type{"Float32"}, refused_type{"Int8"},
+                                           refused_type{"UInt8"}, refused_type{"Int16"},
+                                           refused_type{"UInt16"}, refused_type{"UInt32"},
+                                           refused_type{"Int64"}, refused_type{"UInt64"},
+                                           refused_type{"Binary"}, refused_type{"Clock"},
+                                           refused_type{"Enumeration"}),
+                         [](const auto& p) { return std::string(p.param.element); });
+
+TEST(fmi3_model_description, refuses_arrays) {
+    expect_refused(document(variables(time_var + "\n" +
+                                      R"(<Float64 name="a" valueReference="1" causality="local" start="0 0">
+<Dimension start="2"/>
+</Float64>)")),
+                   7,
+                   "FMI 3.0 variable 'a': array variables (<Dimension>) are not supported by flm-cosim yet");
+}
+
+TEST(fmi3_model_description, refuses_aliases) {
+    expect_refused(document(variables(time_var + "\n" +
+                                      R"(<Float64 name="a" valueReference="1" causality="local">
+<Alias name="b"/>
+</Float64>)")),
+                   7, "<Alias> elements are not supported by flm-cosim yet");
+}
+
+TEST(fmi3_model_description, refuses_clocked_variables_and_states) {
+    expect_refused(
+        document(variables(time_var + "\n" +
+                           R"(<Float64 name="a" valueReference="1" causality="local" clocks="7"/>)")),
+        6, "variable 'a': clocked variables are not supported by flm-cosim yet");
+    expect_refused(
+        document(variables(time_var + "\n" + R"(<Float64 name="a" valueReference="1" causality="local"/>)",
+                           "<ModelStructure>\n<ClockedState valueReference=\"1\"/>\n</ModelStructure>")),
+        9, "FMI 3.0 clocked states (<ClockedState>) are not supported by flm-cosim yet");
+}
+
+TEST(fmi3_model_description, refuses_structural_parameters) {
+    expect_refused(
+        document(variables(
+            time_var + "\n" +
+            R"(<Int32 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="2"/>)")),
+        6, "variable 'n': structural parameters are not supported by flm-cosim yet");
+}
+
+TEST(fmi3_model_description, refuses_type_definitions_of_refused_types) {
+    expect_refused(
+        document("<TypeDefinitions>\n<Float32Type name=\"F\"/>\n</TypeDefinitions>\n" + variables(time_var)),
+        5, "FMI 3.0 <Float32Type> type definitions are not supported by flm-cosim yet");
+}
+
+TEST(fmi3_model_description, refuses_model_exchange_and_scheduled_execution_only) {
+    expect_refused(document(variables(time_var), R"(<ModelExchange modelIdentifier="m"/>)"), 2,
+                   "an FMI 3.0 Model Exchange FMU; flm-cosim imports FMI 3.0 Co-Simulation only");
+    expect_refused(document(variables(time_var), R"(<ScheduledExecution modelIdentifier="m"/>)"), 2,
+                   "an FMI 3.0 Scheduled Execution FMU; flm-cosim imports FMI 3.0 Co-Simulation only");
+}
+
+TEST(fmi3_model_description, requires_the_instantiation_token) {
+    expect_refused(document(variables(time_var), R"(<CoSimulation modelIdentifier="m"/>)",
+                            R"(fmiVersion="3.0" modelName="m" guid="{g}")"),
+                   2, "lacks the required attribute 'instantiationToken'");
+}
+
+TEST(fmi3_model_description, refuses_shared_value_references) {
+    expect_refused(
+        document(variables(time_var + "\n" + R"(<Float64 name="a" valueReference="1" causality="local"/>
+<Int32 name="b" valueReference="1" causality="local"/>)")),
+        7, "variable 'b' has the valueReference 1 of 'a' (FMI 3.0 value references are unique)");
+}
+
+TEST(fmi3_model_description, refuses_unknown_value_references_in_model_structure) {
+    expect_refused(
+        document(variables(time_var + "\n" + R"(<Float64 name="y" valueReference="1" causality="output"/>)",
+                           "<ModelStructure>\n<Output valueReference=\"9\"/>\n</ModelStructure>")),
+        9, "valueReference 9 is not a variable's");
+    expect_refused(
+        document(variables(
+            time_var + "\n" + R"(<Float64 name="y" valueReference="1" causality="output"/>)",
+            "<ModelStructure>\n<Output valueReference=\"1\" dependencies=\"0 5\"/>\n</ModelStructure>")),
+        9, "dependency: valueReference 5 is not a variable's");
+}
+
+TEST(fmi3_model_description, fmi2_elements_are_not_fmi3_ones) {
+    expect_refused(
+        document("<ModelVariables>\n<ScalarVariable name=\"x\" "
+                 "valueReference=\"1\"><Real/></ScalarVariable>\n</ModelVariables>\n<ModelStructure/>"),
+        5, "unexpected <ScalarVariable> in <ModelVariables>");
+}
+
+TEST(fmi3_model_description, check_reads_fmi3_as_one_version_finding) {
+    // `check` has FMI 2.0 rules only: one MD-002 finding and nothing else read.
+    collecting_sink sink;
+    reader_options fmi2_only;
+    fmi2_only.fmi3 = false;
+    const auto md = read_model_description_text(good, display, sink, fmi2_only);
+    ASSERT_EQ(sink.all.size(), 1u);
+    EXPECT_EQ(std::string(sink.all[0].violated->id), "MD-002");
+    EXPECT_EQ(sink.all[0].message, "fmiVersion is '3.0', not '2.0'");
+    EXPECT_TRUE(md.is_fmi3());
+    EXPECT_TRUE(md.variables.empty());
+}
+
+TEST(fmi3_model_description, other_versions_are_still_refused) {
+    expect_refused(document(variables(time_var), R"(<CoSimulation modelIdentifier="m"/>)",
+                            R"(fmiVersion="4.0" modelName="m" instantiationToken="{t}")"),
+                   2, "fmiVersion is '4.0', not '2.0' or '3.0'");
+}
+
+} // namespace
