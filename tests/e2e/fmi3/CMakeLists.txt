@@ -26,6 +26,7 @@ target_compile_definitions(flm_fmi3_e2e_tests PRIVATE
   FLM_FMU_DIR="${FLM_FMU_OUTPUT_DIR}"
   FLM_FIXTURE_DIR="${FLM_FIXTURE_DIR}"
   FLM_FMI3_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
+  FLM_PAPER_SSP_DIR="${FLM_PAPER_SSP_DIR}"
   FLM_PAPER_EXAMPLE_SSD="${PROJECT_SOURCE_DIR}/examples/paper/LQR_L050_nodist.ssd")
 add_dependencies(flm_fmi3_e2e_tests flm-cosim flm_master_fixtures flm_fmi3_fixtures flm_paper_ssp
   flm_plant_fmu3 flm_lqr_fmu3 flm_pd_fmu3 flm_pd_hinf_fmu3 flm_hinf_designed_fmu3 flm_step_fmu3)

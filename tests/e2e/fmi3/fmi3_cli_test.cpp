@@ -111,6 +111,17 @@ TEST_F(fmi3_cli, run_all_fmi3_and_mixed_systems_match_the_all_fmi2_system) {
     EXPECT_EQ(read_file(path("iso.csv")), reference);
 }
 
+TEST_F(fmi3_cli, sweep_on_the_fmi3_systems_gives_the_fmi2_table) {
+    const std::string ssp = "LQR_L050_dist.ssp";
+    const std::string args = " --vary plant.L=0.5:0.7:3 --jobs 2 --stop-time 2.5";
+    const auto a = run("sweep '" FLM_PAPER_SSP_DIR "/" + ssp + "'" + args + " --out s2");
+    ASSERT_EQ(a.code, 0) << a.err;
+    const auto b = run("sweep '" FLM_PAPER_SSP_DIR "/fmi3/" + ssp + "'" + args + " --out s3");
+    ASSERT_EQ(b.code, 0) << b.err;
+    EXPECT_EQ(csv("s3/sweep.csv").size(), 4u); // header and three runs
+    EXPECT_EQ(read_file(path("s3/sweep.csv")), read_file(path("s2/sweep.csv")));
+}
+
 TEST_F(fmi3_cli, trace_shows_the_fmi3_calls) {
     const auto r = run("simulate " + fmu3("flm_step") +
                        " --stop-time 0.002 --step-size 0.001 --trace-fmi "
