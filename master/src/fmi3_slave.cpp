@@ -21,25 +21,12 @@ void fmi3_logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String cate
     if (ctx == nullptr)
         return;
     try {
-        const std::string text = message != nullptr ? message : "(null)";
-        log_level level = log_level::info;
-        if (status == fmi3Warning)
-            level = log_level::warning;
-        else if (status == fmi3Error || status == fmi3Fatal || status == fmi3Discard)
-            level = log_level::error;
-        if (level == log_level::error)
-            ctx->last_error = text;
-        if ((status == fmi3Error || status == fmi3Fatal) && ctx->first_error_call.empty()) {
-            ctx->first_error_call = ctx->call;
-            ctx->first_error = text;
-        }
-        if (level > ctx->threshold)
-            return;
-        std::string line = ctx->instance + " [" + fmi3_status_name(status) + "]";
-        if (category != nullptr && *category != '\0')
-            line += std::string(" ") + category;
-        line += ": " + text;
-        ctx->sink(level, line);
+        const log_level level = status == fmi3Warning ? log_level::warning
+                                : status == fmi3Error || status == fmi3Fatal || status == fmi3Discard
+                                    ? log_level::error
+                                    : log_level::info;
+        log_message(*ctx, level, status == fmi3Error || status == fmi3Fatal, fmi3_status_name(status),
+                    nullptr, category, message != nullptr ? message : "(null)");
     } catch (...) {
         // A logger must never throw into the FMU's C code.
     }
@@ -49,29 +36,12 @@ const char* boolean_name(fmi3Boolean b) {
     return b ? "fmi3True" : "fmi3False";
 }
 
-class fmi3_slave final : public slave {
+class fmi3_slave final : public slave_common {
 public:
     fmi3_slave(std::shared_ptr<const fmu> f, std::string instance_name, const slave_options& options)
-        : fmu_(std::move(f)), fn_(fmu_->library3().functions()), md_(fmu_->description()),
-          name_(std::move(instance_name)), trace_(options.trace_fmi), trace_sink_(options.trace_sink) {
-        log_.instance = name_;
-        log_.threshold = options.level;
-        log_.sink = options.log_sink ? options.log_sink : [](log_level, const std::string& line) {
-            std::cerr << line << '\n';
-        };
-        if (!trace_sink_)
-            trace_sink_ = [](const std::string& line) {
-                std::cout << line << '\n' << std::flush;
-            };
-        if (md_.co_simulation.can_be_instantiated_only_once_per_process) {
-            if (!register_only_instance(md_.guid))
-                throw fmu_error(
-                    errc::model_error, name_, "fmi3InstantiateCoSimulation", 0.0,
-                    "FMU '" + md_.model_name + "' (" + fmu_->file().string() +
-                        ") declares canBeInstantiatedOnlyOncePerProcess and is already instantiated "
-                        "in this process");
-            once_registered_ = true;
-        }
+        : slave_common(std::move(f), std::move(instance_name), options, "fmi3",
+                       "fmi3InstantiateCoSimulation"),
+          fn_(fmu_->library3().functions()) {
         // FMI 3.0: the resources folder as a native path with a trailing separator.
         const std::string resources = std::filesystem::absolute(fmu_->root() / "resources").string() + "/";
         const fmi3Boolean logging_on = options.level >= log_level::debug;
@@ -87,12 +57,10 @@ public:
                 ", eventModeUsed=fmi3False, earlyReturnAllowed=fmi3False, nRequiredIntermediateVariables=0, "
                 "intermediateUpdate=NULL) -> " +
                 (instance_ != nullptr ? "instance" : "NULL"));
-        if (instance_ == nullptr) {
-            release_once();
+        if (instance_ == nullptr) // the registration ends in ~slave_common
             throw fmu_error(errc::model_error, name_, "fmi3InstantiateCoSimulation", 0.0,
                             "returned NULL for " + fmu_->file().string() +
                                 (log_.last_error.empty() ? std::string() : ": " + log_.last_error));
-        }
     }
 
     // fmi3Terminate only from Step Mode (also after a step that asked to end the simulation); an
@@ -111,14 +79,10 @@ public:
             if (trace_)
                 trace("fmi3FreeInstance()");
         }
-        release_once();
     }
 
     fmi3_slave(const fmi3_slave&) = delete;
     fmi3_slave& operator=(const fmi3_slave&) = delete;
-
-    const std::string& name() const override { return name_; }
-    const model_description& description() const override { return md_; }
 
     // FMI 3.0 has no fmi3SetupExperiment: the times go to fmi3EnterInitializationMode.
     void setup_experiment(double start, std::optional<double> stop,
@@ -240,18 +204,6 @@ public:
 private:
     enum class state { instantiated, initialization, step_mode, terminated, error, fatal };
 
-    bool gather_reals(std::span<const std::size_t> indices) {
-        if (trace_)
-            return false;
-        vr_scratch_.resize(indices.size());
-        for (std::size_t k = 0; k < indices.size(); ++k) {
-            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real)
-                return false;
-            vr_scratch_[k] = md_.variables[indices[k]].vr;
-        }
-        return true;
-    }
-
     void get_one(const scalar_variable& v, value& out) {
         const fmi3ValueReference vr = v.vr;
         switch (v.type) {
@@ -321,13 +273,6 @@ private:
         }
     }
 
-    template <class T> const T& expect(const value& x, const scalar_variable& v) const {
-        if (!std::holds_alternative<T>(x))
-            throw error(errc::usage, name_ + "." + v.name + ": value '" + to_string(x) + "' is not of type " +
-                                         to_string(v.type));
-        return std::get<T>(x);
-    }
-
     /// One get or set of one variable: traced when asked (`values` formats the value, only then),
     /// then checked. Arguments are evaluated before the call, so log_.call names it afterwards.
     template <class Values> void call(const char* fn, fmi3Status s, fmi3ValueReference vr, Values&& values) {
@@ -337,16 +282,6 @@ private:
             trace(std::string(fn) + "(vr=[" + std::to_string(vr) + "], nvr=1) -> " + fmi3_status_name(s) +
                   " value=[" + values() + "]");
         check(s, fn);
-    }
-
-    void trace(const std::string& call) const { trace_sink_("[fmi3] " + name_ + ": " + call); }
-
-    [[noreturn]] void fail(const char* fn, const std::string& what) {
-        if (!log_.first_error_call.empty() && log_.first_error_call != fn)
-            throw fmu_error(errc::model_error, name_, log_.first_error_call, time_,
-                            "logged an error but returned fmi3OK or fmi3Warning: " + log_.first_error + " (" +
-                                fn + " then " + what + ")");
-        throw fmu_error(errc::model_error, name_, fn, time_, what);
     }
 
     // The one place where fmi3Status becomes an exception, and the state the FMU is then in.
@@ -374,27 +309,11 @@ private:
         fail(fn, "returned the invalid status " + std::to_string(static_cast<int>(s)));
     }
 
-    void release_once() {
-        if (once_registered_) {
-            release_only_instance(md_.guid);
-            once_registered_ = false;
-        }
-    }
-
-    std::shared_ptr<const fmu> fmu_;
     const fmi3_functions& fn_;
-    const model_description& md_;
-    std::string name_;
-    bool trace_;
-    std::function<void(const std::string&)> trace_sink_;
-    log_context log_;
     fmi3Instance instance_ = nullptr;
     state state_ = state::instantiated;
-    bool once_registered_ = false;
-    double time_ = 0.0;
     std::optional<double> stop_, tolerance_;
-    std::vector<fmi3ValueReference> vr_scratch_;
-    std::vector<fmi3Float64> real_scratch_;
+    std::vector<fmi3Float64> real_scratch_; // reused by get/set
 };
 
 } // namespace

@@ -108,33 +108,84 @@ void fmu_logger(fmi2ComponentEnvironment env, fmi2String instance_name, fmi2Stat
     try {
         std::va_list args;
         va_start(args, message);
-        std::string text = format_fmu_message(message, args);
+        const std::string text = format_fmu_message(message, args);
         va_end(args);
-        log_level level = log_level::info;
-        if (status == fmi2Warning)
-            level = log_level::warning;
-        else if (status == fmi2Error || status == fmi2Fatal || status == fmi2Discard)
-            level = log_level::error;
-        if (level == log_level::error)
-            ctx->last_error = text;
-        if ((status == fmi2Error || status == fmi2Fatal) && ctx->first_error_call.empty()) {
-            ctx->first_error_call = ctx->call;
-            ctx->first_error = text;
-        }
-        if (level > ctx->threshold)
-            return;
-        std::string line =
-            std::string(instance_name != nullptr && *instance_name != '\0' ? instance_name
-                                                                           : ctx->instance.c_str()) +
-            " [" + fmi2_status_name(status) + "]";
-        if (category != nullptr && *category != '\0')
-            line += std::string(" ") + category;
-        line += ": " + text;
-        ctx->sink(level, line);
+        const log_level level = status == fmi2Warning ? log_level::warning
+                                : status == fmi2Error || status == fmi2Fatal || status == fmi2Discard
+                                    ? log_level::error
+                                    : log_level::info;
+        detail::log_message(*ctx, level, status == fmi2Error || status == fmi2Fatal, fmi2_status_name(status),
+                            instance_name, category, text);
     } catch (...) {
         // A logger must never throw into the FMU's C code.
     }
 }
+
+} // namespace
+
+void detail::log_message(log_context& ctx, log_level level, bool error_status, const char* status_name,
+                         const char* instance_name, const char* category, const std::string& text) noexcept {
+    try {
+        if (level == log_level::error)
+            ctx.last_error = text;
+        if (error_status && ctx.first_error_call.empty()) {
+            ctx.first_error_call = ctx.call;
+            ctx.first_error = text;
+        }
+        if (level > ctx.threshold)
+            return;
+        std::string line =
+            std::string(instance_name != nullptr && *instance_name != '\0' ? instance_name
+                                                                           : ctx.instance.c_str()) +
+            " [" + status_name + "]";
+        if (category != nullptr && *category != '\0')
+            line += std::string(" ") + category;
+        line += ": " + text;
+        ctx.sink(level, line);
+    } catch (...) {
+        // Called from an FMU's log callback: nothing may escape into its C code.
+    }
+}
+
+detail::slave_common::slave_common(std::shared_ptr<const fmu> f, std::string instance_name,
+                                   const slave_options& options, const char* fmi, const char* instantiate_fn)
+    : fmu_(std::move(f)), md_(fmu_->description()), name_(std::move(instance_name)), fmi_(fmi),
+      trace_(options.trace_fmi), trace_sink_(options.trace_sink) {
+    log_.instance = name_;
+    log_.threshold = options.level;
+    log_.sink = options.log_sink ? options.log_sink : [](log_level, const std::string& line) {
+        std::cerr << line << '\n';
+    };
+    if (!trace_sink_)
+        trace_sink_ = [](const std::string& line) {
+            std::cout << line << '\n' << std::flush;
+        };
+    if (md_.co_simulation.can_be_instantiated_only_once_per_process) {
+        if (!register_only_instance(md_.guid))
+            throw fmu_error(errc::model_error, name_, instantiate_fn, 0.0,
+                            "FMU '" + md_.model_name + "' (" + fmu_->file().string() +
+                                ") declares canBeInstantiatedOnlyOncePerProcess and is already instantiated "
+                                "in this process");
+        once_registered_ = true;
+    }
+}
+
+void detail::slave_common::release_once() {
+    if (once_registered_) {
+        release_only_instance(md_.guid);
+        once_registered_ = false;
+    }
+}
+
+void detail::slave_common::fail(const char* fn, const std::string& what) {
+    if (!log_.first_error_call.empty() && log_.first_error_call != fn)
+        throw fmu_error(errc::model_error, name_, log_.first_error_call, time_,
+                        "logged an error but returned " + std::string(fmi_) + "OK or " + fmi_ +
+                            "Warning: " + log_.first_error + " (" + fn + " then " + what + ")");
+    throw fmu_error(errc::model_error, name_, fn, time_, what);
+}
+
+namespace {
 
 std::string join_vrs(std::span<const value_reference> vrs) {
     std::string s = "[";
@@ -143,29 +194,11 @@ std::string join_vrs(std::span<const value_reference> vrs) {
     return s + "]";
 }
 
-class fmu_slave final : public slave {
+class fmu_slave final : public detail::slave_common {
 public:
     fmu_slave(std::shared_ptr<const fmu> f, std::string instance_name, const slave_options& options)
-        : fmu_(std::move(f)), fn_(fmu_->library().functions()), md_(fmu_->description()),
-          name_(std::move(instance_name)), trace_(options.trace_fmi), trace_sink_(options.trace_sink) {
-        log_.instance = name_;
-        log_.threshold = options.level;
-        log_.sink = options.log_sink ? options.log_sink : [](log_level, const std::string& line) {
-            std::cerr << line << '\n';
-        };
-        if (!trace_sink_)
-            trace_sink_ = [](const std::string& line) {
-                std::cout << line << '\n' << std::flush;
-            };
-        if (md_.co_simulation.can_be_instantiated_only_once_per_process) {
-            if (!detail::register_only_instance(md_.guid))
-                throw fmu_error(
-                    errc::model_error, name_, "fmi2Instantiate", 0.0,
-                    "FMU '" + md_.model_name + "' (" + fmu_->file().string() +
-                        ") declares canBeInstantiatedOnlyOncePerProcess and is already instantiated "
-                        "in this process");
-            once_registered_ = true;
-        }
+        : slave_common(std::move(f), std::move(instance_name), options, "fmi2", "fmi2Instantiate"),
+          fn_(fmu_->library().functions()) {
         const std::string uri = file_uri(std::filesystem::absolute(fmu_->root() / "resources"));
         const fmi2Boolean logging_on = options.level >= log_level::debug ? fmi2True : fmi2False;
         log_.call = "fmi2Instantiate";
@@ -177,12 +210,10 @@ public:
                   "\", functions=" + "{calloc, free, stepFinished=NULL}" +
                   ", visible=fmi2False, loggingOn=" + (logging_on ? "fmi2True" : "fmi2False") + ") -> " +
                   (component_ != nullptr ? "instance" : "NULL"));
-        if (component_ == nullptr) {
-            release_once();
+        if (component_ == nullptr) // the registration ends in ~slave_common
             throw fmu_error(errc::model_error, name_, "fmi2Instantiate", 0.0,
                             "returned NULL for " + fmu_->file().string() +
                                 (log_.last_error.empty() ? std::string() : ": " + log_.last_error));
-        }
     }
 
     // The FMI 2.0 co-simulation state machine (section 4.2.4): fmi2Terminate only from Step Complete or
@@ -201,11 +232,10 @@ public:
             if (trace_)
                 trace("fmi2FreeInstance()");
         }
-        release_once();
     }
 
-    const std::string& name() const override { return name_; }
-    const model_description& description() const override { return md_; }
+    fmu_slave(const fmu_slave&) = delete;
+    fmu_slave& operator=(const fmu_slave&) = delete;
 
     void setup_experiment(double start, std::optional<double> stop,
                           std::optional<double> tolerance) override {
@@ -340,20 +370,6 @@ private:
         return (s == fmi2OK || s == fmi2Warning) && terminated != fmi2False;
     }
 
-    /// True when not tracing and every variable is a Real; then vr_scratch_ holds their value
-    /// references. (Out-of-range indices are refused by the one-at-a-time path.)
-    bool gather_reals(std::span<const std::size_t> indices) {
-        if (trace_)
-            return false;
-        vr_scratch_.resize(indices.size());
-        for (std::size_t k = 0; k < indices.size(); ++k) {
-            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real)
-                return false;
-            vr_scratch_[k] = md_.variables[indices[k]].vr;
-        }
-        return true;
-    }
-
     [[gnu::noinline]] void get_one(const scalar_variable& v, value& out) { // kept out of the hot loop
         const value_reference vr = v.vr;
         const std::span<const value_reference> vrs(&vr, 1);
@@ -430,15 +446,6 @@ private:
         }
     }
 
-    template <class T> const T& expect(const value& x, const scalar_variable& v) const {
-        if (!std::holds_alternative<T>(x))
-            throw error(errc::usage, name_ + "." + v.name + ": value '" + to_string(x) + "' is not of type " +
-                                         to_string(v.type));
-        return std::get<T>(x);
-    }
-
-    void trace(const std::string& call) const { trace_sink_("[fmi2] " + name_ + ": " + call); }
-
     // The fast path of every get and set: fmi2OK without tracing returns at once. `values` formats
     // the values for the trace, and is called only when tracing (a transfer sweep must not format
     // numbers nobody reads).
@@ -469,16 +476,6 @@ private:
         check(s, fn);
     }
 
-    /// Throws for the failed call `fn`. When the FMU had logged an error during an earlier call that it
-    /// reported as successful, that call is the one named: it is where things went wrong first.
-    [[noreturn]] void fail(const char* fn, const std::string& what) {
-        if (!log_.first_error_call.empty() && log_.first_error_call != fn)
-            throw fmu_error(errc::model_error, name_, log_.first_error_call, time_,
-                            "logged an error but returned fmi2OK or fmi2Warning: " + log_.first_error + " (" +
-                                fn + " then " + what + ")");
-        throw fmu_error(errc::model_error, name_, fn, time_, what);
-    }
-
     // The one place where fmi2Status becomes an exception, and the state the FMU is then in. fmi2OK
     // returns before any string is made.
     void check(fmi2Status s, const char* fn) {
@@ -507,29 +504,12 @@ private:
         fail(fn, "returned the invalid status " + std::to_string(static_cast<int>(s)));
     }
 
-    void release_once() {
-        if (once_registered_) {
-            detail::release_only_instance(md_.guid);
-            once_registered_ = false;
-        }
-    }
-
-    std::shared_ptr<const fmu> fmu_;
     const fmi2_functions& fn_;
-    const model_description& md_;
-    std::string name_;
-    bool trace_;
-    std::function<void(const std::string&)> trace_sink_;
-    log_context log_;
     // FMI 2.0: the callback struct must outlive the instance.
     const fmi2CallbackFunctions callbacks_{fmu_logger, std::calloc, std::free, nullptr, &log_};
     fmi2Component component_ = nullptr;
     state state_ = state::instantiated;
-    bool once_registered_ = false;
-    double time_ = 0.0;
-    // Reused by get/set so that a transfer sweep allocates nothing.
-    std::vector<value_reference> vr_scratch_;
-    std::vector<fmi2Real> real_scratch_;
+    std::vector<fmi2Real> real_scratch_; // reused by get/set
 };
 
 } // namespace

@@ -4,8 +4,12 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
+#include <variant>
+#include <vector>
 
+#include "flm/master/errors.hpp"
 #include "flm/master/slave.hpp"
 
 namespace flm::master::detail {
@@ -27,6 +31,72 @@ struct log_context {
     // call that failed first.
     std::string first_error_call;
     std::string first_error;
+};
+
+/// What an FMU's log callback does with one message of `status` (named `status_name`; `level` is
+/// its level, `error_status` whether it is Error or Fatal): remembered as the last error, or as the
+/// first one, and written to the sink when the threshold lets it through. Never throws.
+void log_message(log_context& ctx, log_level level, bool error_status, const char* status_name,
+                 const char* instance_name, const char* category, const std::string& text) noexcept;
+
+/// What the FMI 2.0 and the FMI 3.0 slave share: the instance's names and sinks, the logger's
+/// context, the once-per-process registration, the checks of values and the one place where a
+/// failed call becomes an exception.
+class slave_common : public slave {
+public:
+    const std::string& name() const override { return name_; }
+    const model_description& description() const override { return md_; }
+    slave_common(const slave_common&) = delete;
+    slave_common& operator=(const slave_common&) = delete;
+
+protected:
+    /// `fmi` is "fmi2" or "fmi3": the prefix of trace lines and of status names in messages.
+    /// Throws fmu_error (from `instantiate_fn`) for a second live instance of an FMU that declares
+    /// canBeInstantiatedOnlyOncePerProcess.
+    slave_common(std::shared_ptr<const fmu> f, std::string instance_name, const slave_options& options,
+                 const char* fmi, const char* instantiate_fn);
+    ~slave_common() override { release_once(); }
+
+    void release_once();
+    void trace(const std::string& call) const {
+        std::string line = "["; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+        line.append(fmi_).append("] ").append(name_).append(": ").append(call);
+        trace_sink_(line);
+    }
+    /// A usage error when `x` is not a T (`v`'s type).
+    template <class T> const T& expect(const value& x, const scalar_variable& v) const {
+        if (!std::holds_alternative<T>(x))
+            throw error(errc::usage, name_ + "." + v.name + ": value '" + to_string(x) + "' is not of type " +
+                                         to_string(v.type));
+        return std::get<T>(x);
+    }
+    /// Throws for the failed call `fn`. When the FMU had logged an error during an earlier call that
+    /// it reported as successful, that call is the one named: it is where things went wrong first.
+    [[noreturn]] void fail(const char* fn, const std::string& what);
+    /// True when not tracing and every variable is a Real; then vr_scratch_ holds their value
+    /// references. (Out-of-range indices are refused by the one-at-a-time path.)
+    bool gather_reals(std::span<const std::size_t> indices) {
+        if (trace_)
+            return false;
+        vr_scratch_.resize(indices.size());
+        for (std::size_t k = 0; k < indices.size(); ++k) {
+            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real)
+                return false;
+            vr_scratch_[k] = md_.variables[indices[k]].vr;
+        }
+        return true;
+    }
+
+    std::shared_ptr<const fmu> fmu_;
+    const model_description& md_;
+    std::string name_;
+    const char* fmi_;
+    bool trace_;
+    std::function<void(const std::string&)> trace_sink_;
+    log_context log_;
+    bool once_registered_ = false;
+    double time_ = 0.0;
+    std::vector<value_reference> vr_scratch_; ///< reused by get/set: a transfer sweep allocates nothing
 };
 
 /// The FMI 3.0 co-simulation slave (fmi3_slave.cpp): the only code that sees fmi3Status.
