@@ -1,4 +1,4 @@
-# flm-cosim on FMI 3.0 FMUs (labels e2e, fmi3): info, simulate, run, --isolate, check and paper --fmi 3
+# flm-cosim on FMI 3.0 FMUs (labels e2e, and fmi3 from the folder that adds this one): info, simulate, run, --isolate, check and paper --fmi 3
 # on build/fmus/fmi3, mixed FMI 2.0 / 3.0 systems, and the foreign-style C fixture stair_stop3 (an
 # FMI 3.0 model that asks to stop), zipped here like the FMI 2.0 fixtures.
 add_library(fixture_stair_stop3 MODULE stair_stop3/stair_stop3.c)
@@ -30,4 +30,4 @@ target_compile_definitions(flm_fmi3_e2e_tests PRIVATE
   FLM_PAPER_EXAMPLE_SSD="${PROJECT_SOURCE_DIR}/examples/paper/LQR_L050_nodist.ssd")
 add_dependencies(flm_fmi3_e2e_tests flm-cosim flm_master_fixtures flm_fmi3_fixtures flm_paper_ssp
   flm_plant_fmu3 flm_lqr_fmu3 flm_pd_fmu3 flm_pd_hinf_fmu3 flm_hinf_designed_fmu3 flm_step_fmu3)
-gtest_discover_tests(flm_fmi3_e2e_tests PROPERTIES LABELS "e2e;fmi3" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(flm_fmi3_e2e_tests TEST_PREFIX "e2e." PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)

@@ -143,27 +143,19 @@ TEST(fmi3_model_description, an_output_without_dependencies_attribute_depends_on
     EXPECT_TRUE(md.outputs[1].dependencies->empty());
 }
 
-struct refused_type {
-    const char* element;
-};
-
-class fmi3_refused_types : public ::testing::TestWithParam<refused_type> {};
+class fmi3_refused_types : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(fmi3_refused_types, are_refused_naming_the_type_and_line) {
-    const std::string element = GetParam().element;
+    const std::string element = GetParam();
     expect_refused(document(variables(time_var + "\n<" + element +
                                       R"( name="v" valueReference="1" causality="local"/>)")),
                    6, "FMI 3.0 " + element + " variables are not supported by flm-cosim yet");
 }
 
 INSTANTIATE_TEST_SUITE_P(every_type_but_float64_int32_boolean_string, fmi3_refused_types,
-                         ::testing::Values(refused_type{"Float32"}, refused_type{"Int8"},
-                                           refused_type{"UInt8"}, refused_type{"Int16"},
-                                           refused_type{"UInt16"}, refused_type{"UInt32"},
-                                           refused_type{"Int64"}, refused_type{"UInt64"},
-                                           refused_type{"Binary"}, refused_type{"Clock"},
-                                           refused_type{"Enumeration"}),
-                         [](const auto& p) { return std::string(p.param.element); });
+                         ::testing::Values("Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32", "Int64",
+                                           "UInt64", "Binary", "Clock", "Enumeration"),
+                         [](const auto& p) { return p.param; });
 
 TEST(fmi3_model_description, refuses_arrays) {
     expect_refused(document(variables(time_var + "\n" +
