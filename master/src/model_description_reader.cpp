@@ -1,12 +1,14 @@
 // The model-description reader: modelDescription.xml (FMI 2.0, or the FMI 3.0 co-simulation subset
 // that flm-cosim imports) → model_description, every violation of model_description_rules() reported
-// to a sink. An FMI 3.0 document goes through the same walk; its branches (variables named by their
-// type element, value references in <ModelStructure>, <Start> children of Strings) are marked
-// "FMI 3.0", and what the master cannot import is a fatal MD-002 finding naming the feature. The XML is read
-// safely into a compact tree (xml_tree: no DTD, no network); then every element is walked. Each finding says
-// whether it is fatal: whether the master, an importer that runs anyone's FMU, must refuse the
-// description (a value it cannot read, a name it cannot resolve) or can live with it (an output
-// missing from <Outputs>, a start value outside [min, max]), which only `check` reports.
+// to a sink. The XML is read safely into a compact tree (xml_tree: no DTD, no network); then every
+// element is walked. Each finding says whether it is fatal: whether the master, an importer that
+// runs anyone's FMU, must refuse the description (a value it cannot read, a name it cannot resolve)
+// or can live with it (an output missing from <Outputs>, a start value outside [min, max]), which
+// only `check` reports.
+//
+// An FMI 3.0 document goes through the same walk; its branches (variables named by their type
+// element, value references in <ModelStructure>, <Start> children of Strings) are marked "FMI 3.0",
+// and what the master cannot import is a fatal MD-002 finding naming the feature.
 //
 // Every step is O(n log n) or better in the number of variables and dependencies.
 
@@ -1046,6 +1048,10 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
     std::size_t previous = 0;
     const std::string where = "<" + list_name + ">";
     for (const xml_element u : items) {
+        if (!fmi3_ && u.name() != "Unknown") {
+            add("MD-007", u, "unexpected <" + text(u.name()) + "> in " + where, true);
+            continue;
+        }
         std::size_t index = 0;
         if (fmi3_) {
             auto vr_text = required(u, "valueReference", where);
@@ -1196,12 +1202,8 @@ void description_reader::structure(xml_element n) {
         auto& items = slot == &outputs       ? output_items
                       : slot == &derivatives ? derivative_items
                                              : initial_items;
-        for (const xml_element u : c.children()) {
-            if (u.name() == "Unknown")
-                items.push_back(u);
-            else
-                add("MD-007", u, "unexpected <" + text(u.name()) + "> in <" + text(c.name()) + ">", true);
-        }
+        for (const xml_element u : c.children()) // elements other than <Unknown>: findings of unknowns()
+            items.push_back(u);
     }
     if (fmi3_) {
         outputs = output_items.empty() ? xml_element() : output_items.front();
