@@ -75,7 +75,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                                                         "(fmi2CoSimulation = 1) only");
             return nullptr;
         }
-        return instance::create(std::move(request));
+        return instance::create(request);
     } catch (...) {
         return nullptr; // out of memory before a logger could be set up
     }

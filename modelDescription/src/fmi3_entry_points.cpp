@@ -148,7 +148,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
                     "(providesIntermediateUpdate=\"false\")");
             return nullptr;
         }
-        return instance::create(std::move(request));
+        return instance::create(request);
     } catch (...) {
         return nullptr; // out of memory before a logger could be set up
     }
