@@ -1,5 +1,11 @@
 # Tests of flm_check (`flm-cosim check`): one generated broken fixture per rule (label unit), our
 # FMUs and the foreign-style fixtures clean, and the CLI (label e2e).
+# 1 in a sanitizer tree (FLM_SANITIZE set), else 0: some expectations differ there.
+if(FLM_SANITIZE)
+  set(flm_sanitized 1)
+else()
+  set(flm_sanitized 0)
+endif()
 set(check_ids check_good check_no_dostep check_bad_version check_null_instance check_fail_init
     check_fail_step check_fail_late check_nan_output check_fail_terminate check_discard check_counter)
 set(check_lib_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
@@ -46,7 +52,8 @@ add_executable(flm_check_tests check_rules_test.cpp platform_test.cpp)
 target_include_directories(flm_check_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/master)
 target_link_libraries(flm_check_tests PRIVATE flm_check GTest::gtest_main flm_warnings)
 target_compile_definitions(flm_check_tests PRIVATE ${check_definitions}
-  $<$<TARGET_EXISTS:flm_master_fixtures>:FLM_HAVE_MASTER_FIXTURES>)
+  $<$<TARGET_EXISTS:flm_master_fixtures>:FLM_HAVE_MASTER_FIXTURES>
+  FLM_CHECK_SANITIZED=${flm_sanitized})
 add_dependencies(flm_check_tests ${check_libs} ${check_fmu_targets})
 if(TARGET flm_master_fixtures)
   add_dependencies(flm_check_tests flm_master_fixtures)

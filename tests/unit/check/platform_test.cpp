@@ -75,13 +75,17 @@ TEST(elf_reader, reads_a_real_shared_library_of_this_host) {
     EXPECT_TRUE(img.is_64bit);
     EXPECT_TRUE(img.shared_library);
     EXPECT_NE(std::find(img.exports.begin(), img.exports.end(), "fmi2DoStep"), img.exports.end());
-    // calloc and free come from libc with a GLIBC_2.x version (2.2.5 on x86-64).
+    // calloc comes from libc with a GLIBC_2.x version (2.2.5 on x86-64). In a sanitizer tree the
+    // library is linked against the sanitizer's runtime, which provides calloc without a version
+    // (so no version need lists it): there only the version table itself is checked.
+    EXPECT_TRUE(img.has_version_table);
     bool calloc_versioned = false;
     for (const auto& n : img.needs)
         for (const auto& s : n.symbols)
             calloc_versioned |=
                 s == "calloc" && n.library == "libc.so.6" && n.version.rfind("GLIBC_2.", 0) == 0;
-    EXPECT_TRUE(calloc_versioned);
+    if (FLM_CHECK_SANITIZED == 0)
+        EXPECT_TRUE(calloc_versioned);
 }
 
 TEST(glibc_version, parses_versions_and_refuses_other_text) {

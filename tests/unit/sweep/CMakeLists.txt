@@ -1,5 +1,11 @@
 # Parameter sweeps (label sweep): the library's pure parts (grid, samples, shards, table,
 # manifest, merge) and `flm-cosim sweep` / `merge` end to end on flm_step + flm_test_lag.
+# 1 in a sanitizer tree (FLM_SANITIZE set), else 0: some expectations differ there.
+if(FLM_SANITIZE)
+  set(flm_sanitized 1)
+else()
+  set(flm_sanitized 0)
+endif()
 if(NOT TARGET flm_sweep)
   message(STATUS "tests/unit/sweep: skipped (needs master/sweep)")
   return()
@@ -16,7 +22,8 @@ target_include_directories(flm_sweep_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/mas
 target_compile_definitions(flm_sweep_cli_tests PRIVATE
   FLM_COSIM="$<TARGET_FILE:flm-cosim>"
   FLM_FMU_DIR="${FLM_FMU_OUTPUT_DIR}"
-  FLM_FIXTURE_DIR="${FLM_FMU_OUTPUT_DIR}")
+  FLM_FIXTURE_DIR="${FLM_FMU_OUTPUT_DIR}"
+  FLM_SWEEP_SANITIZED=${flm_sanitized})
 add_dependencies(flm_sweep_cli_tests flm-cosim flm_step_fmu flm_test_lag_fmu)
 # Release tree only (the sanitizer tree's budget): the paper's LQR system swept over 3 lengths against
 # the golden metrics.csv.

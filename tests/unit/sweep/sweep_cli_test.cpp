@@ -419,7 +419,10 @@ TEST_F(sweep_cli, a_huge_grid_streams_with_little_memory) {
     long long rss = 0;
     interrupt(" --vary lag.T=0.1:0.2:100000000 --stop-time 0.01", "huge", 20, &rss);
     EXPECT_GT(rss, 0);
-    EXPECT_LT(rss, 64 * 1024) << "KiB resident after 20 runs"; // two FMUs and a few runs' buffers
+    // Two FMUs and a few runs' buffers; under a sanitizer its shadow memory and allocator take about
+    // 120 MiB more. A row allocated per point up front would take gigabytes either way.
+    const long long bound_kib = FLM_SWEEP_SANITIZED ? 512 * 1024 : 64 * 1024;
+    EXPECT_LT(rss, bound_kib) << "KiB resident after 20 runs";
     EXPECT_GE(table("huge/sweep.partial.csv").size(), 20u);
     EXPECT_NE(text("huge/sweep.manifest").find("\nruns=100000000\n"), std::string::npos);
 }
