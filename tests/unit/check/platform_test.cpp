@@ -84,8 +84,9 @@ TEST(elf_reader, reads_a_real_shared_library_of_this_host) {
         for (const auto& s : n.symbols)
             calloc_versioned |=
                 s == "calloc" && n.library == "libc.so.6" && n.version.rfind("GLIBC_2.", 0) == 0;
-    if (FLM_CHECK_SANITIZED == 0)
+    if (FLM_CHECK_SANITIZED == 0) {
         EXPECT_TRUE(calloc_versioned);
+    }
 }
 
 TEST(glibc_version, parses_versions_and_refuses_other_text) {
