@@ -15,11 +15,11 @@ set(flm_fuzz_flags -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 # flm_master), so that this tree compiles only what the targets run.
 set(FLM_FUZZ_MASTER_SOURCES errors.cpp interruption.cpp number_format.cpp xml_document.cpp fmu_archive.cpp
     model_description.cpp model_description_reader.cpp model_description_rules.cpp system.cpp
-    ssp_reader.cpp input_csv.cpp)
+    ssp_reader.cpp ssp_xml.cpp ssp_build.cpp units.cpp value_transform.cpp input_file.cpp input_csv.cpp)
 list(TRANSFORM FLM_FUZZ_MASTER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/master/src/)
 add_library(flm_fuzz_master STATIC ${FLM_FUZZ_MASTER_SOURCES})
 target_include_directories(flm_fuzz_master PUBLIC ${PROJECT_SOURCE_DIR}/master/include)
-target_link_libraries(flm_fuzz_master PUBLIC flm_fmi2_headers LibXml2::LibXml2 PkgConfig::LIBZIP PRIVATE flm_warnings)
+target_link_libraries(flm_fuzz_master PUBLIC flm_fmi2_headers flm_fmi3_headers LibXml2::LibXml2 PkgConfig::LIBZIP PRIVATE flm_warnings)
 # The plant FMU's objects with the framework, instrumented in place.
 foreach(lib flm_fuzz_master flm_fmu_core flm_fmu_entry flm_plant_objects flm_cvode flm_plant_model)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,${flm_fuzz_sanitizers} ${flm_fuzz_flags})
