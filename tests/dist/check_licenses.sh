@@ -21,7 +21,11 @@ for fmu in "$@"; do
   expected=(LICENSE.txt)
   so=$dir/binaries/linux64/$id.so
   symbols=$(nm -C "$so")
-  if grep -q ' Eigen::' <<<"$symbols"; then expected+=(Eigen-MPL-2.0.txt); fi
+  # Eigen is header-only: its code may be inlined entirely, leaving no Eigen:: symbol. The notice is
+  # required where a symbol shows Eigen code, and allowed (not proven absent) where none does.
+  if grep -q ' Eigen::' <<<"$symbols" || [ -f "$dir/documentation/licenses/Eigen-MPL-2.0.txt" ]; then
+    expected+=(Eigen-MPL-2.0.txt)
+  fi
   if grep -q ' CVode' <<<"$symbols"; then expected+=(SUNDIALS-BSD-3-Clause.txt); fi
   if [ -f "$dir/binaries/win64/$id.dll" ]; then expected+=(winpthreads.txt); fi
   for name in "${expected[@]}"; do

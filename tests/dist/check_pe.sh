@@ -29,7 +29,7 @@ for fmu in "$@"; do
   problems=()
   grep -q 'file format pei-x86-64' <<<"$table" || problems+=("not a PE32+ AMD64 image")
   grep -q '^Magic.*PE32+' <<<"$table" || problems+=("no PE32+ optional header")
-  sed -n '/^Characteristics/,/^$/p' <<<"$table" | grep -qx $'\tDLL' || problems+=("not marked as a DLL")
+  sed -n '/^Characteristics/,/^$/p' <<<"$table" | grep -x $'\tDLL' > /dev/null || problems+=("not marked as a DLL")
   grep -q '^Time/Date.*1970' <<<"$table" || problems+=("carries a time stamp (rebuilds differ)")
   mapfile -t imports < <(sed -n 's/^\tDLL Name: //p' <<<"$table")
   for lib in "${imports[@]}"; do

@@ -32,8 +32,10 @@ for f in README.md CHANGELOG.md LICENSE docs/paper-notes.md; do
   [ -f "$usr/share/doc/flm-fmu/$f" ] || fail "no usr/share/doc/flm-fmu/$f"
 done
 for fmu in "$usr/share/flm-fmu/fmus/"*.fmu; do
-  unzip -Z1 "$fmu" | grep -q '^binaries/win64/' || fail "$(basename "$fmu") has no win64 binary"
-  unzip -Z1 "$fmu" | grep -q '^documentation/licenses/' || fail "$(basename "$fmu") has no licences"
+  # grep reads the whole listing (no -q): under pipefail, a grep that stops at its first match makes
+  # unzip die of SIGPIPE and the pipeline fail although the entry is there.
+  unzip -Z1 "$fmu" | grep '^binaries/win64/' > /dev/null || fail "$(basename "$fmu") has no win64 binary"
+  unzip -Z1 "$fmu" | grep '^documentation/licenses/' > /dev/null || fail "$(basename "$fmu") has no licences"
 done
 echo "   $n_fmus FMUs (linux64 + win64), $n_ssp paper systems, docs and licences"
 
