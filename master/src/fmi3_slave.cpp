@@ -179,15 +179,7 @@ public:
     void set(std::span<const std::size_t> indices, std::span<const value> values) override {
         FLM_INPUT_CHECK(indices.size() == values.size());
         if (gather_reals(indices)) {
-            real_scratch_.resize(indices.size());
-            bool all_double = true;
-            for (std::size_t k = 0; k < values.size() && all_double; ++k) {
-                const auto* r = std::get_if<double>(&values[k]);
-                all_double = r != nullptr;
-                if (all_double)
-                    real_scratch_[k] = *r;
-            }
-            if (all_double) {
+            if (gather_real_values(values)) {
                 log_.call = "fmi3SetFloat64";
                 check(fn_.setFloat64(instance_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data(),
                                      real_scratch_.size()),
@@ -313,7 +305,6 @@ private:
     fmi3Instance instance_ = nullptr;
     state state_ = state::instantiated;
     std::optional<double> stop_, tolerance_;
-    std::vector<fmi3Float64> real_scratch_; // reused by get/set
 };
 
 } // namespace

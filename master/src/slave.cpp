@@ -329,15 +329,7 @@ public:
     void set(std::span<const std::size_t> indices, std::span<const value> values) override {
         FLM_INPUT_CHECK(indices.size() == values.size());
         if (gather_reals(indices)) {
-            real_scratch_.resize(indices.size());
-            bool all_double = true;
-            for (std::size_t k = 0; k < values.size() && all_double; ++k) {
-                const auto* r = std::get_if<double>(&values[k]);
-                all_double = r != nullptr;
-                if (all_double)
-                    real_scratch_[k] = *r;
-            }
-            if (all_double) {
+            if (gather_real_values(values)) {
                 log_.call = "fmi2SetReal";
                 const fmi2Status s =
                     fn_.setReal(component_, vr_scratch_.data(), vr_scratch_.size(), real_scratch_.data());
@@ -509,7 +501,6 @@ private:
     const fmi2CallbackFunctions callbacks_{fmu_logger, std::calloc, std::free, nullptr, &log_};
     fmi2Component component_ = nullptr;
     state state_ = state::instantiated;
-    std::vector<fmi2Real> real_scratch_; // reused by get/set
 };
 
 } // namespace

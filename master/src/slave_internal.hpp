@@ -87,6 +87,18 @@ protected:
         return true;
     }
 
+    /// True when every value is a Real; then real_scratch_ holds them, in order, for one batched set.
+    bool gather_real_values(std::span<const value> values) {
+        real_scratch_.resize(values.size());
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            const auto* r = std::get_if<double>(&values[k]);
+            if (r == nullptr)
+                return false;
+            real_scratch_[k] = *r;
+        }
+        return true;
+    }
+
     std::shared_ptr<const fmu> fmu_;
     const model_description& md_;
     std::string name_;
@@ -97,6 +109,8 @@ protected:
     bool once_registered_ = false;
     double time_ = 0.0;
     std::vector<value_reference> vr_scratch_; ///< reused by get/set: a transfer sweep allocates nothing
+    std::vector<double>
+        real_scratch_; ///< the Real values of a batched get/set (fmi2Real = fmi3Float64 = double)
 };
 
 /// The FMI 3.0 co-simulation slave (fmi3_slave.cpp): the only code that sees fmi3Status.
