@@ -327,11 +327,17 @@ void description_reader::run() {
     };
     if (const xml_element cs = get("CoSimulation"))
         co_simulation(cs);
-    else if (fmi3_ && (get("ModelExchange") || get("ScheduledExecution")))
-        add("MD-006", root,
+    else if (const xml_element other =
+                 get("ModelExchange") ? get("ModelExchange") : get("ScheduledExecution");
+             fmi3_ && other)
+        // Pointed at the interface the FMU has; Scheduled Execution runs clock-activated model
+        // partitions (no fmi3DoStep), which needs a scheduler the master does not have.
+        add("MD-006", other,
             std::string("no <CoSimulation> element: an FMI 3.0 ") +
-                (get("ModelExchange") ? "Model Exchange" : "Scheduled Execution") +
-                " FMU; flm-cosim imports FMI 3.0 Co-Simulation only",
+                (other.name() == "ModelExchange"
+                     ? "Model Exchange FMU"
+                     : "Scheduled Execution FMU (model partitions activated by clocks)") +
+                "; flm-cosim imports FMI 3.0 Co-Simulation only",
             true);
     else
         add("MD-006", root, "no <CoSimulation> element: not a co-simulation FMU", true);
@@ -604,7 +610,10 @@ void description_reader::variables(xml_element n) {
     facts_.reserve(n.child_count());
     for (const xml_element c : n.children()) {
         if (fmi3_ && fmi3_unsupported_type(c.name())) {
-            unsupported(c, text(c.name()) + " variables are");
+            // A clock ticks in Event Mode only, and FMI 3.0 makes eventModeUsed mandatory for an
+            // FMU with clocks: the master, which instantiates without event mode, cannot run one.
+            unsupported(c, text(c.name()) +
+                               (c.name() == "Clock" ? " variables (event mode) are" : " variables are"));
             continue;
         }
         if (fmi3_ ? !fmi3_type(c.name()) : c.name() != "ScalarVariable") {
@@ -703,7 +712,7 @@ void description_reader::read_variable(xml_element n) {
     if (fmi3_) {
         f.type_node = n;
         if (n.attribute("clocks"))
-            unsupported(n, who() + ": clocked variables are");
+            unsupported(n, who() + ": clocked variables (event mode) are");
         for (const xml_element c : n.children()) {
             if (c.name() == "Annotations")
                 continue;

@@ -149,7 +149,9 @@ TEST_P(fmi3_refused_types, are_refused_naming_the_type_and_line) {
     const std::string element = GetParam();
     expect_refused(document(variables(time_var + "\n<" + element +
                                       R"( name="v" valueReference="1" causality="local"/>)")),
-                   6, "FMI 3.0 " + element + " variables are not supported by flm-cosim yet");
+                   6,
+                   "FMI 3.0 " + element + (element == "Clock" ? " variables (event mode)" : " variables") +
+                       " are not supported by flm-cosim yet");
 }
 
 INSTANTIATE_TEST_SUITE_P(every_type_but_float64_int32_boolean_string, fmi3_refused_types,
@@ -178,7 +180,7 @@ TEST(fmi3_model_description, refuses_clocked_variables_and_states) {
     expect_refused(
         document(variables(time_var + "\n" +
                            R"(<Float64 name="a" valueReference="1" causality="local" clocks="7"/>)")),
-        6, "variable 'a': clocked variables are not supported by flm-cosim yet");
+        6, "variable 'a': clocked variables (event mode) are not supported by flm-cosim yet");
     expect_refused(
         document(variables(time_var + "\n" + R"(<Float64 name="a" valueReference="1" causality="local"/>)",
                            "<ModelStructure>\n<ClockedState valueReference=\"1\"/>\n</ModelStructure>")),
@@ -200,10 +202,12 @@ TEST(fmi3_model_description, refuses_type_definitions_of_refused_types) {
 }
 
 TEST(fmi3_model_description, refuses_model_exchange_and_scheduled_execution_only) {
-    expect_refused(document(variables(time_var), R"(<ModelExchange modelIdentifier="m"/>)"), 2,
+    // Pointed at the interface element (line 3), not at the root.
+    expect_refused(document(variables(time_var), R"(<ModelExchange modelIdentifier="m"/>)"), 3,
                    "an FMI 3.0 Model Exchange FMU; flm-cosim imports FMI 3.0 Co-Simulation only");
-    expect_refused(document(variables(time_var), R"(<ScheduledExecution modelIdentifier="m"/>)"), 2,
-                   "an FMI 3.0 Scheduled Execution FMU; flm-cosim imports FMI 3.0 Co-Simulation only");
+    expect_refused(document(variables(time_var), R"(<ScheduledExecution modelIdentifier="m"/>)"), 3,
+                   "an FMI 3.0 Scheduled Execution FMU (model partitions activated by clocks); flm-cosim "
+                   "imports FMI 3.0 Co-Simulation only");
 }
 
 TEST(fmi3_model_description, requires_the_instantiation_token) {
