@@ -210,10 +210,7 @@ int run_info(const std::vector<std::string>& argv) {
     for (std::size_t i = 0; i < md.variables.size(); ++i) {
         const auto& v = md.variables[i];
         // FMI 3.0 names the types by their width; the master reads Float64 as Real, Int32 as Integer.
-        std::string type = !md.is_fmi3()                 ? to_string(v.type)
-                           : v.type == var_type::real    ? "Float64"
-                           : v.type == var_type::integer ? "Int32"
-                                                         : to_string(v.type);
+        std::string type = md.is_fmi3() ? fmi3_type_name(v.type, v.number) : to_string(v.type);
         if (!v.declared_type.empty())
             type += "(" + v.declared_type + ")";
         std::string desc = v.description;

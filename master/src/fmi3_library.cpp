@@ -1,5 +1,6 @@
 #include "flm/master/fmi3_library.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <dlfcn.h>
 
@@ -45,6 +46,30 @@ fmi3_library::fmi3_library(const std::filesystem::path& so_path, const model_des
         load(handle_, path_, "fmi3SetBoolean", f.setBoolean, true);
         load(handle_, path_, "fmi3GetString", f.getString, true);
         load(handle_, path_, "fmi3SetString", f.setString, true);
+        auto has = [&md](number_type n) {
+            return std::any_of(md.variables.begin(), md.variables.end(),
+                               [n](const scalar_variable& v) { return v.number == n; });
+        };
+        const bool f32 = has(number_type::float32), i8 = has(number_type::int8), u8 = has(number_type::uint8),
+                   i16 = has(number_type::int16), u16 = has(number_type::uint16),
+                   u32 = has(number_type::uint32), i64 = has(number_type::int64),
+                   u64 = has(number_type::uint64);
+        load(handle_, path_, "fmi3GetFloat32", f.getFloat32, f32);
+        load(handle_, path_, "fmi3SetFloat32", f.setFloat32, f32);
+        load(handle_, path_, "fmi3GetInt8", f.getInt8, i8);
+        load(handle_, path_, "fmi3SetInt8", f.setInt8, i8);
+        load(handle_, path_, "fmi3GetUInt8", f.getUInt8, u8);
+        load(handle_, path_, "fmi3SetUInt8", f.setUInt8, u8);
+        load(handle_, path_, "fmi3GetInt16", f.getInt16, i16);
+        load(handle_, path_, "fmi3SetInt16", f.setInt16, i16);
+        load(handle_, path_, "fmi3GetUInt16", f.getUInt16, u16);
+        load(handle_, path_, "fmi3SetUInt16", f.setUInt16, u16);
+        load(handle_, path_, "fmi3GetUInt32", f.getUInt32, u32);
+        load(handle_, path_, "fmi3SetUInt32", f.setUInt32, u32);
+        load(handle_, path_, "fmi3GetInt64", f.getInt64, i64);
+        load(handle_, path_, "fmi3SetInt64", f.setInt64, i64);
+        load(handle_, path_, "fmi3GetUInt64", f.getUInt64, u64);
+        load(handle_, path_, "fmi3SetUInt64", f.setUInt64, u64);
         // The standard's version strings are "3.0", "3.0.1", ...: the major version must be 3.
         const char* version = f.getVersion();
         if (version == nullptr || std::strncmp(version, "3.", 2) != 0)

@@ -3,6 +3,7 @@
 // Terminated), with event mode, early return and intermediate update all off, and offers the same
 // interface as the FMI 2.0 slave: Float64 variables are the master's Reals, Int32 its Integers.
 
+#include <cfloat>
 #include <cstdlib>
 #include <iostream>
 #include <vector>
@@ -196,8 +197,111 @@ public:
 private:
     enum class state { instantiated, initialization, step_mode, terminated, error, fatal };
 
+    /// fmi3Get<T> of one variable (a scalar: nValues = 1), traced as its value.
+    template <class T, class F> T get_scalar(const char* fn, F* getter, fmi3ValueReference vr) {
+        T x{};
+        log_.call = fn;
+        call(fn, getter(instance_, &vr, 1, &x, 1), vr, [&] { return to_string(as_value(x)); });
+        return x;
+    }
+    /// fmi3Set<T> of one variable.
+    template <class T, class F> void set_scalar(const char* fn, F* setter, fmi3ValueReference vr, T x) {
+        log_.call = fn;
+        call(fn, setter(instance_, &vr, 1, &x, 1), vr, [&] { return to_string(as_value(x)); });
+    }
+    /// A C value as the master's value of its type (integer_as's representation).
+    static value as_value(fmi3Float32 x) { return x; }
+    static value as_value(fmi3Float64 x) { return x; }
+    static value as_value(fmi3UInt64 x) { return x; }
+    static value as_value(fmi3Int64 x) { return x; }
+    static value as_value(fmi3UInt32 x) { return static_cast<std::int64_t>(x); }
+    template <class T> static value as_value(T x) { return static_cast<int>(x); } // 8 to 32 bits
+
+    // FMI 3.0 Float32 and the integers other than Int32.
+    void get_number(const scalar_variable& v, value& out) {
+        const fmi3ValueReference vr = v.vr;
+        switch (v.number) {
+        case number_type::float32:
+            out = get_scalar<fmi3Float32>("fmi3GetFloat32", fn_.getFloat32, vr);
+            return;
+        case number_type::int8:
+            out = as_value(get_scalar<fmi3Int8>("fmi3GetInt8", fn_.getInt8, vr));
+            return;
+        case number_type::uint8:
+            out = as_value(get_scalar<fmi3UInt8>("fmi3GetUInt8", fn_.getUInt8, vr));
+            return;
+        case number_type::int16:
+            out = as_value(get_scalar<fmi3Int16>("fmi3GetInt16", fn_.getInt16, vr));
+            return;
+        case number_type::uint16:
+            out = as_value(get_scalar<fmi3UInt16>("fmi3GetUInt16", fn_.getUInt16, vr));
+            return;
+        case number_type::uint32:
+            out = as_value(get_scalar<fmi3UInt32>("fmi3GetUInt32", fn_.getUInt32, vr));
+            return;
+        case number_type::int64:
+            out = get_scalar<fmi3Int64>("fmi3GetInt64", fn_.getInt64, vr);
+            return;
+        case number_type::uint64:
+            out = get_scalar<fmi3UInt64>("fmi3GetUInt64", fn_.getUInt64, vr);
+            return;
+        case number_type::native:
+            break;
+        }
+    }
+
+    void set_number(const scalar_variable& v, const value& x) {
+        const fmi3ValueReference vr = v.vr;
+        if (v.number == number_type::float32) {
+            const std::optional<float> f = float32_of(x);
+            if (!f) {
+                (void)expect_real(x, v); // throws for a value that is no number
+                throw error(errc::invalid_connection, name_ + "." + v.name + ": value " + to_string(x) +
+                                                          " is outside the range of Float32 (+-" +
+                                                          format_float32(FLT_MAX) + ")");
+            }
+            set_scalar<fmi3Float32>("fmi3SetFloat32", fn_.setFloat32, vr, *f);
+            return;
+        }
+        const value in = expect_integer(x, v); // in the width's range: the casts below are exact
+        const auto i = [&in] {
+            return std::get<int>(in);
+        };
+        switch (v.number) {
+        case number_type::int8:
+            set_scalar("fmi3SetInt8", fn_.setInt8, vr, static_cast<fmi3Int8>(i()));
+            return;
+        case number_type::uint8:
+            set_scalar("fmi3SetUInt8", fn_.setUInt8, vr, static_cast<fmi3UInt8>(i()));
+            return;
+        case number_type::int16:
+            set_scalar("fmi3SetInt16", fn_.setInt16, vr, static_cast<fmi3Int16>(i()));
+            return;
+        case number_type::uint16:
+            set_scalar("fmi3SetUInt16", fn_.setUInt16, vr, static_cast<fmi3UInt16>(i()));
+            return;
+        case number_type::uint32:
+            set_scalar("fmi3SetUInt32", fn_.setUInt32, vr,
+                       static_cast<fmi3UInt32>(std::get<std::int64_t>(in)));
+            return;
+        case number_type::int64:
+            set_scalar("fmi3SetInt64", fn_.setInt64, vr, std::get<std::int64_t>(in));
+            return;
+        case number_type::uint64:
+            set_scalar("fmi3SetUInt64", fn_.setUInt64, vr, std::get<std::uint64_t>(in));
+            return;
+        case number_type::native:
+        case number_type::float32:
+            break;
+        }
+    }
+
     void get_one(const scalar_variable& v, value& out) {
         const fmi3ValueReference vr = v.vr;
+        if (v.number != number_type::native) {
+            get_number(v, out);
+            return;
+        }
         switch (v.type) {
         case var_type::real: {
             fmi3Float64 x = 0;
@@ -235,16 +339,20 @@ private:
 
     void set_one(const scalar_variable& v, const value& x) {
         const fmi3ValueReference vr = v.vr;
+        if (v.number != number_type::native) {
+            set_number(v, x);
+            return;
+        }
         switch (v.type) {
         case var_type::real: {
-            const fmi3Float64 r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
+            const fmi3Float64 r = expect_real(x, v);
             call("fmi3SetFloat64", fn_.setFloat64(instance_, &vr, 1, &r, 1), vr,
                  [&] { return format_real(r); });
             break;
         }
         case var_type::integer:
         case var_type::enumeration: {
-            const fmi3Int32 i = expect<int>(x, v);
+            const fmi3Int32 i = std::get<int>(expect_integer(x, v));
             call("fmi3SetInt32", fn_.setInt32(instance_, &vr, 1, &i, 1), vr,
                  [&] { return std::to_string(i); });
             break;

@@ -4,6 +4,8 @@
 // (model_description_reader.cpp).
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 
@@ -82,8 +84,161 @@ std::string to_string(const value& v) {
         std::string operator()(int x) const { return std::to_string(x); }
         std::string operator()(bool x) const { return x ? "true" : "false"; }
         std::string operator()(const std::string& s) const { return s; }
+        std::string operator()(float x) const { return format_float32(x); }
+        std::string operator()(std::int64_t x) const { return std::to_string(x); }
+        std::string operator()(std::uint64_t x) const { return std::to_string(x); }
     };
     return std::visit(visitor{}, v);
+}
+
+const char* fmi3_type_name(var_type t, number_type n) noexcept {
+    switch (n) {
+    case number_type::native:
+        break;
+    case number_type::float32:
+        return "Float32";
+    case number_type::int8:
+        return "Int8";
+    case number_type::uint8:
+        return "UInt8";
+    case number_type::int16:
+        return "Int16";
+    case number_type::uint16:
+        return "UInt16";
+    case number_type::uint32:
+        return "UInt32";
+    case number_type::int64:
+        return "Int64";
+    case number_type::uint64:
+        return "UInt64";
+    }
+    switch (t) {
+    case var_type::real:
+        return "Float64";
+    case var_type::integer:
+        return "Int32";
+    case var_type::boolean:
+        return "Boolean";
+    case var_type::string:
+        return "String";
+    case var_type::enumeration:
+        return "Enumeration";
+    }
+    return "?";
+}
+
+namespace {
+
+/// The range of integer type `n`: lowest (signed) and highest (unsigned), so every width fits.
+struct integer_bounds {
+    std::int64_t lo;
+    std::uint64_t hi;
+};
+
+integer_bounds bounds_of(number_type n) noexcept {
+    switch (n) {
+    case number_type::int8:
+        return {INT8_MIN, INT8_MAX};
+    case number_type::uint8:
+        return {0, UINT8_MAX};
+    case number_type::int16:
+        return {INT16_MIN, INT16_MAX};
+    case number_type::uint16:
+        return {0, UINT16_MAX};
+    case number_type::uint32:
+        return {0, UINT32_MAX};
+    case number_type::int64:
+        return {INT64_MIN, INT64_MAX};
+    case number_type::uint64:
+        return {0, UINT64_MAX};
+    case number_type::native:
+    case number_type::float32:
+        break;
+    }
+    return {INT32_MIN, INT32_MAX};
+}
+
+value canonical(number_type n, std::int64_t x) noexcept {
+    if (n == number_type::uint32 || n == number_type::int64)
+        return x;
+    if (n == number_type::uint64)
+        return static_cast<std::uint64_t>(x);
+    return static_cast<int>(x);
+}
+
+} // namespace
+
+std::optional<value> integer_as(const value& x, number_type n) noexcept {
+    const integer_bounds b = bounds_of(n);
+    std::int64_t i = 0;
+    if (const auto* a = std::get_if<int>(&x)) {
+        i = *a;
+    } else if (const auto* s = std::get_if<std::int64_t>(&x)) {
+        i = *s;
+    } else if (const auto* u = std::get_if<std::uint64_t>(&x)) {
+        if (*u > b.hi)
+            return std::nullopt;
+        if (n == number_type::uint64)
+            return *u;
+        i = static_cast<std::int64_t>(*u); // below hi <= INT64_MAX
+        return canonical(n, i);
+    } else {
+        return std::nullopt;
+    }
+    if (i < b.lo || (i > 0 && static_cast<std::uint64_t>(i) > b.hi))
+        return std::nullopt;
+    return canonical(n, i);
+}
+
+std::optional<float> float32_of(const value& x) noexcept {
+    double d = 0;
+    if (const auto* f = std::get_if<float>(&x))
+        return *f;
+    if (const auto* r = std::get_if<double>(&x))
+        d = *r;
+    else if (const auto* a = std::get_if<int>(&x))
+        d = *a;
+    else if (const auto* s = std::get_if<std::int64_t>(&x))
+        d = static_cast<double>(*s);
+    else if (const auto* u = std::get_if<std::uint64_t>(&x))
+        d = static_cast<double>(*u);
+    else
+        return std::nullopt;
+    if (std::isfinite(d) && std::fabs(d) > static_cast<double>(FLT_MAX))
+        return std::nullopt; // beyond the float range (the conversion would be undefined)
+    return static_cast<float>(d);
+}
+
+std::string integer_range(number_type n) {
+    const integer_bounds b = bounds_of(n);
+    std::string out = "[";
+    out.append(std::to_string(b.lo)).append(", ").append(std::to_string(b.hi)).append("]");
+    return out;
+}
+
+std::optional<value> parse_integer(std::string_view text, number_type n, std::string& why) {
+    std::optional<value> x;
+    if (auto s = parse_int64(text))
+        x = *s;
+    else if (auto u = parse_uint64(text))
+        x = *u;
+    if (!x) {
+        why = "is not an integer";
+        return std::nullopt;
+    }
+    auto in = integer_as(*x, n);
+    if (!in) { // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+        why = "is outside the range of ";
+        why.append(fmi3_type_name(var_type::integer, n)).append(" ").append(integer_range(n));
+    }
+    return in;
+}
+
+std::optional<value> parse_float32(std::string_view text, std::string& why) {
+    if (auto f = parse_float(text))
+        return *f;
+    why = parse_real(text) ? "is outside the range of Float32 (+-3.40282347e+38)" : "is not a real number";
+    return std::nullopt;
 }
 
 namespace {

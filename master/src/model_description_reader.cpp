@@ -22,6 +22,7 @@
 #include <memory>
 #include <set>
 #include <tuple>
+#include <type_traits>
 
 #include <libxml/xmlschemas.h>
 
@@ -108,22 +109,44 @@ template <class F> void for_each_token(std::string_view list, F&& f) {
 }
 
 /// FMI 3.0 variable (or, with the suffix "Type", type definition) elements that the master imports,
-/// and the master's type each maps to: Float64 travels as Real, Int32 as Integer.
-std::optional<var_type> fmi3_type(std::string_view element, std::string_view suffix = {}) {
+/// and the master's type each maps to: Float64 and Float32 travel as Real, Int8..UInt64 as Integer.
+std::optional<std::pair<var_type, number_type>> fmi3_type(std::string_view element,
+                                                          std::string_view suffix = {}) {
     if (!suffix.empty()) {
         if (!element.ends_with(suffix))
             return std::nullopt;
         element.remove_suffix(suffix.size());
     }
-    if (element == "Float64")
-        return var_type::real;
-    if (element == "Int32")
-        return var_type::integer;
-    if (element == "Boolean")
-        return var_type::boolean;
-    if (element == "String")
-        return var_type::string;
+    static constexpr std::array<std::pair<std::string_view, std::pair<var_type, number_type>>, 12> known = {{
+        {"Float64", {var_type::real, number_type::native}},
+        {"Float32", {var_type::real, number_type::float32}},
+        {"Int8", {var_type::integer, number_type::int8}},
+        {"UInt8", {var_type::integer, number_type::uint8}},
+        {"Int16", {var_type::integer, number_type::int16}},
+        {"UInt16", {var_type::integer, number_type::uint16}},
+        {"Int32", {var_type::integer, number_type::native}},
+        {"UInt32", {var_type::integer, number_type::uint32}},
+        {"Int64", {var_type::integer, number_type::int64}},
+        {"UInt64", {var_type::integer, number_type::uint64}},
+        {"Boolean", {var_type::boolean, number_type::native}},
+        {"String", {var_type::string, number_type::native}},
+    }};
+    for (const auto& [name, type] : known)
+        if (element == name)
+            return type;
     return std::nullopt;
+}
+
+/// A number as a double (64-bit integers beyond 2^53 round): bounds and the start/min/max findings.
+double number_as_double(const value& x) {
+    return std::visit(
+        [](const auto& y) -> double {
+            if constexpr (std::is_arithmetic_v<std::decay_t<decltype(y)>>)
+                return static_cast<double>(y);
+            else
+                return 0.0;
+        },
+        x);
 }
 
 /// FMI 3.0 types that the master does not import (yet), refused by name.
@@ -133,14 +156,13 @@ bool fmi3_unsupported_type(std::string_view element, std::string_view suffix = {
             return false;
         element.remove_suffix(suffix.size());
     }
-    static constexpr std::array<std::string_view, 11> others = {"Float32", "Int8",   "UInt8",      "Int16",
-                                                                "UInt16",  "UInt32", "Int64",      "UInt64",
-                                                                "Binary",  "Clock",  "Enumeration"};
+    static constexpr std::array<std::string_view, 3> others = {"Binary", "Clock", "Enumeration"};
     return std::find(others.begin(), others.end(), element) != others.end();
 }
 
 struct simple_type_facts {
     var_type type = var_type::real;
+    number_type number = number_type::native;
     std::optional<double> min, max;
     std::set<long long> item_values;
     std::size_t index = 0; ///< into model_description::types
@@ -225,9 +247,31 @@ private:
             add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' is not a boolean", fatal);
         return x.value_or(false);
     }
-    /// min, max of a Real (a real number) or an Integer/Enumeration (an integer).
+    /// FMI 3.0 Float32 and Int8..UInt64: attribute `attr` as a value of that type, in its range
+    /// (exactly, for 64-bit integers); a fatal MD-005 finding otherwise.
     template <class W>
-    std::optional<double> bound_attr(xml_element n, var_type t, const char* attr, const W& what) {
+    std::optional<value> number_attr(xml_element n, var_type t, number_type num, const char* attr,
+                                     const W& what) {
+        auto v = n.attribute(attr);
+        if (!v)
+            return std::nullopt;
+        std::string why;
+        auto x = t == var_type::real ? parse_float32(*v, why) : parse_integer(*v, num, why);
+        if (!x)
+            add("MD-005", n, str(what) + ": " + attr + "='" + text(*v) + "' " + why, true);
+        return x;
+    }
+    /// min, max of a Real (a real number) or an Integer/Enumeration (an integer); of an FMI 3.0
+    /// Float32 or Int8..UInt64, in its type's range (held as a double: 64-bit bounds beyond 2^53 round).
+    template <class W>
+    std::optional<double> bound_attr(xml_element n, var_type t, const char* attr, const W& what,
+                                     number_type num = number_type::native) {
+        if (num != number_type::native) {
+            auto x = number_attr(n, t, num, attr, what);
+            if (!x)
+                return std::nullopt;
+            return number_as_double(*x);
+        }
         if (t == var_type::real)
             return real_attr(n, attr, what, true);
         if (t == var_type::integer || t == var_type::enumeration)
@@ -532,7 +576,9 @@ void description_reader::types(xml_element n) {
         }
         type_definition t;
         t.name = text(*name);
-        t.type = fmi3_ ? *fmi3_type(s.name(), "Type") : *var_type_from_element(text(e.name()));
+        t.type = fmi3_ ? fmi3_type(s.name(), "Type")->first : *var_type_from_element(text(e.name()));
+        if (fmi3_)
+            t.number = fmi3_type(s.name(), "Type")->second;
         t.quantity = optional_text(e, "quantity");
         t.unit = optional_text(e, "unit");
         t.display_unit = optional_text(e, "displayUnit");
@@ -540,8 +586,9 @@ void description_reader::types(xml_element n) {
         simple_type_facts facts;
         facts.type = t.type;
         facts.index = md_.types.size();
-        t.min = facts.min = bound_attr(e, t.type, "min", who);
-        t.max = facts.max = bound_attr(e, t.type, "max", who);
+        facts.number = t.number;
+        t.min = facts.min = bound_attr(e, t.type, "min", who, t.number);
+        t.max = facts.max = bound_attr(e, t.type, "max", who, t.number);
         if (t.min && t.max && *t.min > *t.max)
             add("MD-020", e, who + ": min " + format_real(*t.min) + " > max " + format_real(*t.max), false);
         if (t.type == var_type::enumeration) {
@@ -746,7 +793,9 @@ void description_reader::read_variable(xml_element n) {
         return;
     }
     const xml_element t = f.type_node;
-    const var_type type = fmi3_ ? *fmi3_type(t.name()) : *var_type_from_element(text(t.name()));
+    const var_type type = fmi3_ ? fmi3_type(t.name())->first : *var_type_from_element(text(t.name()));
+    const number_type num = fmi3_ ? fmi3_type(t.name())->second : number_type::native;
+    v.number = num;
     if (!fmi3_ || type != var_type::string)
         start_text = t.attribute("start");
     v.type = type;
@@ -781,10 +830,12 @@ void description_reader::read_variable(xml_element n) {
         if (it == types_.end())
             add("MD-018", t, who() + ": declaredType '" + v.declared_type + "' is not in <TypeDefinitions>",
                 true);
-        else if (it->second.type != type)
+        else if (it->second.type != type || it->second.number != num)
             add("MD-018", t,
-                who() + ": declaredType '" + v.declared_type + "' is " + to_string(it->second.type) +
-                    ", the variable is " + to_string(type),
+                who() + ": declaredType '" + v.declared_type + "' is " +
+                    (fmi3_ ? fmi3_type_name(it->second.type, it->second.number)
+                           : to_string(it->second.type)) +
+                    ", the variable is " + (fmi3_ ? fmi3_type_name(type, num) : to_string(type)),
                 true);
         else
             declared = &it->second;
@@ -804,8 +855,8 @@ void description_reader::read_variable(xml_element n) {
         v.unit = text(*u);
 
     // Bounds and start.
-    const std::optional<double> min = bound_attr(t, type, "min", who);
-    const std::optional<double> max = bound_attr(t, type, "max", who);
+    const std::optional<double> min = bound_attr(t, type, "min", who, num);
+    const std::optional<double> max = bound_attr(t, type, "max", who, num);
     if (min && max && *min > *max)
         add("MD-020", t, who() + ": min " + format_real(*min) + " > max " + format_real(*max), false);
     if (min)
@@ -814,30 +865,36 @@ void description_reader::read_variable(xml_element n) {
         v.max = max;
     if (auto s = start_text) {
         f.has_start = true;
-        switch (type) {
-        case var_type::real:
-            if (auto x = real_attr(t, "start", who, true)) {
+        if (num != number_type::native) { // FMI 3.0 Float32, Int8..UInt64: in range, exactly
+            if (auto x = number_attr(t, type, num, "start", who)) {
                 v.start = *x;
-                f.start_number = *x;
+                f.start_number = number_as_double(*x);
             }
-            break;
-        case var_type::integer:
-        case var_type::enumeration:
-            if (auto x = int_attr(t, "start", who, true)) {
-                v.start = *x;
-                f.start_number = *x;
+        } else
+            switch (type) {
+            case var_type::real:
+                if (auto x = real_attr(t, "start", who, true)) {
+                    v.start = *x;
+                    f.start_number = *x;
+                }
+                break;
+            case var_type::integer:
+            case var_type::enumeration:
+                if (auto x = int_attr(t, "start", who, true)) {
+                    v.start = *x;
+                    f.start_number = *x;
+                }
+                break;
+            case var_type::boolean:
+                if (auto b = parse_bool(*s))
+                    v.start = *b;
+                else
+                    add("MD-005", t, who() + ": start='" + text(*s) + "' is not a boolean", true);
+                break;
+            case var_type::string:
+                v.start = text(*s);
+                break;
             }
-            break;
-        case var_type::boolean:
-            if (auto b = parse_bool(*s))
-                v.start = *b;
-            else
-                add("MD-005", t, who() + ": start='" + text(*s) + "' is not a boolean", true);
-            break;
-        case var_type::string:
-            v.start = text(*s);
-            break;
-        }
         if (f.start_number && ((v.min && *f.start_number < *v.min) || (v.max && *f.start_number > *v.max)))
             add("MD-021", t,
                 who() + ": start " + format_real(*f.start_number) + " is outside [" +

@@ -407,14 +407,14 @@ private:
         const std::span<const value_reference> vrs(&vr, 1);
         switch (v.type) {
         case var_type::real: {
-            const fmi2Real r = std::holds_alternative<int>(x) ? std::get<int>(x) : expect<double>(x, v);
+            const fmi2Real r = expect_real(x, v);
             log_.call = "fmi2SetReal";
             call_set("fmi2SetReal", fn_.setReal(component_, &vr, 1, &r), vrs, [&] { return format_real(r); });
             break;
         }
         case var_type::integer:
         case var_type::enumeration: {
-            const fmi2Integer i = expect<int>(x, v);
+            const fmi2Integer i = std::get<int>(expect_integer(x, v)); // an FMI 3.0 integer in range
             log_.call = "fmi2SetInteger";
             call_set("fmi2SetInteger", fn_.setInteger(component_, &vr, 1, &i), vrs,
                      [&] { return std::to_string(i); });

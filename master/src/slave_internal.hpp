@@ -70,6 +70,37 @@ protected:
                                          to_string(v.type));
         return std::get<T>(x);
     }
+    /// A Real variable's value as a double: a double, or an int, a float (FMI 3.0 Float32, widened
+    /// exactly) or a 64-bit integer; a usage error otherwise.
+    double expect_real(const value& x, const scalar_variable& v) const {
+        if (const auto* r = std::get_if<double>(&x))
+            return *r;
+        if (const auto* i = std::get_if<int>(&x))
+            return *i;
+        if (const auto* f = std::get_if<float>(&x))
+            return *f;
+        if (const auto* s = std::get_if<std::int64_t>(&x))
+            return static_cast<double>(*s);
+        if (const auto* u = std::get_if<std::uint64_t>(&x))
+            return static_cast<double>(*u);
+        return expect<double>(x, v); // throws
+    }
+    /// An integer variable's value as its type's value (integer_as): an int, std::int64_t or
+    /// std::uint64_t within the range of the variable's width. A value out of that range (from a
+    /// connection between integer types of different widths, or --set) is an error, never a wrap.
+    value expect_integer(const value& x, const scalar_variable& v) const {
+        if (std::holds_alternative<int>(x) && v.number == number_type::native)
+            return x;
+        if (auto in = integer_as(x, v.number))
+            return *std::move(in);
+        if (std::holds_alternative<int>(x) || std::holds_alternative<std::int64_t>(x) ||
+            std::holds_alternative<std::uint64_t>(x))
+            throw error(errc::invalid_connection,
+                        name_ + "." + v.name + ": value " + to_string(x) + " is outside the range of " +
+                            (md_.is_fmi3() ? fmi3_type_name(v.type, v.number) : to_string(v.type)) + " " +
+                            integer_range(v.number) + " (it is not wrapped)");
+        return expect<int>(x, v); // throws
+    }
     /// Throws for the failed call `fn`. When the FMU had logged an error during an earlier call that
     /// it reported as successful, that call is the one named: it is where things went wrong first.
     [[noreturn]] void fail(const char* fn, const std::string& what);
@@ -80,7 +111,8 @@ protected:
             return false;
         vr_scratch_.resize(indices.size());
         for (std::size_t k = 0; k < indices.size(); ++k) {
-            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real)
+            if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real ||
+                md_.variables[indices[k]].number != number_type::native)
                 return false;
             vr_scratch_[k] = md_.variables[indices[k]].vr;
         }

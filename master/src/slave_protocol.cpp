@@ -28,7 +28,15 @@ enum class kind : std::uint8_t {
     reply = 66,
 };
 
-enum class tag : std::uint8_t { real = 0, integer = 1, boolean = 2, string = 3 };
+enum class tag : std::uint8_t {
+    real = 0,
+    integer = 1,
+    boolean = 2,
+    string = 3,
+    float32 = 4,
+    int64 = 5,
+    uint64 = 6
+};
 
 class writer {
 public:
@@ -72,6 +80,15 @@ public:
         } else if (const auto* b = std::get_if<bool>(&v)) {
             u8(static_cast<std::uint8_t>(tag::boolean));
             boolean(*b);
+        } else if (const auto* f = std::get_if<float>(&v)) { // FMI 3.0 Float32, bit for bit
+            u8(static_cast<std::uint8_t>(tag::float32));
+            u32(std::bit_cast<std::uint32_t>(*f));
+        } else if (const auto* s = std::get_if<std::int64_t>(&v)) {
+            u8(static_cast<std::uint8_t>(tag::int64));
+            u64(static_cast<std::uint64_t>(*s));
+        } else if (const auto* u = std::get_if<std::uint64_t>(&v)) {
+            u8(static_cast<std::uint8_t>(tag::uint64));
+            u64(*u);
         } else {
             u8(static_cast<std::uint8_t>(tag::string));
             string(std::get<std::string>(v));
@@ -149,6 +166,12 @@ public:
             return boolean();
         case tag::string:
             return string();
+        case tag::float32:
+            return std::bit_cast<float>(u32());
+        case tag::int64:
+            return static_cast<std::int64_t>(u64());
+        case tag::uint64:
+            return u64();
         }
         throw protocol_error("protocol: unknown value tag " + std::to_string(t));
     }

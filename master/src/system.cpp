@@ -21,6 +21,14 @@ value parse_value(const scalar_variable& v, const model_description& md, std::st
     auto bad = [&](const char* expected) -> value {
         throw error(errc::usage, what + ": '" + std::string(text) + "' is not " + expected);
     };
+    if (v.number != number_type::native) { // FMI 3.0 Float32, Int8..UInt64: in the type's range
+        std::string why;
+        auto x =
+            v.number == number_type::float32 ? parse_float32(text, why) : parse_integer(text, v.number, why);
+        if (!x)
+            throw error(errc::usage, what + ": '" + std::string(text) + "' " + why);
+        return *std::move(x);
+    }
     switch (v.type) {
     case var_type::real:
         if (auto x = parse_real(text))
@@ -141,10 +149,13 @@ void system_structure::set_parameter(const variable_id& id, const value& v) {
                         " (only fixed or tunable parameters and inputs can be set)");
     bool fits = false;
     switch (sv.type) {
-    case var_type::real:
-        fits = std::holds_alternative<double>(v) || std::holds_alternative<int>(v);
+    case var_type::real: // the slave converts to its width (Float32: the nearest float)
+        fits = std::holds_alternative<double>(v) || std::holds_alternative<int>(v) ||
+               std::holds_alternative<float>(v);
         break;
-    case var_type::integer:
+    case var_type::integer: // FMI 3.0 widths: in range, checked here before the run
+        fits = integer_as(v, sv.number).has_value();
+        break;
     case var_type::enumeration:
         fits = std::holds_alternative<int>(v);
         break;
@@ -156,11 +167,17 @@ void system_structure::set_parameter(const variable_id& id, const value& v) {
         break;
     }
     if (!fits)
-        throw error(errc::invalid_connection,
-                    what + ": value '" + to_string(v) + "' does not fit its type " + to_string(sv.type));
+        throw error(
+            errc::invalid_connection,
+            what + ": value '" + to_string(v) + "' does not fit its type " +
+                (sv.number == number_type::native || sv.type != var_type::integer
+                     ? std::string(to_string(sv.type))
+                     : std::string(fmi3_type_name(sv.type, sv.number)) + " " + integer_range(sv.number)));
     value stored = v;
     if (sv.type == var_type::real && std::holds_alternative<int>(v))
         stored = static_cast<double>(std::get<int>(v));
+    if (sv.type == var_type::integer)
+        stored = *integer_as(v, sv.number);
     if (auto it = parameter_of_.find(key(r)); it != parameter_of_.end()) {
         parameters_[it->second].v = std::move(stored);
         return;

@@ -85,8 +85,14 @@ value value_transform::apply(const value& v) const {
     case kind::affine:
         if (const auto* x = std::get_if<double>(&v))
             return map_(*x);
+        if (const auto* f = std::get_if<float>(&v)) // an FMI 3.0 Float32, mapped as a double
+            return map_(static_cast<double>(*f));
         return v;
     case kind::integer_map:
+        if (!std::holds_alternative<int>(v)) { // an FMI 3.0 64-bit integer: mapped if it is an int
+            const auto as_int = integer_as(v, number_type::native);
+            return as_int ? apply(*as_int) : v;
+        }
         if (const auto* x = std::get_if<int>(&v)) {
             const auto it = std::lower_bound(integers_.begin(), integers_.end(), *x,
                                              [](const auto& e, int key) { return e.first < key; });

@@ -23,6 +23,12 @@ char* csv_field_to(char* out, const value& v) noexcept {
     case 2:
         *out++ = *std::get_if<bool>(&v) ? '1' : '0';
         return out;
+    case 4: // FMI 3.0 Float32: the shortest text that reads back as the same float
+        return format_float32_to(out, *std::get_if<float>(&v));
+    case 5:
+        return std::to_chars(out, out + max_real_chars, *std::get_if<std::int64_t>(&v)).ptr;
+    case 6:
+        return std::to_chars(out, out + max_real_chars, *std::get_if<std::uint64_t>(&v)).ptr;
     default: {
         *out++ = '"';
         for (char c : *std::get_if<std::string>(&v)) {
@@ -187,6 +193,12 @@ std::vector<double> memory_recorder::column(const std::string& header) const {
             out.push_back(*i);
         else if (const auto* b = std::get_if<bool>(&v))
             out.push_back(*b ? 1.0 : 0.0);
+        else if (const auto* f = std::get_if<float>(&v))
+            out.push_back(*f);
+        else if (const auto* s = std::get_if<std::int64_t>(&v))
+            out.push_back(static_cast<double>(*s));
+        else if (const auto* u = std::get_if<std::uint64_t>(&v))
+            out.push_back(static_cast<double>(*u));
         else
             out.push_back(0.0);
     }

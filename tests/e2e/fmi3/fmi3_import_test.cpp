@@ -1,6 +1,8 @@
 // flm-cosim on the foreign-style FMI 3.0 fixtures of tests/fixtures/fmi3: what the master must
 // refuse (clocks, which need event mode; Scheduled Execution, which needs a scheduler) is refused by
-// info, simulate and run with exit 3 and "<file>:<line>: <feature>", and nothing is written.
+// info, simulate and run with exit 3 and "<file>:<line>: <feature>", and nothing is written; Float32
+// and every integer width (types3) are set, read and recorded exactly, and connected to Real and
+// Integer connectors with a range check.
 
 #include <algorithm>
 
@@ -14,6 +16,12 @@ namespace {
 
 std::string fixture3(const std::string& id) {
     return FLM_FMI3_FIXTURE_DIR "/" + id + ".fmu";
+}
+// The same, quoted for the shell.
+std::string quoted3(const std::string& id) {
+    std::string out = "'"; // appended: GCC 12 warns falsely on "literal" + std::string&& at -O3
+    out.append(fixture3(id)).append("'");
+    return out;
 }
 
 class fmi3_import : public cli {
@@ -51,8 +59,8 @@ protected:
         const std::string ssd = system_of(id);
         const auto before = listing();
         for (const std::string& command :
-             {"info '" + fixture3(id) + "'", "simulate '" + fixture3(id) + "' --output-file out.csv",
-              "simulate '" + fixture3(id) + "' --isolate --output-file out.csv",
+             {"info " + quoted3(id), "simulate " + quoted3(id) + " --output-file out.csv",
+              "simulate " + quoted3(id) + " --isolate --output-file out.csv",
               "run " + ssd + " --output-file out.csv"}) {
             SCOPED_TRACE(command);
             const auto r = run(command);
@@ -78,6 +86,157 @@ TEST_F(fmi3_import, refuses_a_scheduled_execution_only_fmu) {
                    "scheduled3.fmu/modelDescription.xml:6: no <CoSimulation> element: an FMI 3.0 Scheduled "
                    "Execution FMU (model partitions activated by clocks); flm-cosim imports FMI 3.0 "
                    "Co-Simulation only");
+}
+
+// types3's outputs in CSV order, and --set options that give its inputs `values` (same order).
+const std::vector<std::string> widths = {"f32", "i8", "u8", "i16", "u16", "i32", "u32", "i64", "u64"};
+
+std::string set_inputs(const std::vector<std::string>& values) {
+    std::string out;
+    for (std::size_t k = 0; k < widths.size(); ++k)
+        out += " --set " + widths[k] + "_in=" + values[k];
+    return out;
+}
+
+std::string types3_csv(const std::string& row) {
+    return "time,f32_out,i8_out,u8_out,i16_out,u16_out,i32_out,u32_out,i64_out,u64_out\n0," + row + "\n0.1," +
+           row + "\n";
+}
+
+TEST_F(fmi3_import, records_float32_and_every_integer_width_exactly) {
+    const std::string types3 = quoted3("types3");
+    // The start values of modelDescription.xml, through fmi3Get<T> of each type.
+    const auto starts = run("simulate " + types3 + " --stop-time 0.1 --output-file s.csv");
+    ASSERT_EQ(starts.code, 0) << starts.err;
+    EXPECT_EQ(read_file(path("s.csv")), types3_csv("1.5,-8,8,-16,16,-32,32,-64,64"));
+    // The extremes, through fmi3Set<T> and back: FLT_MAX and the types' minima, then the smallest
+    // subnormal float and the maxima. A Float32 is the shortest text that reads back as the same
+    // float (3.4028235e+38, not the double 3.4028234663852886e+38); 64-bit integers beyond 2^53
+    // are exact.
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"3.4028234663852886e38", "-128", "0", "-32768", "0", "-2147483648", "0", "-9223372036854775808",
+          "0"},
+         "3.4028235e+38,-128,0,-32768,0,-2147483648,0,-9223372036854775808,0"},
+        {{"1.4e-45", "127", "255", "32767", "65535", "2147483647", "4294967295", "9223372036854775807",
+          "18446744073709551615"},
+         "1e-45,127,255,32767,65535,2147483647,4294967295,9223372036854775807,18446744073709551615"},
+        {{"0.1", "0", "1", "0", "1", "0", "1", "-9007199254740993", "9007199254740993"},
+         "0.1,0,1,0,1,0,1,-9007199254740993,9007199254740993"},
+    };
+    for (const auto& [values, row] : cases)
+        for (const char* isolate : {"", " --isolate"}) {
+            SCOPED_TRACE(row + isolate);
+            const auto r = run("simulate " + types3 + set_inputs(values) + isolate +
+                               " --stop-time 0.1 --output-file x.csv");
+            ASSERT_EQ(r.code, 0) << r.err;
+            EXPECT_EQ(read_file(path("x.csv")), types3_csv(row));
+        }
+    // info names each type as FMI 3.0 does.
+    const auto info = run("info " + types3);
+    ASSERT_EQ(info.code, 0) << info.err;
+    for (const char* type : {" Float32 ", " Int8 ", " UInt8 ", " Int16 ", " UInt16 ", " Int32 ", " UInt32 ",
+                             " Int64 ", " UInt64 "})
+        EXPECT_NE(info.out.find(type), std::string::npos) << type << " not in:\n" << info.out;
+}
+
+TEST_F(fmi3_import, set_refuses_a_value_outside_the_types_range) {
+    const std::string types3 = quoted3("types3");
+    for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
+             {"i8_in=-129", "--set i8_in: '-129' is outside the range of Int8 [-128, 127]"},
+             {"u8_in=256", "--set u8_in: '256' is outside the range of UInt8 [0, 255]"},
+             {"u16_in=-1", "--set u16_in: '-1' is outside the range of UInt16 [0, 65535]"},
+             {"u32_in=4294967296",
+              "--set u32_in: '4294967296' is outside the range of UInt32 [0, 4294967295]"},
+             {"i64_in=9223372036854775808",
+              "--set i64_in: '9223372036854775808' is outside the range of Int64"},
+             {"u64_in=18446744073709551616", "--set u64_in: '18446744073709551616' is not an integer"},
+             {"u64_in=1.5", "--set u64_in: '1.5' is not an integer"},
+             {"f32_in=1e39", "--set f32_in: '1e39' is outside the range of Float32"}}) {
+        SCOPED_TRACE(set);
+        std::string command = "simulate "; // appended: GCC 12 warns falsely on "literal" + std::string&&
+        command.append(types3).append(" --set ").append(set).append(" --output-file x.csv");
+        const auto r = run(command);
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("x.csv")));
+    }
+}
+
+// types3 (a) -> the FMI 2.0 fixture passthrough (p) -> types3 (b): ssc:Integer connectors between
+// Int64, the FMI 2.0 Integer and Int8; ssc:Real between Float32, the FMI 2.0 Real and Float32.
+const char* const mixed_ssd = R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="mixed"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon">
+  <ssd:System name="mixed">
+    <ssd:Elements>
+      <ssd:Component name="a" source="types3.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="i64_out" kind="output"><ssc:Integer/></ssd:Connector>
+          <ssd:Connector name="f32_out" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="p" source="passthrough.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="i_in" kind="input"><ssc:Integer/></ssd:Connector>
+          <ssd:Connector name="i_out" kind="output"><ssc:Integer/></ssd:Connector>
+          <ssd:Connector name="m_in" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="m_out" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="b" source="types3.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="i8_in" kind="input"><ssc:Integer/></ssd:Connector>
+          <ssd:Connector name="f32_in" kind="input"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="i64_out" endElement="p" endConnector="i_in"/>
+      <ssd:Connection startElement="p" startConnector="i_out" endElement="b" endConnector="i8_in"/>
+      <ssd:Connection startElement="a" startConnector="f32_out" endElement="p" endConnector="m_in"/>
+      <ssd:Connection startElement="p" startConnector="m_out" endElement="b" endConnector="f32_in"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.1"/>
+</ssd:SystemStructureDescription>
+)";
+
+TEST_F(fmi3_import, connections_map_float32_and_integer_widths_with_a_range_check) {
+    fs::copy_file(fixture3("types3"), path("types3.fmu"));
+    fs::copy_file(fixture("passthrough.fmu"), path("passthrough.fmu"));
+    write_file(path("mixed.ssd"), mixed_ssd);
+    const std::string outputs = " --output-variables a.f32_out,p.m_out,b.f32_out,a.i64_out,p.i_out,b.i8_out";
+    const auto r = run("run mixed.ssd --set a.f32_in=0.1 --set a.i64_in=-100" + outputs +
+                       " --step-size 0.1 --stop-time 0.2 --output-file m.csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    // The Float32 0.1 widens exactly to the double 0.100000001490116..., which rounds back to the
+    // Float32 0.1 (nearest float); the Int64 -100 fits the Integer and the Int8. (Both fixtures copy
+    // their inputs in fmi*DoStep: b sees a's outputs from the second step on.)
+    const auto rows = csv("m.csv");
+    ASSERT_EQ(rows.size(), 4u);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"time", "a.f32_out", "p.m_out", "b.f32_out", "a.i64_out",
+                                                 "p.i_out", "b.i8_out"}));
+    EXPECT_EQ(rows[3],
+              (std::vector<std::string>{"0.2", "0.1", "0.10000000149011612", "0.1", "-100", "-100", "-100"}));
+    // Out of range at the set is a run error naming the input and the range, never a wrap.
+    const auto big = run("run mixed.ssd --set a.i64_in=4294967296 --step-size 0.1 --output-file big.csv");
+    EXPECT_EQ(big.code, 3) << big.err;
+    EXPECT_NE(
+        big.err.find("p.i_in: value 4294967296 is outside the range of Integer [-2147483648, 2147483647] "
+                     "(it is not wrapped)"),
+        std::string::npos)
+        << big.err;
+    const auto wide = run("run mixed.ssd --set a.i64_in=200 --step-size 0.1 --output-file wide.csv");
+    EXPECT_EQ(wide.code, 3) << wide.err;
+    EXPECT_NE(
+        wide.err.find("b.i8_in: value 200 is outside the range of Int8 [-128, 127] (it is not wrapped)"),
+        std::string::npos)
+        << wide.err;
+    // The run did not complete: the target is not written (what was recorded is in the .partial.csv).
+    EXPECT_FALSE(fs::exists(path("big.csv")));
+    EXPECT_FALSE(fs::exists(path("wide.csv")));
+    EXPECT_NE(big.err.find("the run did not complete"), std::string::npos) << big.err;
 }
 
 } // namespace

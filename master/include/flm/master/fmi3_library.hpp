@@ -13,7 +13,8 @@ namespace flm::master {
 /// "fmi3OK", "fmi3Error", ...; "an invalid status" for a value outside the enum.
 const char* fmi3_status_name(fmi3Status s) noexcept;
 
-/// fmi3 function pointers; all are required of an FMI 3.0 co-simulation FMU.
+/// fmi3 function pointers: those up to fmi3SetString are required of every FMI 3.0 co-simulation
+/// FMU, the get/set of the other numeric types of an FMU with variables of that type.
 struct fmi3_functions {
     fmi3GetVersionTYPE* getVersion = nullptr;
     fmi3InstantiateCoSimulationTYPE* instantiateCoSimulation = nullptr;
@@ -30,6 +31,23 @@ struct fmi3_functions {
     fmi3SetBooleanTYPE* setBoolean = nullptr;
     fmi3GetStringTYPE* getString = nullptr;
     fmi3SetStringTYPE* setString = nullptr;
+    // Required only of an FMU that has a variable of their type (nullptr otherwise).
+    fmi3GetFloat32TYPE* getFloat32 = nullptr;
+    fmi3SetFloat32TYPE* setFloat32 = nullptr;
+    fmi3GetInt8TYPE* getInt8 = nullptr;
+    fmi3SetInt8TYPE* setInt8 = nullptr;
+    fmi3GetUInt8TYPE* getUInt8 = nullptr;
+    fmi3SetUInt8TYPE* setUInt8 = nullptr;
+    fmi3GetInt16TYPE* getInt16 = nullptr;
+    fmi3SetInt16TYPE* setInt16 = nullptr;
+    fmi3GetUInt16TYPE* getUInt16 = nullptr;
+    fmi3SetUInt16TYPE* setUInt16 = nullptr;
+    fmi3GetUInt32TYPE* getUInt32 = nullptr;
+    fmi3SetUInt32TYPE* setUInt32 = nullptr;
+    fmi3GetInt64TYPE* getInt64 = nullptr;
+    fmi3SetInt64TYPE* setInt64 = nullptr;
+    fmi3GetUInt64TYPE* getUInt64 = nullptr;
+    fmi3SetUInt64TYPE* setUInt64 = nullptr;
 };
 
 /// An opened FMI 3.0 shared library; dlclose on destruction. Move-only.

@@ -1,8 +1,8 @@
 #pragma once
 // Model-description layer: modelDescription.xml (FMI 2.0, or FMI 3.0 co-simulation with scalar
-// Float64, Int32, Boolean and String variables: docs/fmi3.md) → plain structs, by one reader that
-// reports every finding to a diagnostics sink (diagnostics.hpp). The master stops at the first
-// fatal one (parse_model_description); `flm-cosim check` lists them all.
+// Float32, Float64, Int8..UInt64, Boolean and String variables: docs/fmi3.md) → plain structs, by one reader
+// that reports every finding to a diagnostics sink (diagnostics.hpp). The master stops at the first fatal one
+// (parse_model_description); `flm-cosim check` lists them all.
 
 #include <cstdint>
 #include <filesystem>
@@ -49,8 +49,33 @@ inline bool same_api_type(var_type a, var_type b) noexcept {
     return value_class(a) == value_class(b);
 }
 
-/// A value of any FMI 2.0 type (enumeration values are ints).
-using value = std::variant<double, int, bool, std::string>;
+/// The machine type of a real or integer variable: FMI 2.0 Real and Integer and FMI 3.0 Float64 and
+/// Int32 are `native` (double, int); the other FMI 3.0 numbers name their type (a Float32 is a
+/// `real`, an Int8..UInt64 an `integer`, so SSP connectors and connections treat them as such).
+enum class number_type : std::uint8_t { native, float32, int8, uint8, int16, uint16, uint32, int64, uint64 };
+
+/// The FMI 3.0 element name of a variable type ("Float64", "Float32", "UInt64", "Boolean", ...).
+const char* fmi3_type_name(var_type t, number_type n) noexcept;
+
+/// A value of any FMI 2.0 type (enumeration values are ints), and of the FMI 3.0 numbers: a Float32
+/// is a float; Int8, UInt8, Int16, UInt16 travel as int like Int32; UInt32 and Int64 as
+/// std::int64_t, UInt64 as std::uint64_t. The FMI 2.0 alternatives keep their indices 0..3.
+using value = std::variant<double, int, bool, std::string, float, std::int64_t, std::uint64_t>;
+
+/// The integer value `x` (an int, std::int64_t or std::uint64_t) as a value of the integer type `n`
+/// (`native`: Int32), if it is in that type's range; nullopt otherwise (never wraps).
+std::optional<value> integer_as(const value& x, number_type n) noexcept;
+/// The number `x` (float, double or any integer) as a Float32: the nearest float (round to
+/// nearest, ties to even); nullopt for a finite value beyond +-FLT_MAX or for a non-number.
+/// NaN and infinities stay what they are.
+std::optional<float> float32_of(const value& x) noexcept;
+/// "[-128, 127]" etc.: the range of integer type `n`, for messages.
+std::string integer_range(number_type n);
+/// Parses `text` as a value of integer type `n` (exactly, up to UInt64's 2^64-1); nullopt with `why`
+/// ("is not an integer", "is outside the range of Int8 [-128, 127]") otherwise.
+std::optional<value> parse_integer(std::string_view text, number_type n, std::string& why);
+/// Parses `text` as a Float32 value (the nearest float); nullopt with `why` otherwise.
+std::optional<value> parse_float32(std::string_view text, std::string& why);
 
 using value_reference = std::uint32_t;
 
@@ -63,6 +88,7 @@ struct enumeration_item {
 struct type_definition {
     std::string name;
     var_type type = var_type::real;
+    number_type number = number_type::native; ///< FMI 3.0 Float32Type, Int8Type, ...
     std::string quantity;
     std::string unit;
     std::string display_unit;
@@ -81,6 +107,7 @@ struct scalar_variable {
     value_reference vr = 0;
     std::string description;
     var_type type = var_type::real;
+    number_type number = number_type::native; ///< FMI 3.0 Float32, Int8, ..., UInt64
     causality causality_ = causality::local;
     variability variability_ = variability::continuous;
     initial_kind initial = initial_kind::none; ///< after applying the FMI 2.0 defaults
@@ -219,7 +246,8 @@ model_description parse_model_description(const std::filesystem::path& file, con
 /// bytes). `display` names the text in messages.
 model_description parse_model_description_text(std::string_view xml, const std::string& display);
 
-/// Text form of a value ("1.5", "3", "true", the string itself).
+/// Text form of a value ("1.5", "3", "true", the string itself; a float as the shortest text that
+/// reads back as the same float).
 std::string to_string(const value& v);
 
 } // namespace flm::master

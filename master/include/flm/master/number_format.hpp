@@ -2,6 +2,7 @@
 // Number formatting and parsing shared by the CSV writer, `info` and the parsers.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,6 +18,19 @@ inline constexpr std::size_t max_real_chars = 32;
 /// Writes format_real(x) at `out`, which has at least max_real_chars bytes, and returns the end.
 /// No allocation: the CSV writer's hot path.
 char* format_real_to(char* out, double x) noexcept;
+
+/// Shortest decimal text that parses back to exactly the float `x` (std::to_chars of a float).
+std::string format_float32(float x);
+/// Writes format_float32(x) at `out`, which has at least max_real_chars bytes; returns the end.
+char* format_float32_to(char* out, float x) noexcept;
+
+/// Parses a whole string as a float (the nearest one, as std::from_chars does; as parse_real
+/// otherwise); nullopt also for a finite number beyond the float range.
+std::optional<float> parse_float(std::string_view text);
+/// Parses a whole string as a 64-bit signed integer.
+std::optional<std::int64_t> parse_int64(std::string_view text);
+/// Parses a whole string as a 64-bit unsigned integer (no sign but '+').
+std::optional<std::uint64_t> parse_uint64(std::string_view text);
 
 /// Parses a whole string as a double (leading/trailing ASCII blanks allowed, leading '+' allowed).
 std::optional<double> parse_real(std::string_view text);

@@ -1,6 +1,7 @@
 // The model-description reader on FMI 3.0 text: the co-simulation subset the master imports, and
 // every FMI 3.0 feature it refuses, each with the file, the line and the feature named.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -154,10 +155,86 @@ TEST_P(fmi3_refused_types, are_refused_naming_the_type_and_line) {
                        " are not supported by flm-cosim yet");
 }
 
-INSTANTIATE_TEST_SUITE_P(every_type_but_float64_int32_boolean_string, fmi3_refused_types,
-                         ::testing::Values("Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32", "Int64",
-                                           "UInt64", "Binary", "Clock", "Enumeration"),
+INSTANTIATE_TEST_SUITE_P(every_type_but_the_numbers_boolean_string, fmi3_refused_types,
+                         ::testing::Values("Binary", "Clock", "Enumeration"),
                          [](const auto& p) { return p.param; });
+
+TEST(fmi3_model_description, reads_float32_and_every_integer_width_exactly) {
+    const auto md = parse_model_description_text(
+        document(
+            variables(
+                time_var + "\n" +
+                R"(<Float32 name="f" valueReference="1" causality="input" start="0.1" min="-1" max="3.4028235e38"/>
+<Int8 name="i8" valueReference="2" causality="input" start="-128" max="127"/>
+<UInt8 name="u8" valueReference="3" causality="input" start="255"/>
+<Int16 name="i16" valueReference="4" causality="input" start="-32768"/>
+<UInt16 name="u16" valueReference="5" causality="input" start="65535"/>
+<UInt32 name="u32" valueReference="6" causality="input" start="4294967295"/>
+<Int64 name="i64" valueReference="7" causality="input" start="-9223372036854775808"/>
+<UInt64 name="u64" valueReference="8" causality="input" start="18446744073709551615" declaredType="Big"/>)"),
+            R"(<CoSimulation modelIdentifier="m"/>
+<TypeDefinitions><UInt64Type name="Big" min="9007199254740993"/></TypeDefinitions>)"),
+        display);
+    ASSERT_EQ(md.variables.size(), 9u);
+    const auto& f = md.variables[1];
+    EXPECT_EQ(f.type, var_type::real);
+    EXPECT_EQ(f.number, number_type::float32);
+    ASSERT_TRUE(f.start && std::holds_alternative<float>(*f.start));
+    EXPECT_EQ(std::get<float>(*f.start), 0.1f); // the nearest float, not the double 0.1
+    EXPECT_EQ(to_string(*f.start), "0.1");
+    const std::vector<std::pair<number_type, value>> expected = {
+        {number_type::int8, -128},
+        {number_type::uint8, 255},
+        {number_type::int16, -32768},
+        {number_type::uint16, 65535},
+        {number_type::uint32, std::int64_t{4294967295}},
+        {number_type::int64, std::int64_t{INT64_MIN}},
+        {number_type::uint64, std::uint64_t{UINT64_MAX}}};
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+        const auto& v = md.variables[k + 2];
+        SCOPED_TRACE(v.name);
+        EXPECT_EQ(v.type, var_type::integer);
+        EXPECT_EQ(v.number, expected[k].first);
+        ASSERT_TRUE(v.start.has_value());
+        EXPECT_EQ(*v.start, expected[k].second); // same alternative, same value: exact
+    }
+    EXPECT_EQ(to_string(*md.variables[8].start), "18446744073709551615");
+    EXPECT_EQ(md.types.at(0).number, number_type::uint64);
+}
+
+TEST(fmi3_model_description, refuses_a_start_min_or_max_outside_the_types_range) {
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {R"(<Int8 name="v" valueReference="1" causality="input" start="128"/>)",
+         "variable 'v': start='128' is outside the range of Int8 [-128, 127]"},
+        {R"(<UInt8 name="v" valueReference="1" causality="input" start="-1"/>)",
+         "variable 'v': start='-1' is outside the range of UInt8 [0, 255]"},
+        {R"(<UInt16 name="v" valueReference="1" causality="input" start="0" max="65536"/>)",
+         "variable 'v': max='65536' is outside the range of UInt16 [0, 65535]"},
+        {R"(<UInt32 name="v" valueReference="1" causality="input" start="0" min="-1"/>)",
+         "variable 'v': min='-1' is outside the range of UInt32 [0, 4294967295]"},
+        {R"(<Int64 name="v" valueReference="1" causality="input" start="9223372036854775808"/>)",
+         "variable 'v': start='9223372036854775808' is outside the range of Int64"},
+        {R"(<UInt64 name="v" valueReference="1" causality="input" start="18446744073709551616"/>)",
+         "variable 'v': start='18446744073709551616' is not an integer"},
+        {R"(<Int16 name="v" valueReference="1" causality="input" start="1.5"/>)",
+         "variable 'v': start='1.5' is not an integer"},
+        {R"(<Float32 name="v" valueReference="1" causality="input" start="1e39"/>)",
+         "variable 'v': start='1e39' is outside the range of Float32"},
+    };
+    for (const auto& [var, message] : cases) {
+        SCOPED_TRACE(var);
+        expect_refused(document(variables(time_var + "\n" + var)), 6, message);
+    }
+}
+
+TEST(fmi3_model_description, declared_type_must_have_the_variables_width) {
+    expect_refused(
+        document(variables(time_var + "\n" +
+                           R"(<Int16 name="v" valueReference="1" causality="local" declaredType="T"/>)"),
+                 R"(<CoSimulation modelIdentifier="m"/>
+<TypeDefinitions><Int8Type name="T"/></TypeDefinitions>)"),
+        7, "variable 'v': declaredType 'T' is Int8, the variable is Int16");
+}
 
 TEST(fmi3_model_description, refuses_arrays) {
     expect_refused(document(variables(time_var + "\n" +
@@ -197,8 +274,8 @@ TEST(fmi3_model_description, refuses_structural_parameters) {
 
 TEST(fmi3_model_description, refuses_type_definitions_of_refused_types) {
     expect_refused(
-        document("<TypeDefinitions>\n<Float32Type name=\"F\"/>\n</TypeDefinitions>\n" + variables(time_var)),
-        5, "FMI 3.0 <Float32Type> type definitions are not supported by flm-cosim yet");
+        document("<TypeDefinitions>\n<BinaryType name=\"F\"/>\n</TypeDefinitions>\n" + variables(time_var)),
+        5, "FMI 3.0 <BinaryType> type definitions are not supported by flm-cosim yet");
 }
 
 TEST(fmi3_model_description, refuses_model_exchange_and_scheduled_execution_only) {
