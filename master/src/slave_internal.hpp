@@ -2,6 +2,7 @@
 // What the FMI 2.0 and FMI 3.0 slaves share inside the slave layer: the process-wide register of
 // canBeInstantiatedOnlyOncePerProcess instances, the logger's context, and the FMI 3.0 factory.
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <span>
@@ -104,15 +105,19 @@ protected:
     /// Throws for the failed call `fn`. When the FMU had logged an error during an earlier call that
     /// it reported as successful, that call is the one named: it is where things went wrong first.
     [[noreturn]] void fail(const char* fn, const std::string& what);
-    /// True when not tracing and every variable is a Real; then vr_scratch_ holds their value
-    /// references. (Out-of-range indices are refused by the one-at-a-time path.)
+    /// True when not tracing and every variable is a Real (a Float64 for FMI 3.0); then vr_scratch_
+    /// holds their value references. (Out-of-range indices are refused by the one-at-a-time path.)
     bool gather_reals(std::span<const std::size_t> indices) {
         if (trace_)
             return false;
+        // Decided once per call: an FMI 2.0 FMU (no widths) runs the loop without the width test.
+        return has_widths_ ? gather_reals_of<true>(indices) : gather_reals_of<false>(indices);
+    }
+    template <bool Widths> bool gather_reals_of(std::span<const std::size_t> indices) {
         vr_scratch_.resize(indices.size());
         for (std::size_t k = 0; k < indices.size(); ++k) {
             if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real ||
-                md_.variables[indices[k]].number != number_type::native)
+                (Widths && md_.variables[indices[k]].number != number_type::native))
                 return false;
             vr_scratch_[k] = md_.variables[indices[k]].vr;
         }
@@ -139,6 +144,9 @@ protected:
     std::function<void(const std::string&)> trace_sink_;
     log_context log_;
     bool once_registered_ = false;
+    /// Some variable is an FMI 3.0 Float32 or Int8..UInt64 (not batched with the Float64s).
+    bool has_widths_ = std::any_of(md_.variables.begin(), md_.variables.end(),
+                                   [](const scalar_variable& v) { return v.number != number_type::native; });
     double time_ = 0.0;
     std::vector<value_reference> vr_scratch_; ///< reused by get/set: a transfer sweep allocates nothing
     std::vector<double>
