@@ -70,6 +70,10 @@ fmi3_library::fmi3_library(const std::filesystem::path& so_path, const model_des
         load(handle_, path_, "fmi3SetInt64", f.setInt64, i64);
         load(handle_, path_, "fmi3GetUInt64", f.getUInt64, u64);
         load(handle_, path_, "fmi3SetUInt64", f.setUInt64, u64);
+        const bool bin = std::any_of(md.variables.begin(), md.variables.end(),
+                                     [](const scalar_variable& v) { return v.type == var_type::binary; });
+        load(handle_, path_, "fmi3GetBinary", f.getBinary, bin);
+        load(handle_, path_, "fmi3SetBinary", f.setBinary, bin);
         // The standard's version strings are "3.0", "3.0.1", ...: the major version must be 3.
         const char* version = f.getVersion();
         if (version == nullptr || std::strncmp(version, "3.", 2) != 0)

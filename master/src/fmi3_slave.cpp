@@ -334,6 +334,22 @@ private:
             out = std::move(copy);
             break;
         }
+        case var_type::binary: { // the FMU's bytes, copied before the next call may move them
+            size_t size = 0;
+            fmi3Binary bytes = nullptr;
+            log_.call = "fmi3GetBinary";
+            const fmi3Status s = fn_.getBinary(instance_, &vr, 1, &size, &bytes, 1);
+            binary_value copy;
+            if ((s == fmi3OK || s == fmi3Warning) && bytes == nullptr && size != 0) {
+                state_ = state::error;
+                fail("fmi3GetBinary", "returned NULL for " + std::to_string(size) + " bytes");
+            }
+            if (bytes != nullptr && (s == fmi3OK || s == fmi3Warning))
+                copy.assign(bytes, bytes + size);
+            call("fmi3GetBinary", s, vr, [&] { return to_hex(copy); });
+            out = std::move(copy);
+            break;
+        }
         }
     }
 
@@ -368,6 +384,15 @@ private:
             const fmi3String p = str.c_str();
             call("fmi3SetString", fn_.setString(instance_, &vr, 1, &p, 1), vr,
                  [&] { return "\"" + str + "\""; });
+            break;
+        }
+        case var_type::binary: {
+            const binary_value& bytes = expect<binary_value>(x, v);
+            const size_t size = bytes.size();
+            const fmi3Binary p = bytes.data();
+            log_.call = "fmi3SetBinary";
+            call("fmi3SetBinary", fn_.setBinary(instance_, &vr, 1, &size, &p, 1), vr,
+                 [&] { return to_hex(bytes); });
             break;
         }
         }

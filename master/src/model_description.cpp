@@ -26,6 +26,8 @@ const char* to_string(var_type t) noexcept {
         return "String";
     case var_type::enumeration:
         return "Enumeration";
+    case var_type::binary:
+        return "Binary";
     }
     return "?";
 }
@@ -87,6 +89,7 @@ std::string to_string(const value& v) {
         std::string operator()(float x) const { return format_float32(x); }
         std::string operator()(std::int64_t x) const { return std::to_string(x); }
         std::string operator()(std::uint64_t x) const { return std::to_string(x); }
+        std::string operator()(const binary_value& b) const { return to_hex(b); }
     };
     return std::visit(visitor{}, v);
 }
@@ -123,8 +126,36 @@ const char* fmi3_type_name(var_type t, number_type n) noexcept {
         return "String";
     case var_type::enumeration:
         return "Enumeration";
+    case var_type::binary:
+        return "Binary";
     }
     return "?";
+}
+
+std::string to_hex(const binary_value& bytes) {
+    std::string out(2 * bytes.size(), '0');
+    format_hex_to(out.data(), bytes);
+    return out;
+}
+
+std::optional<binary_value> parse_hex(std::string_view text) {
+    text = trim(text);
+    if (text.size() % 2 != 0)
+        return std::nullopt;
+    auto digit = [](char c) -> int {
+        return c >= '0' && c <= '9'   ? c - '0'
+               : c >= 'a' && c <= 'f' ? c - 'a' + 10
+               : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                      : -1;
+    };
+    binary_value out(text.size() / 2);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const int hi = digit(text[2 * k]), lo = digit(text[2 * k + 1]);
+        if (hi < 0 || lo < 0)
+            return std::nullopt;
+        out[k] = static_cast<std::uint8_t>(hi * 16 + lo);
+    }
+    return out;
 }
 
 namespace {

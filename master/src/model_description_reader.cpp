@@ -117,7 +117,7 @@ std::optional<std::pair<var_type, number_type>> fmi3_type(std::string_view eleme
             return std::nullopt;
         element.remove_suffix(suffix.size());
     }
-    static constexpr std::array<std::pair<std::string_view, std::pair<var_type, number_type>>, 12> known = {{
+    static constexpr std::array<std::pair<std::string_view, std::pair<var_type, number_type>>, 13> known = {{
         {"Float64", {var_type::real, number_type::native}},
         {"Float32", {var_type::real, number_type::float32}},
         {"Int8", {var_type::integer, number_type::int8}},
@@ -130,6 +130,7 @@ std::optional<std::pair<var_type, number_type>> fmi3_type(std::string_view eleme
         {"UInt64", {var_type::integer, number_type::uint64}},
         {"Boolean", {var_type::boolean, number_type::native}},
         {"String", {var_type::string, number_type::native}},
+        {"Binary", {var_type::binary, number_type::native}},
     }};
     for (const auto& [name, type] : known)
         if (element == name)
@@ -156,7 +157,7 @@ bool fmi3_unsupported_type(std::string_view element, std::string_view suffix = {
             return false;
         element.remove_suffix(suffix.size());
     }
-    static constexpr std::array<std::string_view, 3> others = {"Binary", "Clock", "Enumeration"};
+    static constexpr std::array<std::string_view, 2> others = {"Clock", "Enumeration"};
     return std::find(others.begin(), others.end(), element) != others.end();
 }
 
@@ -754,7 +755,7 @@ void description_reader::read_variable(xml_element n) {
             enums_ok = false;
         }
     }
-    // FMI 3.0: the element is the type; its children are <Start> (String), <Dimension>, <Alias>.
+    // FMI 3.0: the element is the type; its children are <Start> (String, Binary), <Dimension>, <Alias>.
     std::optional<std::string_view> start_text;
     if (fmi3_) {
         f.type_node = n;
@@ -767,7 +768,7 @@ void description_reader::read_variable(xml_element n) {
                 unsupported(c, who() + ": array variables (<Dimension>) are");
             else if (c.name() == "Alias")
                 unsupported(c, who() + ": <Alias> elements are");
-            else if (c.name() == "Start" && n.name() == "String" && !start_text)
+            else if (c.name() == "Start" && (n.name() == "String" || n.name() == "Binary") && !start_text)
                 start_text = c.attribute("value").value_or("");
             else
                 add("MD-007", c, who() + ": unexpected element <" + text(c.name()) + ">", true);
@@ -796,7 +797,7 @@ void description_reader::read_variable(xml_element n) {
     const var_type type = fmi3_ ? fmi3_type(t.name())->first : *var_type_from_element(text(t.name()));
     const number_type num = fmi3_ ? fmi3_type(t.name())->second : number_type::native;
     v.number = num;
-    if (!fmi3_ || type != var_type::string)
+    if (!fmi3_ || (type != var_type::string && type != var_type::binary))
         start_text = t.attribute("start");
     v.type = type;
     f.type_ok = true;
@@ -893,6 +894,12 @@ void description_reader::read_variable(xml_element n) {
                 break;
             case var_type::string:
                 v.start = text(*s);
+                break;
+            case var_type::binary: // FMI 3.0: <Start value="..."/>, hexadecimal
+                if (auto b = parse_hex(*s))
+                    v.start = std::move(*b);
+                else
+                    add("MD-005", t, who() + ": start='" + text(*s) + "' is not hexadecimal bytes", true);
                 break;
             }
         if (f.start_number && ((v.min && *f.start_number < *v.min) || (v.max && *f.start_number > *v.max)))

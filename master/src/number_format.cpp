@@ -33,6 +33,15 @@ std::string format_float32(float x) {
     return std::string(buf, format_float32_to(buf, x));
 }
 
+char* format_hex_to(char* out, std::span<const std::uint8_t> bytes) noexcept {
+    static constexpr char digits[] = "0123456789abcdef";
+    for (const std::uint8_t byte : bytes) {
+        *out++ = digits[byte >> 4];
+        *out++ = digits[byte & 0xf];
+    }
+    return out;
+}
+
 namespace {
 
 /// `text` without blanks and a leading '+', or empty.

@@ -366,6 +366,8 @@ private:
         const value_reference vr = v.vr;
         const std::span<const value_reference> vrs(&vr, 1);
         switch (v.type) {
+        case var_type::binary: // FMI 3.0 only: the reader makes none for FMI 2.0
+            throw error(errc::usage, name_ + "." + v.name + ": FMI 2.0 has no Binary variables");
         case var_type::real: {
             fmi2Real x = 0;
             log_.call = "fmi2GetReal";
@@ -406,6 +408,8 @@ private:
         const value_reference vr = v.vr;
         const std::span<const value_reference> vrs(&vr, 1);
         switch (v.type) {
+        case var_type::binary: // FMI 3.0 only: the reader makes none for FMI 2.0
+            throw error(errc::usage, name_ + "." + v.name + ": FMI 2.0 has no Binary variables");
         case var_type::real: {
             const fmi2Real r = expect_real(x, v);
             log_.call = "fmi2SetReal";

@@ -35,7 +35,8 @@ enum class tag : std::uint8_t {
     string = 3,
     float32 = 4,
     int64 = 5,
-    uint64 = 6
+    uint64 = 6,
+    binary = 7
 };
 
 class writer {
@@ -89,6 +90,9 @@ public:
         } else if (const auto* u = std::get_if<std::uint64_t>(&v)) {
             u8(static_cast<std::uint8_t>(tag::uint64));
             u64(*u);
+        } else if (const auto* bytes = std::get_if<binary_value>(&v)) { // length, then the bytes
+            u8(static_cast<std::uint8_t>(tag::binary));
+            string(std::string(bytes->begin(), bytes->end()));
         } else {
             u8(static_cast<std::uint8_t>(tag::string));
             string(std::get<std::string>(v));
@@ -172,6 +176,10 @@ public:
             return static_cast<std::int64_t>(u64());
         case tag::uint64:
             return u64();
+        case tag::binary: {
+            const std::string s = string();
+            return binary_value(s.begin(), s.end());
+        }
         }
         throw protocol_error("protocol: unknown value tag " + std::to_string(t));
     }
@@ -427,6 +435,9 @@ std::string call_name(const request& r, const model_description& md) {
                 break;
             case var_type::string:
                 type = "String";
+                break;
+            case var_type::binary:
+                type = "Binary";
                 break;
             }
         return std::string("fmi2") + verb + type;

@@ -44,6 +44,10 @@ value parse_value(const scalar_variable& v, const model_description& md, std::st
         return bad("a boolean (true, false, 1, 0)");
     case var_type::string:
         return std::string(text);
+    case var_type::binary:
+        if (auto x = parse_hex(text))
+            return *std::move(x);
+        return bad("hexadecimal bytes (pairs of 0-9, a-f)");
     case var_type::enumeration: {
         if (auto x = parse_int(text))
             return *x;
@@ -164,6 +168,9 @@ void system_structure::set_parameter(const variable_id& id, const value& v) {
         break;
     case var_type::string:
         fits = std::holds_alternative<std::string>(v);
+        break;
+    case var_type::binary:
+        fits = std::holds_alternative<binary_value>(v);
         break;
     }
     if (!fits)

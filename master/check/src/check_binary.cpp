@@ -247,6 +247,8 @@ bool run::read_outputs(double t) {
         const fmi2ValueReference vr = v.vr;
         const std::string where = " of output '" + v.name + "' (vr " + std::to_string(vr) + ")";
         switch (v.type) {
+        case master::var_type::binary: // FMI 3.0 only; check reads FMI 2.0 FMUs
+            break;
         case master::var_type::real: {
             fmi2Real x = 0;
             if (!status("RT-004", "fmi2GetReal", fn_.getReal(c_, &vr, 1, &x), t))

@@ -11,6 +11,8 @@ namespace flm::master {
 std::size_t csv_field_size(const value& v) noexcept {
     if (const auto* s = std::get_if<std::string>(&v))
         return 2 * s->size() + 2;
+    if (const auto* b = std::get_if<binary_value>(&v))
+        return 2 * b->size();
     return max_real_chars;
 }
 
@@ -29,6 +31,9 @@ char* csv_field_to(char* out, const value& v) noexcept {
         return std::to_chars(out, out + max_real_chars, *std::get_if<std::int64_t>(&v)).ptr;
     case 6:
         return std::to_chars(out, out + max_real_chars, *std::get_if<std::uint64_t>(&v)).ptr;
+    case 7: // FMI 3.0 Binary: lowercase hexadecimal, no prefix, no quotes (no bytes: an empty field)
+        return format_hex_to(out, *std::get_if<binary_value>(&v));
+    case 3:
     default: {
         *out++ = '"';
         for (char c : *std::get_if<std::string>(&v)) {

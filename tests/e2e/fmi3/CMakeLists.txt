@@ -6,7 +6,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixtures/fmi3 ${CMAKE_CURRENT_BINAR
 flm_fmi3_fixture_fmu(stair_stop3 SOURCE stair_stop3/stair_stop3.c XML ${CMAKE_CURRENT_SOURCE_DIR}/stair_stop3/modelDescription.xml)
 add_custom_target(flm_fmi3_fixtures)
 add_dependencies(flm_fmi3_fixtures flm_fmi3_fixture_stair_stop3 flm_fmi3_fixture_clocked3 flm_fmi3_fixture_scheduled3
-  flm_fmi3_fixture_types3)
+  flm_fmi3_fixture_types3 flm_fmi3_fixture_binary3)
 
 add_executable(flm_fmi3_e2e_tests fmi3_cli_test.cpp)
 target_link_libraries(flm_fmi3_e2e_tests PRIVATE flm_master GTest::gtest_main flm_warnings)

@@ -162,6 +162,33 @@ TEST_F(fmi3_import, set_refuses_a_value_outside_the_types_range) {
     }
 }
 
+TEST_F(fmi3_import, records_binary_values_as_lowercase_hexadecimal) {
+    const std::string binary3 = quoted3("binary3");
+    // The start value 00FF10 reversed; the empty output is an empty field.
+    for (const char* isolate : {"", " --isolate"}) {
+        SCOPED_TRACE(isolate);
+        const auto r = run("simulate " + binary3 + isolate + " --stop-time 0.1 --output-file b.csv");
+        ASSERT_EQ(r.code, 0) << r.err;
+        EXPECT_EQ(read_file(path("b.csv")), "time,data_out,nothing\n0,10ff00,\n0.1,10ff00,\n");
+    }
+    // --set takes hexadecimal in either case, through fmi3SetBinary; no bytes is an empty value.
+    const auto set =
+        run("simulate " + binary3 + " --set data_in=DEADbeef01 --stop-time 0.1 --output-file s.csv");
+    ASSERT_EQ(set.code, 0) << set.err;
+    EXPECT_EQ(read_file(path("s.csv")), "time,data_out,nothing\n0,01efbeadde,\n0.1,01efbeadde,\n");
+    const auto empty = run("simulate " + binary3 + " --set data_in= --stop-time 0.1 --output-file e.csv");
+    ASSERT_EQ(empty.code, 0) << empty.err;
+    EXPECT_EQ(read_file(path("e.csv")), "time,data_out,nothing\n0,,\n0.1,,\n");
+    const auto bad = run("simulate " + binary3 + " --set data_in=abc --output-file x.csv");
+    EXPECT_EQ(bad.code, 2) << bad.err;
+    EXPECT_NE(bad.err.find("--set data_in: 'abc' is not hexadecimal bytes"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(path("x.csv")));
+    const auto info = run("info " + binary3);
+    ASSERT_EQ(info.code, 0) << info.err;
+    EXPECT_NE(info.out.find(" Binary "), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find("00ff10"), std::string::npos) << info.out;
+}
+
 // types3 (a) -> the FMI 2.0 fixture passthrough (p) -> types3 (b): ssc:Integer connectors between
 // Int64, the FMI 2.0 Integer and Int8; ssc:Real between Float32, the FMI 2.0 Real and Float32.
 const char* const mixed_ssd = R"(<?xml version="1.0" encoding="UTF-8"?>

@@ -48,6 +48,8 @@ struct fmi3_functions {
     fmi3SetInt64TYPE* setInt64 = nullptr;
     fmi3GetUInt64TYPE* getUInt64 = nullptr;
     fmi3SetUInt64TYPE* setUInt64 = nullptr;
+    fmi3GetBinaryTYPE* getBinary = nullptr;
+    fmi3SetBinaryTYPE* setBinary = nullptr;
 };
 
 /// An opened FMI 3.0 shared library; dlclose on destruction. Move-only.

@@ -23,8 +23,9 @@ struct model_description_access; // the reader's use of the sorted indices
 } // namespace detail
 
 /// Base type of a variable. Enumeration values travel through fmi2Get/SetInteger. FMI 3.0 Float64
-/// variables are `real`, Int32 `integer` (so that connections between FMI 2.0 and 3.0 FMUs match).
-enum class var_type { real, integer, boolean, string, enumeration };
+/// variables are `real`, Int32 `integer` (so that connections between FMI 2.0 and 3.0 FMUs match);
+/// `binary` is FMI 3.0's Binary (no FMI 2.0 type).
+enum class var_type { real, integer, boolean, string, enumeration, binary };
 enum class causality { parameter, calculated_parameter, input, output, local, independent };
 enum class variability { constant, fixed, tunable, discrete, continuous };
 enum class initial_kind { none, exact, approx, calculated };
@@ -57,10 +58,20 @@ enum class number_type : std::uint8_t { native, float32, int8, uint8, int16, uin
 /// The FMI 3.0 element name of a variable type ("Float64", "Float32", "UInt64", "Boolean", ...).
 const char* fmi3_type_name(var_type t, number_type n) noexcept;
 
+/// An FMI 3.0 Binary value: its bytes.
+using binary_value = std::vector<std::uint8_t>;
+
 /// A value of any FMI 2.0 type (enumeration values are ints), and of the FMI 3.0 numbers: a Float32
 /// is a float; Int8, UInt8, Int16, UInt16 travel as int like Int32; UInt32 and Int64 as
-/// std::int64_t, UInt64 as std::uint64_t. The FMI 2.0 alternatives keep their indices 0..3.
-using value = std::variant<double, int, bool, std::string, float, std::int64_t, std::uint64_t>;
+/// std::int64_t, UInt64 as std::uint64_t; a Binary as its bytes. The FMI 2.0 alternatives keep
+/// their indices 0..3.
+using value = std::variant<double, int, bool, std::string, float, std::int64_t, std::uint64_t, binary_value>;
+
+/// Lowercase hexadecimal without prefix ("" for no bytes): how a Binary value is written.
+std::string to_hex(const binary_value& bytes);
+/// Pairs of hexadecimal digits (either case, no prefix, no blanks but at both ends) as bytes;
+/// nullopt otherwise.
+std::optional<binary_value> parse_hex(std::string_view text);
 
 /// The integer value `x` (an int, std::int64_t or std::uint64_t) as a value of the integer type `n`
 /// (`native`: Int32), if it is in that type's range; nullopt otherwise (never wraps).

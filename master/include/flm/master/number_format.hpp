@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,10 @@ char* format_real_to(char* out, double x) noexcept;
 std::string format_float32(float x);
 /// Writes format_float32(x) at `out`, which has at least max_real_chars bytes; returns the end.
 char* format_float32_to(char* out, float x) noexcept;
+
+/// Writes `bytes` at `out` as lowercase hexadecimal (2 characters a byte, no prefix) and returns the
+/// end. No allocation: the CSV writer's hot path.
+char* format_hex_to(char* out, std::span<const std::uint8_t> bytes) noexcept;
 
 /// Parses a whole string as a float (the nearest one, as std::from_chars does; as parse_real
 /// otherwise); nullopt also for a finite number beyond the float range.

@@ -155,9 +155,31 @@ TEST_P(fmi3_refused_types, are_refused_naming_the_type_and_line) {
                        " are not supported by flm-cosim yet");
 }
 
-INSTANTIATE_TEST_SUITE_P(every_type_but_the_numbers_boolean_string, fmi3_refused_types,
-                         ::testing::Values("Binary", "Clock", "Enumeration"),
+INSTANTIATE_TEST_SUITE_P(clock_and_enumeration, fmi3_refused_types, ::testing::Values("Clock", "Enumeration"),
                          [](const auto& p) { return p.param; });
+
+TEST(fmi3_model_description, reads_binary_starts_as_hexadecimal) {
+    const auto md = parse_model_description_text(
+        document(variables(
+            time_var + "\n" +
+            R"(<Binary name="b" valueReference="1" causality="input"><Start value="00FF1a"/></Binary>
+<Binary name="e" valueReference="2" causality="parameter" variability="fixed"><Start value=""/></Binary>)")),
+        display);
+    ASSERT_EQ(md.variables.size(), 3u);
+    EXPECT_EQ(md.variables[1].type, var_type::binary);
+    ASSERT_TRUE(md.variables[1].start.has_value());
+    EXPECT_EQ(*md.variables[1].start, value(binary_value{0x00, 0xff, 0x1a}));
+    EXPECT_EQ(to_string(*md.variables[1].start), "00ff1a");
+    EXPECT_EQ(*md.variables[2].start, value(binary_value{}));
+    for (const std::string bad : {"abc", "0x00", "zz", "00 ff"}) {
+        SCOPED_TRACE(bad);
+        expect_refused(
+            document(variables(time_var + "\n" +
+                               R"(<Binary name="b" valueReference="1" causality="input"><Start value=")" +
+                               bad + R"("/></Binary>)")),
+            6, "variable 'b': start='" + bad + "' is not hexadecimal bytes");
+    }
+}
 
 TEST(fmi3_model_description, reads_float32_and_every_integer_width_exactly) {
     const auto md = parse_model_description_text(
@@ -273,9 +295,9 @@ TEST(fmi3_model_description, refuses_structural_parameters) {
 }
 
 TEST(fmi3_model_description, refuses_type_definitions_of_refused_types) {
-    expect_refused(
-        document("<TypeDefinitions>\n<BinaryType name=\"F\"/>\n</TypeDefinitions>\n" + variables(time_var)),
-        5, "FMI 3.0 <BinaryType> type definitions are not supported by flm-cosim yet");
+    expect_refused(document("<TypeDefinitions>\n<EnumerationType name=\"F\"/>\n</TypeDefinitions>\n" +
+                            variables(time_var)),
+                   5, "FMI 3.0 <EnumerationType> type definitions are not supported by flm-cosim yet");
 }
 
 TEST(fmi3_model_description, refuses_model_exchange_and_scheduled_execution_only) {
