@@ -115,21 +115,8 @@ const char* fmi3_type_name(var_type t, number_type n) noexcept {
     case number_type::uint64:
         return "UInt64";
     }
-    switch (t) {
-    case var_type::real:
-        return "Float64";
-    case var_type::integer:
-        return "Int32";
-    case var_type::boolean:
-        return "Boolean";
-    case var_type::string:
-        return "String";
-    case var_type::enumeration:
-        return "Enumeration";
-    case var_type::binary:
-        return "Binary";
-    }
-    return "?";
+    // The native widths; the other types have FMI 2.0's names (Binary has no FMI 2.0 twin).
+    return t == var_type::real ? "Float64" : t == var_type::integer ? "Int32" : to_string(t);
 }
 
 std::string to_hex(const binary_value& bytes) {
