@@ -1,8 +1,8 @@
 #pragma once
 // Model-description layer: modelDescription.xml (FMI 2.0, or FMI 3.0 co-simulation with scalar
-// Float32, Float64, Int8..UInt64, Boolean and String variables: docs/fmi3.md) → plain structs, by one reader
-// that reports every finding to a diagnostics sink (diagnostics.hpp). The master stops at the first fatal one
-// (parse_model_description); `flm-cosim check` lists them all.
+// Float32, Float64, Int8..UInt64, Boolean, String and Binary variables: docs/fmi3.md) → plain
+// structs, by one reader that reports every finding to a diagnostics sink (diagnostics.hpp). The
+// master stops at the first fatal one (parse_model_description); `flm-cosim check` lists them all.
 
 #include <cstdint>
 #include <filesystem>
