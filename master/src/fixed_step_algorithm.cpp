@@ -165,6 +165,8 @@ void fixed_step_algorithm::transfer(double t, bool track_inputs) {
                     nonfinite(sys_.connections()[b.connections[m]].source, *d, t);
                 b.values[m] = *d;
             } else {
+                if (const auto* f = std::get_if<float>(&v); f != nullptr && !std::isfinite(*f)) [[unlikely]]
+                    nonfinite(sys_.connections()[b.connections[m]].source, *f, t); // an FMI 3.0 Float32
                 b.values[m] = v;
             }
         }
@@ -204,9 +206,15 @@ void fixed_step_algorithm::record(double t) {
             std::span<value>(sample_).subspan(k, end - k));
         k = end;
     }
-    for (std::size_t k = 0; k < sample_.size(); ++k)
-        if (const auto* d = std::get_if<double>(&sample_[k]); d != nullptr && !std::isfinite(*d)) [[unlikely]]
-            nonfinite(recorded_[k].var, *d, t);
+    for (std::size_t k = 0; k < sample_.size(); ++k) {
+        if (const auto* d = std::get_if<double>(&sample_[k])) {
+            if (!std::isfinite(*d)) [[unlikely]]
+                nonfinite(recorded_[k].var, *d, t);
+        } else if (const auto* f = std::get_if<float>(&sample_[k]); f != nullptr && !std::isfinite(*f))
+            [[unlikely]] {
+            nonfinite(recorded_[k].var, *f, t); // an FMI 3.0 Float32
+        }
+    }
     for (auto* o : observers_)
         o->sample(t, sample_);
 }

@@ -139,6 +139,14 @@ TEST_F(fmi3_import, records_float32_and_every_integer_width_exactly) {
         EXPECT_NE(info.out.find(type), std::string::npos) << type << " not in:\n" << info.out;
 }
 
+TEST_F(fmi3_import, a_non_finite_float32_output_stops_the_run_as_a_float64_one_does) {
+    const auto r =
+        run("simulate " + quoted3("types3") + " --set f32_in=-inf --stop-time 0.1 --output-file x.csv");
+    EXPECT_EQ(r.code, 4) << r.err;
+    EXPECT_NE(r.err.find("types3.f32_out = -inf: a non-finite value"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("x.csv")));
+}
+
 TEST_F(fmi3_import, set_refuses_a_value_outside_the_types_range) {
     const std::string types3 = quoted3("types3");
     for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
