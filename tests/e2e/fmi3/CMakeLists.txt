@@ -1,6 +1,7 @@
 # flm-cosim on FMI 3.0 FMUs (labels e2e, and fmi3 from the folder that adds this one): info, simulate, run, --isolate, check and paper --fmi 3
-# on build/fmus/fmi3, mixed FMI 2.0 / 3.0 systems, and the foreign-style C fixture stair_stop3 (an
-# FMI 3.0 model that asks to stop), zipped here like the FMI 2.0 fixtures.
+# on build/fmus/fmi3, mixed FMI 2.0 / 3.0 systems, the foreign-style C fixture stair_stop3 (an
+# FMI 3.0 model that asks to stop) and those of tests/fixtures/fmi3, all zipped into out/ by
+# flm_fmi3_fixture_fmu.
 set(FLM_FMI3_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/out)
 add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixtures/fmi3 ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 flm_fmi3_fixture_fmu(stair_stop3 SOURCE stair_stop3/stair_stop3.c XML ${CMAKE_CURRENT_SOURCE_DIR}/stair_stop3/modelDescription.xml)
