@@ -36,6 +36,7 @@ include(flm_compile_options)
 
 # Debian 12 packages only; nothing is downloaded at configure time.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+flm_eigen_sanitize(Eigen3::Eigen)
 find_package(SUNDIALS 6 REQUIRED)
 if(FLM_FMU_BINARIES_ONLY)
   set(FLM_FMU_OUTPUT_DIR "${PROJECT_BINARY_DIR}/fmus")

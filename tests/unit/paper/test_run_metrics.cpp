@@ -9,6 +9,7 @@
 
 #include "analytic.hpp"
 #include "flm/paper/metrics.hpp"
+#include "test_columns.hpp"
 
 namespace flm::paper {
 namespace {
@@ -30,11 +31,6 @@ struct disturbed_run {
         return t < t_d ? 0.0 : 0.1 * std::exp(-3.0 * (t - t_d)) * std::sin(w * (t - t_d));
     }
     double alpha(double t) const { return alpha_pre(t) + alpha_post(t); }
-};
-
-struct columns {
-    std::vector<double> t, r, theta, alpha, V;
-    run_columns view() const { return {t, r, theta, alpha, V}; }
 };
 
 columns make_columns(const disturbed_run& d) {

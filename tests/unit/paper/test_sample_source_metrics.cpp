@@ -13,14 +13,12 @@
 #include <gtest/gtest.h>
 
 #include "flm/paper/metrics.hpp"
+#include "test_columns.hpp"
 
 namespace flm::paper {
 namespace {
 
-struct columns {
-    std::vector<double> t, r, theta, alpha, V;
-    run_columns view() const { return {t, r, theta, alpha, V}; }
-};
+using test::columns;
 
 // The definition: each metric by its span function, on the windows of docs/paper-notes.md.
 run_metrics by_definition(const run_identity& id, const columns& c, std::optional<double> t_d,
