@@ -1,3 +1,6 @@
+#include <cstdlib>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "flm/master/errors.hpp"
@@ -50,14 +53,22 @@ TEST_F(archive_test, good_archive_is_extracted_and_removed_afterwards) {
     EXPECT_FALSE(fs::exists(root));
 }
 
+// The extraction folder is made in a TMPDIR of the test's own: counting the entries of the shared
+// /tmp raced with the other tests that ctest runs at the same time.
 TEST_F(archive_test, temp_dir_is_removed_when_extraction_fails) {
-    const auto before =
-        std::distance(fs::directory_iterator(fs::temp_directory_path()), fs::directory_iterator{});
-    expect_refused(zip({{"modelDescription.xml", "<x/>"}, {"a.txt", "abc", 0100644, 0, 0xFFFFFFFFu, true}}),
-                   {"'a.txt'", "corrupt"});
-    const auto after =
-        std::distance(fs::directory_iterator(fs::temp_directory_path()), fs::directory_iterator{});
-    EXPECT_LE(after, before);
+    const fs::path p =
+        zip({{"modelDescription.xml", "<x/>"}, {"a.txt", "abc", 0100644, 0, 0xFFFFFFFFu, true}});
+    const fs::path private_tmp = dir_.path() / "tmp";
+    fs::create_directory(private_tmp);
+    const char* old = std::getenv("TMPDIR");
+    const std::string saved = old != nullptr ? old : "";
+    ::setenv("TMPDIR", private_tmp.c_str(), 1);
+    expect_refused(p, {"'a.txt'", "corrupt"});
+    if (old != nullptr)
+        ::setenv("TMPDIR", saved.c_str(), 1);
+    else
+        ::unsetenv("TMPDIR");
+    EXPECT_TRUE(fs::is_empty(private_tmp)) << "left behind in " << private_tmp;
 }
 
 TEST_F(archive_test, corrupt_file_is_refused) {
