@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <type_traits>
 
@@ -144,7 +145,10 @@ loaded_fmu3::~loaded_fmu3() {
 }
 
 loaded_fmu3& load3(const fmu_under_test& f) {
+    // Tests load from several threads at once (instances side by side and in threads).
+    static std::mutex mutex;
     static std::map<std::string, std::unique_ptr<loaded_fmu3>> cache;
+    const std::lock_guard lock(mutex);
     auto& slot = cache[f.id];
     if (!slot)
         slot = std::make_unique<loaded_fmu3>(f);

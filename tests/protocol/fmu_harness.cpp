@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -70,7 +71,10 @@ bool description::capability(const std::string& flag) const {
 }
 
 loaded_fmu& load(const fmu_under_test& f) {
+    // Tests load from several threads at once (instances side by side and in threads).
+    static std::mutex mutex;
     static std::map<std::string, std::unique_ptr<loaded_fmu>> cache;
+    const std::lock_guard lock(mutex);
     auto& slot = cache[f.id];
     if (!slot)
         slot = std::make_unique<loaded_fmu>(f);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -37,11 +38,17 @@ protected:
     const api& f() { return fmu().fmi(); }
     const description& md() { return fmu().md(); }
 
+    /// Thread-safe: instances_side_by_side_and_in_threads instantiates from two threads at once.
     fmi2Component instantiate(log_sink& sink, const char* name = "under_test") {
-        cbs_.push_back(std::make_unique<fmi2CallbackFunctions>(callbacks(&sink)));
+        const fmi2CallbackFunctions* cb = nullptr;
+        {
+            const std::lock_guard lock(cbs_mutex_);
+            cbs_.push_back(std::make_unique<fmi2CallbackFunctions>(callbacks(&sink)));
+            cb = cbs_.back().get();
+        }
         const std::string uri = fmu().resource_uri();
-        return f().Instantiate(name, fmi2CoSimulation, md().guid.c_str(), uri.c_str(), cbs_.back().get(),
-                               fmi2False, fmi2False);
+        return f().Instantiate(name, fmi2CoSimulation, md().guid.c_str(), uri.c_str(), cb, fmi2False,
+                               fmi2False);
     }
 
     /// Brings a fresh instance into `s`; returns the current communication point.
@@ -128,7 +135,8 @@ protected:
         return r;
     }
 
-    std::vector<std::unique_ptr<fmi2CallbackFunctions>> cbs_;
+    std::mutex cbs_mutex_;
+    std::vector<std::unique_ptr<fmi2CallbackFunctions>> cbs_; ///< kept alive until the test ends
 };
 
 // ---- the call-sequence table --------------------------------------------------------------
