@@ -27,8 +27,8 @@ done
 mkdir -p "$dist/src"
 
 # The Debian mirror of this machine's sources (the root and the source packages come from it).
-mirror=$(sed -n 's/^URIs: *\([^ ]*\).*/\1/p' /etc/apt/sources.list.d/debian.sources 2>/dev/null | head -1)
-[ -n "$mirror" ] || mirror=$(sed -n 's/^deb \(\[[^]]*\] \)\{0,1\}\([^ ]*\) .*/\2/p' /etc/apt/sources.list 2>/dev/null | head -1)
+mirror=$(sed -n 's/^URIs: *\([^ ]*\).*/\1/p' /etc/apt/sources.list.d/debian.sources 2>/dev/null | awk 'NR == 1')
+[ -n "$mirror" ] || mirror=$(sed -n 's/^deb \(\[[^]]*\] \)\{0,1\}\([^ ]*\) .*/\2/p' /etc/apt/sources.list 2>/dev/null | awk 'NR == 1')
 [ -n "$mirror" ] || fail "no Debian mirror found in /etc/apt/sources.list.d/debian.sources or /etc/apt/sources.list"
 
 # ---- the old-glibc root (in the background: mostly download while the cross tree compiles) ----
@@ -116,7 +116,7 @@ if [ ! -f "$chroot_dir/opt/sundials/lib/cmake/sundials/SUNDIALSConfig.cmake" ]; 
   in_root nice -n 10 cmake --build /build/sundials -j"$jobs" >>"$dist/root-sundials.log" 2>&1
   in_root cmake --install /build/sundials >>"$dist/root-sundials.log" 2>&1
 fi
-phase "linux64 FMU binaries in the root (glibc $(in_root ldd --version | head -1 | awk '{print $NF}'))"
+phase "linux64 FMU binaries in the root (glibc $(in_root ldd --version | awk 'NR == 1 {print $NF}'))"
 # The FMU part of the source tree, copied in (the root never sees the rest of the machine).
 rm -rf "$chroot_dir/build/src"
 mkdir -p "$chroot_dir/build/src"
@@ -156,7 +156,7 @@ phase "Debian package (cpack) into build-dist/"
 nice -n 10 cmake --build "$host" -j"$jobs" --target flm-cosim flm_paper_ssp
 rm -f "$dist"/flm-fmu_*.deb
 (cd "$host" && cpack -G DEB >"$dist/cpack.log" 2>&1) || { tail -20 "$dist/cpack.log" >&2; fail "cpack failed (build-dist/cpack.log)"; }
-deb=$(ls "$dist"/flm-fmu_*_amd64.deb 2>/dev/null | head -1)
+deb=$(ls "$dist"/flm-fmu_*_amd64.deb 2>/dev/null | awk 'NR == 1')
 [ -n "$deb" ] || fail "cpack made no flm-fmu_<version>_amd64.deb in build-dist/"
 phase "done"
 for id in "${ids[@]}"; do

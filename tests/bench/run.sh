@@ -49,7 +49,7 @@ echo "== fmu_step_bench (Google Benchmark)"
 
 {
   echo "flm-fmu benchmarks, $(date -u '+%Y-%m-%d %H:%M UTC')"
-  echo "machine: $(nproc) CPUs (nproc), $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n1)," \
+  echo "machine: $(nproc) CPUs (nproc), $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | awk 'NR == 1')," \
        "load average $(cut -d' ' -f1-3 /proc/loadavg) (at the end)"
   echo
   sed -n '/^| measurement/,/^$/p' "$out/flm-cosim-bench.txt"

@@ -21,7 +21,7 @@ trap 'rm -rf "$root$work"' EXIT
 cp "$here/fmu_driver.c" "$root$work/"
 cp -r "$here/../../modelDescription/fmi2/include/fmi2" "$root$work/include/"
 in_root gcc -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -I$work/include $work/fmu_driver.c -o $work/flm_fmu_driver -ldl
-glibc=$(in_root ldd --version | head -1 | awk '{print $NF}')
+glibc=$(in_root ldd --version | awk 'NR == 1 {print $NF}')
 scratch=$(mktemp -d)
 trap 'rm -rf "$root$work" "$scratch"' EXIT
 failed=0

@@ -30,5 +30,13 @@ string(REPLACE ";" "," prefixes "${prefixes}")
 add_test(NAME layers.test_names
          COMMAND ${CMAKE_COMMAND} -DCTEST=${CMAKE_CTEST_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DPREFIXES=${prefixes} -P ${CMAKE_CURRENT_SOURCE_DIR}/test_names.cmake)
+
+# Scripts with pipefail never end a pipeline with a reader that stops early (check_pipefail.sh says
+# why); the second test feeds the rule a known-bad script, whose three bad lines it must name.
+add_test(NAME layers.scripts_pipefail
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_pipefail.sh --tree ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.pipefail_rule_catches_early_readers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipefail_self_test.sh)
 set_tests_properties(layers.target_graph layers.rules_catch_a_bad_graph layers.test_names
+                     layers.scripts_pipefail layers.pipefail_rule_catches_early_readers
                      PROPERTIES LABELS layers TIMEOUT 300)

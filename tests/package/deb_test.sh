@@ -6,7 +6,7 @@
 #   bash tests/package/deb_test.sh [DEB]      (default: build-dist/flm-fmu_*_amd64.deb)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-deb=${1:-$(ls "$root"/build-dist/flm-fmu_*_amd64.deb 2>/dev/null | head -1)}
+deb=${1:-$(ls "$root"/build-dist/flm-fmu_*_amd64.deb 2>/dev/null | awk 'NR == 1')}
 fail() { echo "deb_test: FAIL: $*" >&2; exit 1; }
 [ -n "$deb" ] && [ -f "$deb" ] || fail "no package (run bash examples/build-dist.sh first)"
 scratch=$(mktemp -d)

@@ -218,7 +218,7 @@ say "slurmctld on 127.0.0.1:$ctld_port, slurmd (node localhost, $cpus CPUs) on :
 slurmctld -D -f "$SLURM_CONF" >>"$state/log/slurmctld.out" 2>&1 &
 ctld_pid=$!
 pids+=("$ctld_pid slurmctld")
-ctld_up() { scontrol ping 2>/dev/null | grep -q "is UP"; }
+ctld_up() { scontrol ping 2>/dev/null | grep "is UP" >/dev/null; }
 wait_until 20 "slurmctld answering" ctld_up
 slurmd -D -N localhost -f "$SLURM_CONF" >>"$state/log/slurmd.out" 2>&1 &
 pids+=("$! slurmd")
