@@ -66,8 +66,9 @@ std::string fmu_error::format_time(double t) {
     return format_real(t);
 }
 
-nonfinite_error::nonfinite_error(std::string instance, std::string variable, double time, double value)
-    : fmu_error(errc::model_error, std::move(instance), "fmi2GetReal", time,
+nonfinite_error::nonfinite_error(std::string instance, std::string function, std::string variable,
+                                 double time, double value)
+    : fmu_error(errc::model_error, std::move(instance), std::move(function), time,
                 variable + " = " + format_real(value) + ": a non-finite value"),
       variable_(std::move(variable)), value_(value) {}
 

@@ -175,7 +175,8 @@ void fixed_step_algorithm::transfer(double t, bool track_inputs) {
             b.values[m] = transform->apply(b.values[m]);
             if (const auto* d = std::get_if<double>(&b.values[m]); d != nullptr && !std::isfinite(*d))
                 [[unlikely]]
-                nonfinite(sys_.connections()[b.connections[m]].target, *d, t); // e.g. a huge factor
+                nonfinite(sys_.connections()[b.connections[m]].target, *d, t,
+                          access::set); // e.g. a huge factor
         }
         b.target->set(b.variables, b.values);
         if (track_inputs)
@@ -219,10 +220,17 @@ void fixed_step_algorithm::record(double t) {
         o->sample(t, sample_);
 }
 
-void fixed_step_algorithm::nonfinite(const variable_ref& source, double v, double t) {
+void fixed_step_algorithm::nonfinite(const variable_ref& source, double v, double t, access how) {
     const std::string name = sys_.name_of(source);
-    if (!ex_.allow_nonfinite)
-        throw nonfinite_error(sys_.instances()[source.instance].name, name, t, v);
+    if (!ex_.allow_nonfinite) {
+        // Named as the call that returned it (or would have passed it on), in the FMU's standard.
+        const bool fmi3 = sys_.instances()[source.instance].description->is_fmi3();
+        const bool f32 = sys_.variable(source).number == number_type::float32;
+        const char* function = !fmi3 ? (how == access::get ? "fmi2GetReal" : "fmi2SetReal")
+                               : f32 ? (how == access::get ? "fmi3GetFloat32" : "fmi3SetFloat32")
+                                     : (how == access::get ? "fmi3GetFloat64" : "fmi3SetFloat64");
+        throw nonfinite_error(sys_.instances()[source.instance].name, function, name, t, v);
+    }
     if (told_nonfinite_)
         return;
     told_nonfinite_ = true;

@@ -292,6 +292,56 @@ TEST(fixed_step_algorithm, non_finite_recorded_value_stops_the_run) {
     EXPECT_EQ(std::count(log.begin(), log.end(), "solo terminate"), 0);
 }
 
+// The message names the call that returned the value in the FMU's own standard: an FMI 3.0 FMU
+// was once reported as if fmi2GetReal had returned its Float64 or Float32.
+TEST(fixed_step_algorithm, non_finite_value_of_an_fmi3_fmu_names_the_fmi3_getter) {
+    for (const bool float32 : {false, true}) {
+        SCOPED_TRACE(float32 ? "Float32" : "Float64");
+        std::vector<std::string> log;
+        system_structure sys;
+        auto md = mock_description("solo", {{"y", causality::output, std::vector<std::size_t>{}}});
+        md->fmi_version = "3.0";
+        if (float32)
+            md->variables[0].number = number_type::float32;
+        sys.add_instance("solo", md);
+        mock_slave solo("solo", md, &log);
+        solo.on_step = [](mock_slave& s, double t, double) {
+            if (t > 0.05)
+                s.values["y"] = std::numeric_limits<double>::quiet_NaN();
+        };
+        fixed_step_algorithm algo(sys, {&solo}, ex(1.0, 0.1));
+        algo.set_recorded({{{0, 0}, "solo.y"}});
+        memory_recorder rec;
+        algo.add_observer(&rec);
+        EXPECT_THROW(algo.run(), nonfinite_error);
+        EXPECT_EQ(rec.failure().reason(), std::string("solo ") +
+                                              (float32 ? "fmi3GetFloat32" : "fmi3GetFloat64") +
+                                              " at t=0.2: solo.y = nan: a non-finite value");
+    }
+}
+
+// A finite output that a connection's transformation makes infinite is named at the setter it
+// was meant for, on the target.
+TEST(fixed_step_algorithm, non_finite_value_made_by_a_transformation_names_the_setter) {
+    std::vector<std::string> log;
+    system_structure sys;
+    auto src = mock_description("src", {{"y", causality::output, std::vector<std::size_t>{}}});
+    auto dst = mock_description("dst", {{"u", causality::input, {}}});
+    sys.add_instance("src", src);
+    sys.add_instance("dst", dst);
+    sys.connect({"src", "y"}, {"dst", "u"}, value_transform::linear({1e308, 0.0}));
+    mock_slave a("src", src, &log);
+    mock_slave b("dst", dst, &log);
+    a.values["y"] = 10.0; // finite; 10 * 1e308 is not
+    fixed_step_algorithm algo(sys, {&a, &b}, ex(1.0, 0.1));
+    try {
+        algo.run();
+        FAIL();
+    } catch (const nonfinite_error& e) {
+        EXPECT_EQ(std::string(e.what()), "dst: fmi2SetReal at t=0: dst.u = inf: a non-finite value");
+    }
+}
+
 TEST(fixed_step_algorithm, allowed_non_finite_values_are_told_once) {
     loop l;
     l.plant->on_step = [](mock_slave& s, double, double) {

@@ -77,7 +77,10 @@ public:
             const auto& n = md_->variables.at(idx[k]).name;
             if (on_get)
                 on_get(*this, n);
-            out[k] = values[n];
+            if (md_->variables.at(idx[k]).number == number_type::float32)
+                out[k] = static_cast<float>(values[n]); // an FMI 3.0 Float32
+            else
+                out[k] = values[n];
             note("get " + n + "=" + to_string(out[k]));
         }
     }

@@ -64,10 +64,13 @@ private:
 };
 
 /// A Real output or transferred value that became NaN or +-Inf (fixed_step_algorithm), named as
-/// `instance.variable`; function() is "fmi2GetReal", the call that returned it.
+/// `instance.variable`; function() is the call that returned it ("fmi2GetReal", "fmi3GetFloat64",
+/// "fmi3GetFloat32") or, for a value a connection's transformation made non-finite, the setter it
+/// was meant for.
 class nonfinite_error : public fmu_error {
 public:
-    nonfinite_error(std::string instance, std::string variable, double time, double value);
+    nonfinite_error(std::string instance, std::string function, std::string variable, double time,
+                    double value);
     /// `instance.variable`
     const std::string& variable() const noexcept { return variable_; }
     double value() const noexcept { return value_; }

@@ -32,6 +32,7 @@
 // FMU has canHandleVariableCommunicationStepSize, and is refused otherwise (error(bad_scenario)).
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -114,8 +115,11 @@ private:
     void record(double t);
     /// Between two communication points: the timeout and a stop request.
     void check_deadline(double t);
+    /// How a non-finite value met the master: read from its FMU, or made by a transformation on
+    /// its way to be set.
+    enum class access : std::uint8_t { get, set };
     /// A non-finite Real `v` of `source` at `t`: throws nonfinite_error, or tells the notice sink once.
-    void nonfinite(const variable_ref& source, double v, double t);
+    void nonfinite(const variable_ref& source, double v, double t, access how = access::get);
 
     const system_structure& sys_;
     std::vector<slave*> slaves_;
