@@ -394,8 +394,42 @@ std::optional<std::string> binary_file_name(std::string_view platform, std::stri
     return std::nullopt;
 }
 
+namespace {
+constexpr std::array<std::string_view, 8> fmi3_architectures = {"aarch32", "aarch64", "riscv32", "riscv64",
+                                                                "x86",     "x86_64",  "ppc32",   "ppc64"};
+constexpr std::array<std::pair<std::string_view, std::string_view>, 3> fmi3_systems = {
+    {{"darwin", ".dylib"}, {"linux", ".so"}, {"windows", ".dll"}}};
+
+/// The extension of <arch>-<sys>[-...]'s shared library, and whether an ABI part follows; nullopt for
+/// another name.
+std::optional<std::pair<std::string_view, bool>> fmi3_tuple(std::string_view name) {
+    const auto dash = name.find('-');
+    if (dash == std::string_view::npos || std::find(fmi3_architectures.begin(), fmi3_architectures.end(),
+                                                    name.substr(0, dash)) == fmi3_architectures.end())
+        return std::nullopt;
+    const std::string_view rest = name.substr(dash + 1);
+    const auto next = rest.find('-');
+    const std::string_view sys = rest.substr(0, next);
+    for (const auto& [s, ext] : fmi3_systems)
+        if (sys == s && (next == std::string_view::npos || next + 1 < rest.size()))
+            return std::pair(ext, next != std::string_view::npos);
+    return std::nullopt;
+}
+} // namespace
+
+bool is_fmi3_platform_tuple(std::string_view name) {
+    return fmi3_tuple(name).has_value();
+}
+
+std::optional<std::string> fmi3_binary_file_name(std::string_view tuple, std::string_view model_identifier) {
+    const auto t = fmi3_tuple(tuple);
+    if (!t || t->second)
+        return std::nullopt;
+    return std::string(model_identifier) + std::string(t->first);
+}
+
 std::vector<platform_binary> list_platform_binaries(const fs::path& fmu_root,
-                                                    std::string_view model_identifier) {
+                                                    std::string_view model_identifier, bool fmi3) {
     std::vector<platform_binary> out;
     std::error_code ec;
     const fs::path binaries = fmu_root / "binaries";
@@ -406,7 +440,8 @@ std::vector<platform_binary> list_platform_binaries(const fs::path& fmu_root,
             continue;
         platform_binary p;
         p.platform = dir.path().filename().string();
-        const auto expected = binary_file_name(p.platform, model_identifier);
+        const auto expected = fmi3 ? fmi3_binary_file_name(p.platform, model_identifier)
+                                   : binary_file_name(p.platform, model_identifier);
         p.known_platform = expected.has_value();
         for (const auto& f : fs::directory_iterator(dir.path(), ec)) {
             if (!f.is_regular_file(ec))

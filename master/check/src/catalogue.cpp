@@ -1,11 +1,13 @@
 // The catalogue: the archive rules, the master's model-description rules, then the capability,
-// binary, platform and run rules. FMI 2.0 = "Functional Mock-up Interface for Model Exchange and
-// Co-Simulation", version 2.0 (2014-07-25); section numbers are those of that document.
+// binary, platform and run rules; then the FMI 3.0 family (catalogue_fmi3.cpp). FMI 2.0 = "Functional Mock-up
+// Interface for Model Exchange and Co-Simulation", version 2.0 (2014-07-25); section numbers are those of
+// that document.
 
 #include <algorithm>
 #include <vector>
 
 #include "flm/check/check.hpp"
+#include "internal.hpp"
 
 namespace flm::check {
 
@@ -80,6 +82,8 @@ std::vector<rule> assemble() {
     const auto md = master::model_description_rules();
     all.insert(all.end(), md.begin(), md.end());
     all.insert(all.end(), std::begin(binary_rules), std::end(binary_rules));
+    const auto fmi3 = detail::fmi3_rules();
+    all.insert(all.end(), fmi3.begin(), fmi3.end());
     return all;
 }
 

@@ -12,6 +12,7 @@
 #include "flm/master/errors.hpp"
 #include "flm/master/fmu_archive.hpp"
 #include "flm/master/number_format.hpp"
+#include "flm/master/platform_binaries.hpp"
 #include "internal.hpp"
 
 namespace flm::check {
@@ -106,8 +107,9 @@ std::size_t sink::count(std::string_view rule_id) const {
 }
 
 bool sink::any_blocking_error() const {
-    return std::any_of(report_.findings.begin(), report_.findings.end(),
-                       [](const finding& f) { return f.level == severity::error && f.rule_id != "XS-001"; });
+    return std::any_of(report_.findings.begin(), report_.findings.end(), [](const finding& f) {
+        return f.level == severity::error && f.rule_id != "XS-001" && f.rule_id != "XS-301";
+    });
 }
 
 namespace {
@@ -156,12 +158,75 @@ bool unsafe_component(const std::string& name, std::string& why) {
     return false;
 }
 
+/// An entry of the archive as listed: its name, without the trailing '/' of a folder.
+struct archive_entry {
+    std::string name;
+    std::string canonical;
+    bool directory = false;
+};
+
+/// The layout rules, once the FMI version is known: AR-007/AR-008 (FMI 2.0) or AR-307/AR-308/AR-309
+/// (FMI 3.0).
+void check_layout(const std::vector<archive_entry>& entries, bool fmi3, sink& out) {
+    static const std::set<std::string> top_level2 = {
+        "modelDescription.xml", "model.png", "documentation", "sources", "binaries", "resources", "extra"};
+    static const std::set<std::string> top_level3 = {"modelDescription.xml",
+                                                     "documentation",
+                                                     "terminalsAndIcons",
+                                                     "sources",
+                                                     "binaries",
+                                                     "resources",
+                                                     "extra"};
+    static const std::map<std::string, std::string> platforms2 = {
+        {"win32", "x86-windows"},    {"win64", "x86_64-windows"}, {"linux32", "x86-linux"},
+        {"linux64", "x86_64-linux"}, {"darwin32", "x86-darwin"},  {"darwin64", "x86_64-darwin"}};
+    const auto& top_level = fmi3 ? top_level3 : top_level2;
+    const char* layout_rule = fmi3 ? "AR-307" : "AR-007";
+    std::set<std::string> warned_top;
+    std::set<std::string> warned_platform;
+    bool has_sources = false;
+    bool has_build_description = false;
+    for (const auto& [name, canonical, directory] : entries) {
+        const std::string first = canonical.substr(0, canonical.find('/'));
+        const bool nested = canonical.find('/') != std::string::npos || directory;
+        const bool known = top_level.count(first) != 0 &&
+                           (first == "modelDescription.xml" || first == "model.png" ? !nested : nested);
+        if (!known && warned_top.insert(first).second)
+            out.add(layout_rule, name,
+                    fmi3 && first == "model.png"
+                        ? "'model.png' is FMI 2.0's icon; FMI 3.0 has terminalsAndIcons/icon.png"
+                        : "'" + first + "' is not part of the FMI " + (fmi3 ? "3.0" : "2.0") + " layout");
+        has_sources = has_sources || first == "sources";
+        has_build_description =
+            has_build_description || (canonical == "sources/buildDescription.xml" && !directory);
+        if (first != "binaries" || canonical.size() <= 9)
+            continue;
+        const std::string rest = canonical.substr(9);
+        const std::string platform = rest.substr(0, rest.find('/'));
+        const bool is_folder = rest.find('/') != std::string::npos || directory;
+        if (!is_folder || !warned_platform.insert(platform).second)
+            continue;
+        if (!fmi3 && platforms2.count(platform) == 0)
+            out.add("AR-008", name, "binaries/" + platform + " is not an FMI 2.0 platform folder");
+        else if (fmi3 && platforms2.count(platform) != 0)
+            out.add("AR-308", name,
+                    "binaries/" + platform + " is an FMI 2.0 platform name; FMI 3.0 names it binaries/" +
+                        platforms2.at(platform));
+        else if (fmi3 && !master::is_fmi3_platform_tuple(platform))
+            out.add("AR-308", name,
+                    "binaries/" + platform + " is not an FMI 3.0 platform tuple <arch>-<sys>");
+    }
+    if (fmi3 && has_sources && !has_build_description)
+        out.add("AR-309", "sources/", "no sources/buildDescription.xml");
+}
+
 struct zip_closer {
     void operator()(zip_t* z) const noexcept { zip_discard(z); }
 };
 
-// Lists every entry and reports every problem of names and kinds; true when extraction is safe.
-bool check_listing(const fs::path& file, sink& out) {
+// Lists every entry and reports every problem of names and kinds into `entries` (the safe names);
+// true when extraction is safe.
+bool check_listing(const fs::path& file, std::vector<archive_entry>& entries, sink& out) {
     int zerr = 0;
     std::unique_ptr<zip_t, zip_closer> archive(zip_open(file.c_str(), ZIP_RDONLY, &zerr));
     if (!archive) {
@@ -180,12 +245,6 @@ bool check_listing(const fs::path& file, sink& out) {
     bool safe = true;
     bool found_md = false;
     std::set<std::string> seen;
-    static const std::set<std::string> top_level = {
-        "modelDescription.xml", "model.png", "documentation", "sources", "binaries", "resources", "extra"};
-    static const std::set<std::string> platforms = {"win32",   "win64",    "linux32",
-                                                    "linux64", "darwin32", "darwin64"};
-    std::set<std::string> warned_top;
-    std::set<std::string> warned_platform;
     for (zip_uint64_t i = 0; i < static_cast<zip_uint64_t>(count); ++i) {
         zip_stat_t st;
         zip_stat_init(&st);
@@ -226,19 +285,7 @@ bool check_listing(const fs::path& file, sink& out) {
         }
         if (!directory && canonical == "modelDescription.xml")
             found_md = true;
-        const std::string first = canonical.substr(0, canonical.find('/'));
-        const bool nested = canonical.find('/') != std::string::npos || directory;
-        const bool known = top_level.count(first) != 0 &&
-                           (first == "modelDescription.xml" || first == "model.png" ? !nested : nested);
-        if (!known && warned_top.insert(first).second)
-            out.add("AR-007", name, "'" + first + "' is not part of the FMI 2.0 layout");
-        if (first == "binaries" && canonical.size() > 9) {
-            const std::string rest = canonical.substr(9);
-            const std::string platform = rest.substr(0, rest.find('/'));
-            const bool is_folder = rest.find('/') != std::string::npos || directory;
-            if (is_folder && platforms.count(platform) == 0 && warned_platform.insert(platform).second)
-                out.add("AR-008", name, "binaries/" + platform + " is not an FMI 2.0 platform folder");
-        }
+        entries.push_back({name, canonical, directory});
     }
     if (!found_md) {
         out.add("AR-005", file.filename().string(), "no modelDescription.xml at the root of the archive");
@@ -256,17 +303,21 @@ report run_check(const fs::path& fmu_file, const options& opts) {
     detail::sink out(r);
     if (opts.schema_dir) {
         std::error_code ec;
-        if (!fs::is_regular_file(*opts.schema_dir / "fmi2ModelDescription.xsd", ec))
-            throw master::error(master::errc::usage, "--schema: " + opts.schema_dir->string() +
-                                                         " has no fmi2ModelDescription.xsd");
+        if (!fs::is_regular_file(*opts.schema_dir / "fmi2ModelDescription.xsd", ec) &&
+            !fs::is_regular_file(*opts.schema_dir / "fmi3ModelDescription.xsd", ec))
+            throw master::error(master::errc::usage,
+                                "--schema: " + opts.schema_dir->string() +
+                                    " has no fmi2ModelDescription.xsd or fmi3ModelDescription.xsd");
     }
     std::error_code ec;
     if (!fs::is_regular_file(fmu_file, ec)) {
         out.add("AR-001", fmu_file.filename().string(), "no such file");
         return r;
     }
-    if (!detail::check_listing(fmu_file, out)) {
-        out.note("model description, binary and run stages skipped: the archive cannot be extracted safely");
+    std::vector<detail::archive_entry> entries;
+    if (!detail::check_listing(fmu_file, entries, out)) {
+        out.note("layout, model description, binary and run stages skipped: the archive cannot be extracted "
+                 "safely");
         return r;
     }
     std::unique_ptr<master::extracted_archive> archive;
@@ -274,11 +325,14 @@ report run_check(const fs::path& fmu_file, const options& opts) {
         archive = std::make_unique<master::extracted_archive>(fmu_file, "modelDescription.xml");
     } catch (const master::error& e) {
         out.add("AR-006", "", e.what());
-        out.note("model description, binary and run stages skipped: the archive does not extract");
+        out.note("layout, model description, binary and run stages skipped: the archive does not extract");
         return r;
     }
+    // The FMI version, and with it the rule family, is known once the description is read; the
+    // layout rules come after it.
     const auto md = detail::check_model_description(archive->root() / "modelDescription.xml",
                                                     "modelDescription.xml", opts, out);
+    detail::check_layout(entries, md.fmi3, out);
     if (opts.stop_time) {
         const double start = md.md.experiment.start_time.value_or(0.0);
         if (!(*opts.stop_time > start))
@@ -291,12 +345,15 @@ report run_check(const fs::path& fmu_file, const options& opts) {
         return r;
     }
     if (!md.usable) {
-        out.note(md.md.is_fmi3() ? "binary and run stages skipped: an FMI 3.0 FMU"
-                                 : "binary and run stages skipped: no usable <CoSimulation> modelIdentifier");
+        out.note("binary and run stages skipped: no usable <CoSimulation> modelIdentifier");
         return r;
     }
     // The FMU's code runs only when its description is sound: a master would refuse it anyway.
-    detail::check_binary_and_run(archive->root(), md.md, !out.any_blocking_error(), opts, out);
+    const bool run = !out.any_blocking_error();
+    if (md.fmi3)
+        detail::check_binary_and_run3(archive->root(), fmu_file, md, run, opts, out);
+    else
+        detail::check_binary_and_run(archive->root(), md.md, run, opts, out);
     return r;
 }
 

@@ -86,15 +86,6 @@ void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2Str
     }
 }
 
-std::string list(const std::vector<std::string>& items, std::size_t shown) {
-    std::string out;
-    for (std::size_t k = 0; k < items.size() && k < shown; ++k)
-        out += (k == 0 ? "" : ", ") + items[k];
-    if (items.size() > shown)
-        out += ", ... (" + std::to_string(items.size()) + " in all)";
-    return out;
-}
-
 std::string version_text(std::pair<int, int> v) {
     return std::to_string(v.first) + "." + std::to_string(v.second);
 }
@@ -165,20 +156,8 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
                         std::to_string(missing.size()) +
                             " of the 34 FMI 2.0 functions are not exported: " + list(missing, 12));
         }
-        if (img.kind == master::binary_image::format::elf) {
-            const auto* newest = master::newest_glibc(img);
-            if (newest != nullptr)
-                out.note(rel + " needs " + newest->version + " (its newest glibc symbol version)");
-            else if (!img.has_version_table)
-                out.note(rel + " has no symbol version table: the glibc it needs is unknown");
-            if (opts.glibc_floor && newest != nullptr &&
-                *master::glibc_version(newest->version) > *opts.glibc_floor) {
-                const auto above = master::symbols_above_glibc(img, *opts.glibc_floor);
-                out.add("PL-004", rel,
-                        "needs " + newest->version + ", newer than the floor " +
-                            version_text(*opts.glibc_floor) + ": " + list(above, 20));
-            }
-        }
+        if (img.kind == master::binary_image::format::elf)
+            check_glibc(rel, img, opts, "PL-004", out);
     }
     if (!host) {
         if (carried.empty()) {
@@ -313,25 +292,14 @@ bool run::asked_to_stop(double t) {
 }
 
 void run::go() {
-    // Times: the DefaultExperiment or --stop-time / --step-size.
-    const auto& e = md_.experiment;
-    const double start = e.start_time.value_or(0.0);
-    const double stop = opts_.stop_time.value_or(e.stop_time.value_or(start + 1.0));
-    const double h = opts_.step_size ? *opts_.step_size : e.step_size ? *e.step_size : (stop - start) / 100.0;
-    if (!(h > 0) || !std::isfinite(h) || !(stop > start) || !std::isfinite(stop)) {
-        out_.note("run stage skipped: no usable experiment (start " + format_real(start) + ", stop " +
-                  format_real(stop) + ", step " + format_real(h) + ")");
+    const step_plan plan = plan_steps(md_, opts_, out_);
+    if (!plan.usable)
         return;
-    }
-    // An integer number of steps when (stop - start)/h is one up to rounding; else one more,
-    // shorter, last step if the FMU can vary its step, or the whole steps that fit.
-    const double span = (stop - start) / h;
-    const double nearest = std::round(span);
-    const bool on_grid = std::abs(span - nearest) <= 1e-9 * std::max(1.0, span);
-    const bool shorten = !on_grid && md_.co_simulation.can_handle_variable_communication_step_size;
-    const double whole = on_grid ? nearest : shorten ? std::ceil(span) : std::floor(span);
-    const bool too_many = whole > static_cast<double>(opts_.max_steps);
-    const std::size_t steps = too_many ? opts_.max_steps : static_cast<std::size_t>(whole);
+    const auto& e = md_.experiment;
+    const double start = plan.start;
+    const double stop = plan.stop;
+    const double h = plan.h;
+    const std::size_t steps = plan.steps;
 
     auto& summary = out_.result().run.emplace();
     summary.start_time = start;
@@ -365,7 +333,7 @@ void run::go() {
             break;
         }
         const double t = start + static_cast<double>(k) * h;
-        const double step = k + 1 == steps && shorten && !too_many ? stop - t : h;
+        const double step = plan.step(k);
         const fmi2Status s = fn_.doStep(c_, t, step, fmi2True);
         if (s == fmi2Pending) {
             fail("RT-003", "fmi2DoStep",
@@ -394,28 +362,11 @@ void run::go() {
             summary.end_time = t + step;
         }
     }
-    if (ok && !stopped_by_fmu && !limit && too_many)
+    if (ok && !stopped_by_fmu && !limit && plan.too_many)
         limit = "--max-steps";
-    if (!errored_) {
-        summary.completed = !limit;
-        summary.ended = stopped_by_fmu ? "the FMU asked to stop" : limit ? *limit : "stop time";
-        if (stopped_by_fmu)
-            out_.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(start) +
-                      ".." + format_real(stop) +
-                      ": the FMU asked to stop (fmi2DoStep returned fmi2Discard with fmi2Terminated true)");
-        else if (limit == "--timeout")
-            out_.note("run stage stopped by --timeout " + format_real(*opts_.timeout) +
-                      " s at t=" + format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
-                      " steps, before the stop time " + format_real(stop) + ": the rest was not run");
-        else if (limit == "--max-steps")
-            out_.note("run stage stopped by --max-steps " + std::to_string(opts_.max_steps) +
-                      " at t=" + format_real(summary.end_time) + ", before the stop time " +
-                      format_real(stop) + " (" + format_real(whole) + " steps): the rest was not run");
-        else if (!on_grid && !shorten)
-            out_.note("run stage ended at t=" + format_real(summary.end_time) +
-                      ", the last whole step before the stop time " + format_real(stop) +
-                      " (the FMU cannot shorten a step)");
-    }
+    if (!errored_)
+        finish_run(summary, plan, stopped_by_fmu, limit, opts_,
+                   "fmi2DoStep returned fmi2Discard with fmi2Terminated true", out_);
     if (fatal_)
         return; // fmi2Fatal: no further call is allowed, not even fmi2FreeInstance
     if (initialised && !errored_)
@@ -426,6 +377,77 @@ void run::go() {
 }
 
 } // namespace
+
+std::string list(const std::vector<std::string>& items, std::size_t shown) {
+    std::string out;
+    for (std::size_t k = 0; k < items.size() && k < shown; ++k)
+        out += (k == 0 ? "" : ", ") + items[k];
+    if (items.size() > shown)
+        out += ", ... (" + std::to_string(items.size()) + " in all)";
+    return out;
+}
+
+void check_glibc(const std::string& rel, const master::binary_image& img, const options& opts,
+                 const char* floor_rule, sink& out) {
+    const auto* newest = master::newest_glibc(img);
+    if (newest != nullptr)
+        out.note(rel + " needs " + newest->version + " (its newest glibc symbol version)");
+    else if (!img.has_version_table)
+        out.note(rel + " has no symbol version table: the glibc it needs is unknown");
+    if (opts.glibc_floor && newest != nullptr &&
+        *master::glibc_version(newest->version) > *opts.glibc_floor) {
+        const auto above = master::symbols_above_glibc(img, *opts.glibc_floor);
+        out.add(floor_rule, rel,
+                "needs " + newest->version + ", newer than the floor " + version_text(*opts.glibc_floor) +
+                    ": " + list(above, 20));
+    }
+}
+
+step_plan plan_steps(const master::model_description& md, const options& opts, sink& out) {
+    step_plan p;
+    const auto& e = md.experiment;
+    p.start = e.start_time.value_or(0.0);
+    p.stop = opts.stop_time.value_or(e.stop_time.value_or(p.start + 1.0));
+    p.h = opts.step_size ? *opts.step_size : e.step_size ? *e.step_size : (p.stop - p.start) / 100.0;
+    if (!(p.h > 0) || !std::isfinite(p.h) || !(p.stop > p.start) || !std::isfinite(p.stop)) {
+        out.note("run stage skipped: no usable experiment (start " + format_real(p.start) + ", stop " +
+                 format_real(p.stop) + ", step " + format_real(p.h) + ")");
+        return p;
+    }
+    // An integer number of steps when (stop - start)/h is one up to rounding; else one more,
+    // shorter, last step if the FMU can vary its step, or the whole steps that fit.
+    const double span = (p.stop - p.start) / p.h;
+    const double nearest = std::round(span);
+    p.on_grid = std::abs(span - nearest) <= 1e-9 * std::max(1.0, span);
+    p.shorten = !p.on_grid && md.co_simulation.can_handle_variable_communication_step_size;
+    p.whole = p.on_grid ? nearest : p.shorten ? std::ceil(span) : std::floor(span);
+    p.too_many = p.whole > static_cast<double>(opts.max_steps);
+    p.steps = p.too_many ? opts.max_steps : static_cast<std::size_t>(p.whole);
+    p.usable = true;
+    return p;
+}
+
+void finish_run(run_summary& summary, const step_plan& plan, bool stopped_by_fmu,
+                const std::optional<std::string>& limit, const options& opts, const std::string& stop_reason,
+                sink& out) {
+    summary.completed = !limit;
+    summary.ended = stopped_by_fmu ? "the FMU asked to stop" : limit ? *limit : "stop time";
+    if (stopped_by_fmu)
+        out.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(plan.start) +
+                 ".." + format_real(plan.stop) + ": the FMU asked to stop (" + stop_reason + ")");
+    else if (limit == "--timeout")
+        out.note("run stage stopped by --timeout " + format_real(*opts.timeout) +
+                 " s at t=" + format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
+                 " steps, before the stop time " + format_real(plan.stop) + ": the rest was not run");
+    else if (limit == "--max-steps")
+        out.note("run stage stopped by --max-steps " + std::to_string(opts.max_steps) +
+                 " at t=" + format_real(summary.end_time) + ", before the stop time " +
+                 format_real(plan.stop) + " (" + format_real(plan.whole) + " steps): the rest was not run");
+    else if (!plan.on_grid && !plan.shorten)
+        out.note("run stage ended at t=" + format_real(summary.end_time) +
+                 ", the last whole step before the stop time " + format_real(plan.stop) +
+                 " (the FMU cannot shorten a step)");
+}
 
 void check_binary_and_run(const fs::path& root, const master::model_description& md, bool run_it,
                           const options& opts, sink& out) {

@@ -1,6 +1,11 @@
-// Model-description and model-structure rules (XS-, MD-, MS-, CS-001): the master's reader
-// reports every finding; here they become findings located at modelDescription.xml:<line>.
+// Model-description and model-structure rules (XS-, MD-, MS-, CS-001 and their FMI 3.0 twins): the
+// master's reader reports every finding; here they become findings located at
+// modelDescription.xml:<line>, under the rule family of the document's FMI version.
 
+#include <map>
+#include <string_view>
+
+#include "flm/master/errors.hpp"
 #include "flm/master/model_description.hpp"
 #include "internal.hpp"
 
@@ -8,16 +13,76 @@ namespace flm::check::detail {
 
 namespace {
 
+/// How the reader files an FMI 3.0 feature the master does not import (MD-002, fatal for the
+/// master), and an FMI 3.0 FMU of another interface type (MD-006).
+constexpr std::string_view refused_suffix = " not supported by flm-cosim yet";
+constexpr std::string_view other_interface_suffix = "; flm-cosim imports FMI 3.0 Co-Simulation only";
+
+bool refused_feature(std::string_view id, const std::string& message) {
+    return (id == "MD-002" && message.ends_with(refused_suffix)) ||
+           (id == "MD-006" && message.ends_with(other_interface_suffix));
+}
+
+/// Holds the reader's findings until the FMI version, and with it the rule family, is known.
 class to_findings final : public master::diagnostics_sink {
 public:
-    to_findings(sink& out, std::string display) : out_(out), display_(std::move(display)) {}
+    explicit to_findings(std::string display) : display_(std::move(display)) {}
     void report(const master::diagnostic& d) override {
-        out_.add(d.rule_id(), d.line > 0 ? display_ + ":" + std::to_string(d.line) : display_, d.message);
+        if (counts_[d.rule_id()]++ > sink::max_per_rule)
+            return; // the sink shows no more of them either
+        held_.push_back(
+            {d.rule_id(), d.line > 0 ? display_ + ":" + std::to_string(d.line) : display_, d.message});
+    }
+    /// Files the findings under the FMI 2.0 ids, or the FMI 3.0 ones. FMI 3.0: a feature the master
+    /// cannot run is not a violation of the standard (MD-325, a warning); the reader skips the
+    /// elements it refuses (Clock and Enumeration variables and types), so references to them are
+    /// not judged. Returns whether a feature was refused.
+    bool flush(bool fmi3, sink& out) {
+        bool refused = false;
+        if (fmi3)
+            for (const auto& f : held_)
+                refused = refused || refused_feature(f.id, f.message);
+        std::size_t skipped = 0;
+        for (const auto& f : held_) {
+            if (!fmi3) {
+                out.add(f.id.data(), f.where, f.message);
+            } else if (refused_feature(f.id, f.message)) {
+                const auto& suffix = f.id == "MD-002" ? refused_suffix : other_interface_suffix;
+                out.add("MD-325", f.where,
+                        f.message.substr(0, f.message.size() - suffix.size()) +
+                            (f.id == "MD-002" ? " not imported by flm-cosim"
+                                              : "; flm-cosim imports co-simulation only") +
+                            ": the master cannot run this FMU");
+            } else if (const std::string id = fmi3_rule_id(f.id);
+                       refused && (id == "MS-303" || id == "MD-318")) {
+                ++skipped;
+            } else {
+                out.add(id.c_str(), f.where, f.message);
+            }
+        }
+        if (skipped > 0)
+            out.note(std::to_string(skipped) +
+                     " MS-303/MD-318 findings not shown: the reader skips the elements of MD-325, so "
+                     "ModelStructure entries and declaredType attributes naming them cannot be resolved");
+        held_.clear();
+        return refused;
     }
 
 private:
-    sink& out_;
+    struct held {
+        std::string_view id; // the reader's catalogue entry: static storage
+        std::string where, message;
+    };
     std::string display_;
+    std::map<std::string, std::size_t, std::less<>> counts_;
+    std::vector<held> held_;
+};
+
+/// Discards findings: the first read of a description validated against a schema only learns the
+/// FMI version, which names the XSD.
+class ignore final : public master::diagnostics_sink {
+public:
+    void report(const master::diagnostic&) override {}
 };
 
 } // namespace
@@ -25,21 +90,30 @@ private:
 description_result check_model_description(const std::filesystem::path& xml, const std::string& display,
                                            const options& opts, sink& out) {
     description_result result;
-    to_findings findings(out, display);
-    master::reader_options reader;
-    if (opts.schema_dir)
-        reader.schema = *opts.schema_dir / "fmi2ModelDescription.xsd";
-    else
-        out.note("XSD validation (XS-001) skipped: no --schema DIR");
-    reader.fmi3 = false; // the rules are FMI 2.0's
-    result.md = master::read_model_description(xml, display, findings, reader);
-    if (result.md.is_fmi3()) {
-        out.note("an FMI 3.0 FMU: flm-cosim check has rules for FMI 2.0 only, so nothing else was checked "
-                 "(flm-cosim info, simulate and run import FMI 3.0 co-simulation FMUs: docs/fmi3.md)");
-        return result; // not usable: no binary or run stage
+    master::reader_options reader; // reads FMI 2.0 and FMI 3.0 documents
+    if (opts.schema_dir) {
+        ignore none;
+        const bool fmi3 = master::read_model_description(xml, display, none, reader).is_fmi3();
+        const char* xsd = fmi3 ? "fmi3ModelDescription.xsd" : "fmi2ModelDescription.xsd";
+        reader.schema = *opts.schema_dir / xsd;
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(*reader.schema, ec))
+            throw master::error(master::errc::usage, "--schema: " + opts.schema_dir->string() + " has no " +
+                                                         xsd + " (the FMU is FMI " + (fmi3 ? "3.0" : "2.0") +
+                                                         ")");
     }
-    result.usable = !result.md.co_simulation.model_identifier.empty() && out.count("MD-001") == 0 &&
-                    out.count("MD-006") == 0 && out.count("MD-008") == 0;
+    to_findings findings(display);
+    result.md = master::read_model_description(xml, display, findings, reader);
+    result.fmi3 = result.md.is_fmi3();
+    result.refused = findings.flush(result.fmi3, out);
+    if (!opts.schema_dir)
+        out.note(std::string("XSD validation (") + (result.fmi3 ? "XS-301" : "XS-001") +
+                 ") skipped: no --schema DIR");
+    const auto* md = result.fmi3 ? "MD-301" : "MD-001";
+    const auto* cs = result.fmi3 ? "MD-306" : "MD-006";
+    const auto* id = result.fmi3 ? "MD-308" : "MD-008";
+    result.usable = !result.md.co_simulation.model_identifier.empty() && out.count(md) == 0 &&
+                    out.count(cs) == 0 && out.count(id) == 0;
     return result;
 }
 

@@ -4,13 +4,22 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "flm/check/check.hpp"
 #include "flm/master/model_description.hpp"
+#include "flm/master/platform_binaries.hpp"
 
 namespace flm::check::detail {
+
+/// The FMI 3.0 rule family (ids: the FMI 2.0 rule's plus 300), in stage order.
+std::span<const rule> fmi3_rules() noexcept;
+/// The FMI 3.0 id of a reader finding ("MD-009" -> "MD-309"); the id itself when the rule has no
+/// FMI 3.0 twin.
+std::string fmi3_rule_id(std::string_view fmi2_id);
 
 /// Control bytes and bytes that are not UTF-8 become \xNN (text from an FMU is hostile).
 std::string sanitize(const std::string& s);
@@ -36,7 +45,9 @@ private:
 /// What the model-description stage learned, for the later stages: the reader's description
 /// (unknown values keep their defaults), used only for the binary and the run.
 struct description_result {
-    bool usable = false; ///< CoSimulation with a modelIdentifier that is a C identifier
+    bool usable = false;  ///< CoSimulation with a modelIdentifier that is a C identifier
+    bool fmi3 = false;    ///< fmiVersion 3.0: the FMI 3.0 rule family
+    bool refused = false; ///< FMI 3.0 features the master does not import (MD-325): no run
     master::model_description md;
 };
 
@@ -46,5 +57,39 @@ description_result check_model_description(const std::filesystem::path& xml, con
 /// Platform, binary, capability and run stages; the run only when `run` (no error so far).
 void check_binary_and_run(const std::filesystem::path& root, const master::model_description& md, bool run,
                           const options& opts, sink& out);
+/// The same for an FMI 3.0 FMU (`fmu_file`, extracted at `root`): binaries/<platformTuple>, the
+/// x86_64-linux library, and the run through the master's FMI 3.0 slave.
+void check_binary_and_run3(const std::filesystem::path& root, const std::filesystem::path& fmu_file,
+                           const description_result& md, bool run, const options& opts, sink& out);
+
+// Pieces both binary stages use (check_binary.cpp).
+
+/// "a, b, c, ... (n in all)" after `shown` items.
+std::string list(const std::vector<std::string>& items, std::size_t shown);
+/// The glibc an ELF binary needs: a NOTE, and with --glibc-floor the error `floor_rule` (PL-004,
+/// PL-304) naming every symbol above the floor.
+void check_glibc(const std::string& rel, const master::binary_image& img, const options& opts,
+                 const char* floor_rule, sink& out);
+
+/// The communication steps of the run: the DefaultExperiment or --stop-time / --step-size.
+struct step_plan {
+    double start = 0, stop = 0, h = 0;
+    bool usable = false;   ///< else the run is skipped (a NOTE says why)
+    bool on_grid = false;  ///< (stop - start) / h is a whole number up to rounding
+    bool shorten = false;  ///< a shorter last step reaches the stop time
+    double whole = 0;      ///< steps of the whole experiment
+    bool too_many = false; ///< more than --max-steps
+    std::size_t steps = 0; ///< the steps the run makes
+    /// The step starting at `k`: h, or the shorter last one.
+    double step(std::size_t k) const {
+        return k + 1 == steps && shorten && !too_many ? stop - (start + static_cast<double>(k) * h) : h;
+    }
+};
+step_plan plan_steps(const master::model_description& md, const options& opts, sink& out);
+/// Ends the summary of a run that did not fail: completed unless a limit stopped it, and the NOTE
+/// saying how it ended (`stop_reason`: how the FMU asks to stop, for its NOTE).
+void finish_run(run_summary& summary, const step_plan& plan, bool stopped_by_fmu,
+                const std::optional<std::string>& limit, const options& opts, const std::string& stop_reason,
+                sink& out);
 
 } // namespace flm::check::detail

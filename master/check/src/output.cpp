@@ -84,7 +84,7 @@ void write_json(std::ostream& out, const report& r) {
 }
 
 void write_catalogue_markdown(std::ostream& out) {
-    out << "| id | severity | rule | FMI 2.0 |\n|---|---|---|---|\n";
+    out << "| id | severity | rule | standard |\n|---|---|---|---|\n";
     for (const auto& r : catalogue())
         out << "| `" << r.id << "` | " << (r.level == severity::error ? "error" : "warning") << " | "
             << r.title << " | " << r.standard << " |\n";

@@ -58,20 +58,31 @@ std::vector<std::string> symbols_above_glibc(const binary_image& image, std::pai
 /// folder that is not an FMI 2.0 platform.
 std::optional<std::string> binary_file_name(std::string_view platform, std::string_view model_identifier);
 
+/// FMI 3.0: whether `name` is a platform tuple <arch>-<sys>[-<abi>...] of the standard (arch aarch32,
+/// aarch64, riscv32, riscv64, x86, x86_64, ppc32, ppc64; sys darwin, linux, windows).
+bool is_fmi3_platform_tuple(std::string_view name);
+/// FMI 3.0: the file name of a model's shared library in binaries/<arch>-<sys> ("<id>.dll" on
+/// windows, "<id>.so" on linux, "<id>.dylib" on darwin); nullopt for other names (a tuple with an ABI
+/// part, which may hold static libraries, a vendor's name, an FMI 2.0 platform name).
+std::optional<std::string> fmi3_binary_file_name(std::string_view tuple, std::string_view model_identifier);
+
 /// One folder under binaries/.
 struct platform_binary {
-    std::string platform;        ///< "linux64", "win64", ... or an unknown folder name
-    bool known_platform = false; ///< one of the FMI 2.0 platform names
+    std::string platform;        ///< "linux64", "win64", "x86_64-linux", ... or an unknown folder name
+    bool known_platform = false; ///< one of the FMI 2.0 platform names (FMI 3.0: an <arch>-<sys> tuple)
     std::filesystem::path file;  ///< the model's binary, when the folder holds it
     std::size_t other_files = 0; ///< files beside it (dependencies, or a misnamed binary)
 };
 
 /// The folders under `<fmu_root>/binaries`, sorted by name; empty when there is none. Only
-/// regular files count (symbolic links are refused by the archive layer before this).
+/// regular files count (symbolic links are refused by the archive layer before this). `fmi3`: the
+/// folders are FMI 3.0 platform tuples (fmi3_binary_file_name), else FMI 2.0 platforms.
 std::vector<platform_binary> list_platform_binaries(const std::filesystem::path& fmu_root,
-                                                    std::string_view model_identifier);
+                                                    std::string_view model_identifier, bool fmi3 = false);
 
 /// The platform this master loads binaries for ("linux64").
 inline constexpr std::string_view host_platform = "linux64";
+/// The FMI 3.0 platform tuple this master loads binaries for ("x86_64-linux").
+inline constexpr std::string_view host_platform_tuple = "x86_64-linux";
 
 } // namespace flm::master

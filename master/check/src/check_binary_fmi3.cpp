@@ -1,0 +1,379 @@
+// FMI 3.0 platform (PL-3xx), binary (BI-3xx), capability-function (CS-302) and run (RT-3xx) rules.
+// The binaries of every platform tuple are read from their headers only; the x86_64-linux one is
+// loaded here to look up its functions and ask fmi3GetVersion, and run through the master's own
+// FMI 3.0 slave (the same code `flm-cosim simulate` uses), in this process.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <dlfcn.h>
+#include <memory>
+
+#include "flm/master/errors.hpp"
+#include "flm/master/number_format.hpp"
+#include "flm/master/slave.hpp"
+#include "internal.hpp"
+
+namespace flm::check::detail {
+
+namespace {
+
+namespace fs = std::filesystem;
+using master::format_real;
+
+/// Called by every co-simulation run: BI-303 (with the get/set of each variable type the FMU has).
+constexpr const char* lifecycle_functions[] = {"fmi3GetVersion",
+                                               "fmi3InstantiateCoSimulation",
+                                               "fmi3FreeInstance",
+                                               "fmi3EnterInitializationMode",
+                                               "fmi3ExitInitializationMode",
+                                               "fmi3DoStep",
+                                               "fmi3Terminate"};
+
+/// The FMI 3.0 common and co-simulation interface (fmi3Functions.h without the Model Exchange and
+/// Scheduled Execution functions): the 62 of BI-305 and PL-303.
+constexpr const char* interface_functions[] = {"fmi3GetVersion",
+                                               "fmi3SetDebugLogging",
+                                               "fmi3InstantiateCoSimulation",
+                                               "fmi3FreeInstance",
+                                               "fmi3EnterInitializationMode",
+                                               "fmi3ExitInitializationMode",
+                                               "fmi3EnterEventMode",
+                                               "fmi3Terminate",
+                                               "fmi3Reset",
+                                               "fmi3GetFloat32",
+                                               "fmi3GetFloat64",
+                                               "fmi3GetInt8",
+                                               "fmi3GetUInt8",
+                                               "fmi3GetInt16",
+                                               "fmi3GetUInt16",
+                                               "fmi3GetInt32",
+                                               "fmi3GetUInt32",
+                                               "fmi3GetInt64",
+                                               "fmi3GetUInt64",
+                                               "fmi3GetBoolean",
+                                               "fmi3GetString",
+                                               "fmi3GetBinary",
+                                               "fmi3GetClock",
+                                               "fmi3SetFloat32",
+                                               "fmi3SetFloat64",
+                                               "fmi3SetInt8",
+                                               "fmi3SetUInt8",
+                                               "fmi3SetInt16",
+                                               "fmi3SetUInt16",
+                                               "fmi3SetInt32",
+                                               "fmi3SetUInt32",
+                                               "fmi3SetInt64",
+                                               "fmi3SetUInt64",
+                                               "fmi3SetBoolean",
+                                               "fmi3SetString",
+                                               "fmi3SetBinary",
+                                               "fmi3SetClock",
+                                               "fmi3GetNumberOfVariableDependencies",
+                                               "fmi3GetVariableDependencies",
+                                               "fmi3GetFMUState",
+                                               "fmi3SetFMUState",
+                                               "fmi3FreeFMUState",
+                                               "fmi3SerializedFMUStateSize",
+                                               "fmi3SerializeFMUState",
+                                               "fmi3DeserializeFMUState",
+                                               "fmi3GetDirectionalDerivative",
+                                               "fmi3GetAdjointDerivative",
+                                               "fmi3EnterConfigurationMode",
+                                               "fmi3ExitConfigurationMode",
+                                               "fmi3GetIntervalDecimal",
+                                               "fmi3GetIntervalFraction",
+                                               "fmi3GetShiftDecimal",
+                                               "fmi3GetShiftFraction",
+                                               "fmi3SetIntervalDecimal",
+                                               "fmi3SetIntervalFraction",
+                                               "fmi3SetShiftDecimal",
+                                               "fmi3SetShiftFraction",
+                                               "fmi3EvaluateDiscreteStates",
+                                               "fmi3UpdateDiscreteStates",
+                                               "fmi3EnterStepMode",
+                                               "fmi3GetOutputDerivatives",
+                                               "fmi3DoStep"};
+constexpr std::size_t interface_size = std::size(interface_functions);
+static_assert(interface_size == 62);
+
+struct dl_closer {
+    void operator()(void* h) const noexcept { dlclose(h); }
+};
+
+/// PL-302 for the tuples whose format the headers tell (x86_64-linux is loaded instead).
+void check_format(const std::string& tuple, const std::string& rel, const master::binary_image& img,
+                  sink& out) {
+    using format = master::binary_image::format;
+    struct expected {
+        const char* tuple;
+        format kind;
+        bool is_64bit;
+        std::uint16_t machine;
+        const char* text;
+    };
+    static constexpr expected table[] = {
+        {"x86_64-windows", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
+        {"x86-windows", format::pe, false, 0x14c, "a PE32 i386 DLL"},
+        {"x86-linux", format::elf, false, 3, "an ELF32 i386 shared object"},
+        {"aarch64-linux", format::elf, true, 183, "an ELF64 AArch64 shared object"},
+    };
+    for (const auto& e : table)
+        if (tuple == e.tuple && (img.kind != e.kind || img.is_64bit != e.is_64bit ||
+                                 img.machine != e.machine || !img.shared_library))
+            out.add("PL-302", rel, "is " + master::describe(img) + "; " + tuple + " needs " + e.text);
+}
+
+/// Names of the interface's functions that `has` does not find.
+template <class Has> std::vector<std::string> missing_functions(const Has& has) {
+    std::vector<std::string> missing;
+    for (const char* f : interface_functions)
+        if (!has(f))
+            missing.emplace_back(f);
+    return missing;
+}
+
+/// The platform stage. Returns the x86_64-linux binary, when the FMU has one.
+std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
+                                        sink& out) {
+    std::optional<fs::path> host;
+    std::vector<std::string> carried;
+    for (const auto& p : master::list_platform_binaries(root, id, true)) {
+        if (!p.known_platform)
+            continue; // AR-308 said so, or a tuple with an ABI part (static libraries)
+        const std::string folder = "binaries/" + p.platform + "/";
+        const std::string expected = *master::fmi3_binary_file_name(p.platform, id);
+        if (p.file.empty()) {
+            out.add("PL-301", folder,
+                    "no " + expected + " (modelIdentifier '" + id + "')" +
+                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) +
+                                                 " other file" + (p.other_files == 1 ? "" : "s")
+                                           : std::string()));
+            continue;
+        }
+        carried.push_back(p.platform);
+        const std::string rel = folder + expected;
+        if (p.platform == master::host_platform_tuple)
+            host = p.file;
+        if (p.platform.ends_with("-darwin"))
+            continue; // Mach-O: not read
+        const master::binary_image img = master::read_binary_file(p.file);
+        check_format(p.platform, rel, img, out);
+        if (img.kind == master::binary_image::format::pe) {
+            const auto missing = missing_functions([&](const char* f) {
+                return std::find(img.exports.begin(), img.exports.end(), f) != img.exports.end();
+            });
+            if (!missing.empty())
+                out.add("PL-303", rel,
+                        std::to_string(missing.size()) + " of the " + std::to_string(interface_size) +
+                            " FMI 3.0 functions are not exported: " + list(missing, 12));
+        }
+        if (img.kind == master::binary_image::format::elf)
+            check_glibc(rel, img, opts, "PL-304", out);
+    }
+    if (!host) {
+        if (carried.empty()) {
+            out.add("BI-301", "binaries/",
+                    "no binary of modelIdentifier '" + id +
+                        "' for any platform tuple (binaries/x86_64-linux/" + id +
+                        ".so, binaries/x86_64-windows/" + id + ".dll, ...)");
+            out.note("run stage skipped: no binary");
+        } else {
+            out.note("run stage skipped: no " + std::string(master::host_platform_tuple) +
+                     " binary (the FMU carries " + list(carried, 6) + ")");
+        }
+    }
+    return host;
+}
+
+/// The run rule of an fmi3 function the slave names in its error.
+const char* run_rule(const std::string& function) {
+    if (function == "fmi3InstantiateCoSimulation")
+        return "RT-301";
+    if (function == "fmi3EnterInitializationMode" || function == "fmi3ExitInitializationMode")
+        return "RT-302";
+    if (function == "fmi3DoStep")
+        return "RT-303";
+    if (function == "fmi3Terminate")
+        return "RT-305";
+    return "RT-304"; // fmi3Get<Type>
+}
+
+/// The run, through the master's FMI 3.0 slave: the whole DefaultExperiment (or --stop-time),
+/// bounded by --max-steps and --timeout; every output read after initialisation and each step.
+void run3(const fs::path& fmu_file, const options& opts, sink& out) {
+    const auto f = master::fmu::load(fmu_file); // the master's own reading: throws what it refuses
+    const auto& md = f->description();
+    const step_plan plan = plan_steps(md, opts, out);
+    if (!plan.usable)
+        return;
+    auto& summary = out.result().run.emplace();
+    summary.start_time = plan.start;
+    summary.stop_time = plan.stop;
+    summary.end_time = plan.start;
+    summary.ended = "error";
+    std::vector<std::size_t> outputs;
+    for (std::size_t i = 0; i < md.variables.size(); ++i)
+        if (md.variables[i].causality_ == master::causality::output)
+            outputs.push_back(i);
+    std::vector<master::value> values(outputs.size());
+    master::slave_options quiet;
+    quiet.level = master::log_level::error;
+    quiet.log_sink = [](master::log_level, const std::string&) {
+    }; // errors come back in the exceptions
+    double t = plan.start;
+    try {
+        auto s = master::make_fmu_slave(f, "check", quiet);
+        s->setup_experiment(plan.start, plan.stop, md.experiment.tolerance);
+        s->enter_initialization_mode();
+        s->exit_initialization_mode();
+        auto read_outputs = [&](double at) {
+            s->get(outputs, values);
+            for (std::size_t k = 0; k < outputs.size(); ++k) {
+                const auto& v = md.variables[outputs[k]];
+                const double* x = std::get_if<double>(&values[k]);
+                const float* y = std::get_if<float>(&values[k]);
+                if ((x != nullptr && !std::isfinite(*x)) || (y != nullptr && !std::isfinite(*y)))
+                    throw master::fmu_error(master::errc::model_error, "check",
+                                            std::string("fmi3Get") + master::fmi3_type_name(v.type, v.number),
+                                            at, "output '" + v.name + "' is " + master::to_string(values[k]));
+            }
+        };
+        read_outputs(t);
+        const auto began = std::chrono::steady_clock::now();
+        bool stopped_by_fmu = false;
+        std::optional<std::string> limit;
+        for (std::size_t k = 0; k < plan.steps; ++k) {
+            if (opts.timeout &&
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count() >
+                    *opts.timeout) {
+                limit = "--timeout";
+                break;
+            }
+            t = plan.start + static_cast<double>(k) * plan.h;
+            const double step = plan.step(k);
+            if (s->do_step(t, step) == master::step_result::terminated) {
+                stopped_by_fmu = true; // the run ends at the start of the step, as the slave says
+                read_outputs(t);
+                break;
+            }
+            read_outputs(t + step);
+            summary.steps = k + 1;
+            summary.end_time = t + step;
+        }
+        if (!stopped_by_fmu && !limit && plan.too_many)
+            limit = "--max-steps";
+        s->terminate();
+        finish_run(summary, plan, stopped_by_fmu, limit, opts, "fmi3DoStep returned terminateSimulation true",
+                   out);
+    } catch (const master::fmu_error& e) {
+        out.add(run_rule(e.function()), e.function(), e.detail() + " (t=" + format_real(e.time()) + ")");
+        summary.completed = false;
+        summary.ended = "error";
+    }
+}
+
+} // namespace
+
+void check_binary_and_run3(const fs::path& root, const fs::path& fmu_file, const description_result& d,
+                           bool run_it, const options& opts, sink& out) {
+    const auto& md = d.md;
+    const auto& cs = md.co_simulation;
+    const auto so = check_platforms(root, cs.model_identifier, opts, out);
+    if (!so)
+        return;
+    const std::string rel = "binaries/x86_64-linux/" + cs.model_identifier + ".so";
+    dlerror();
+    std::unique_ptr<void, dl_closer> handle(dlopen(so->c_str(), RTLD_NOW | RTLD_LOCAL));
+    if (!handle) {
+        const char* why = dlerror();
+        std::string text = why != nullptr ? why : "unknown reason";
+        if (auto pos = text.find(rel); pos != std::string::npos) // not the temporary folder
+            text = text.substr(pos);
+        out.add("BI-302", rel, "cannot be loaded: " + text);
+        out.note("run stage skipped: the binary does not load");
+        return;
+    }
+    auto exported = [&](const char* name) {
+        return dlsym(handle.get(), name) != nullptr;
+    };
+    bool complete = true;
+    for (const char* f : lifecycle_functions)
+        if (!exported(f)) {
+            out.add("BI-303", rel, std::string("required function ") + f + " is not exported");
+            complete = false;
+        }
+    std::vector<std::string> typed; // get/set of each variable type the FMU has
+    for (const auto& v : md.variables)
+        for (const char* prefix : {"fmi3Get", "fmi3Set"})
+            if (const std::string f = prefix + std::string(master::fmi3_type_name(v.type, v.number));
+                std::find(typed.begin(), typed.end(), f) == typed.end()) {
+                typed.push_back(f);
+                if (!exported(f.c_str())) {
+                    out.add("BI-303", rel,
+                            f + " is not exported, although variable '" + v.name + "' is a " +
+                                master::fmi3_type_name(v.type, v.number));
+                    complete = false;
+                }
+            }
+    struct gated {
+        bool flag;
+        const char* flag_name;
+        const char* function;
+    };
+    const gated capability[] = {
+        {cs.can_get_and_set_fmu_state, "canGetAndSetFMUState", "fmi3GetFMUState"},
+        {cs.can_get_and_set_fmu_state, "canGetAndSetFMUState", "fmi3SetFMUState"},
+        {cs.can_get_and_set_fmu_state, "canGetAndSetFMUState", "fmi3FreeFMUState"},
+        {cs.can_serialize_fmu_state, "canSerializeFMUState", "fmi3SerializedFMUStateSize"},
+        {cs.can_serialize_fmu_state, "canSerializeFMUState", "fmi3SerializeFMUState"},
+        {cs.can_serialize_fmu_state, "canSerializeFMUState", "fmi3DeserializeFMUState"},
+        {cs.provides_directional_derivative, "providesDirectionalDerivatives",
+         "fmi3GetDirectionalDerivative"},
+        {cs.max_output_derivative_order > 0, "maxOutputDerivativeOrder > 0", "fmi3GetOutputDerivatives"},
+    };
+    for (const auto& g : capability)
+        if (g.flag && !exported(g.function)) {
+            out.add("CS-302", rel,
+                    std::string(g.flag_name) + " is declared but " + g.function + " is not exported");
+            complete = false;
+        }
+    if (const auto missing = missing_functions(exported); !missing.empty() && complete)
+        out.add("BI-305", rel,
+                std::to_string(missing.size()) + " of the " + std::to_string(interface_size) +
+                    " FMI 3.0 common and co-simulation functions are not exported: " + list(missing, 12));
+    if (exported("fmi3GetVersion")) {
+        using text_fn = const char*();
+        auto* version = reinterpret_cast<text_fn*>(dlsym(handle.get(), "fmi3GetVersion"));
+        const char* v = version();
+        if (v == nullptr || !(std::strcmp(v, "3.0") == 0 || std::strncmp(v, "3.0.", 4) == 0)) {
+            out.add("BI-304", "fmi3GetVersion",
+                    std::string("returned '") + (v != nullptr ? v : "(null)") +
+                        "', expected '3.0' (or 3.0.x)");
+            complete = false;
+        }
+    }
+    handle.reset();
+    if (!run_it) {
+        out.note("run stage skipped: the errors above");
+        return;
+    }
+    if (d.refused) {
+        out.note("run stage skipped: the master cannot run the FMI 3.0 features above (MD-325)");
+        return;
+    }
+    if (!complete) {
+        out.note("run stage skipped: the binary is incomplete");
+        return;
+    }
+    try {
+        run3(fmu_file, opts, out);
+    } catch (const master::error& e) {
+        // fmu::load after the rules above passed: the master's import asks for more than the run
+        // calls (it resolves the get/set of Float64, Int32, Boolean and String of every FMU).
+        out.note(std::string("run stage skipped: flm-cosim does not load the FMU (") + e.what() + ")");
+    }
+}
+
+} // namespace flm::check::detail
