@@ -1,8 +1,11 @@
 // The FMI 3.0 rule family: the FMI 2.0 rule of the same stage and number plus 300 (AR-007 and
 // AR-307 are the same check of each standard's layout). The model-description ones are the
 // master's reader's findings on an FMI 3.0 document (read with reader_options::fmi3), filed here
-// under their FMI 3.0 ids; a reader rule that cannot fire on an FMI 3.0 document (FMI 2.0 alias
-// sets, Enumeration items: the reader refuses FMI 3.0 enumerations) has no FMI 3.0 twin.
+// under their FMI 3.0 ids; a reader rule that cannot fire on an FMI 3.0 document has no FMI 3.0
+// twin: MD-001 (XML that is not well-formed has no version to read), MD-002 (fmiVersion "3.0" or
+// "3.0.x" is what makes a document FMI 3.0; another version is MD-002 and the document is judged
+// as FMI 2.0), MD-012/MD-013 (FMI 2.0 alias sets), MD-022
+// (Enumeration items: the reader refuses FMI 3.0 enumerations, MD-325).
 // FMI 3.0.2 = "Functional Mock-up Interface Specification", version 3.0.2 (2024); section numbers
 // are those of that document.
 
@@ -30,12 +33,6 @@ constexpr rule fmi3[] = {
      "FMI 3.0.2 §2.5 (directory sources: buildDescription.xml)"},
     {"XS-301", E, "modelDescription.xml validates against fmi3ModelDescription.xsd (only with --schema)",
      "FMI 3.0.2 §2.4 (FMI description schema)"},
-    {"MD-301", E,
-     "modelDescription.xml is well-formed XML without a DOCTYPE, within the reader's size limits (one "
-     "finding, then stop)",
-     "FMI 3.0.2 §2.4 (XML, UTF-8)"},
-    {"MD-302", E, "the root element is fmiModelDescription with fmiVersion=\"3.0\" (or 3.0.x)",
-     "FMI 3.0.2 §2.4.1 (fmiVersion)"},
     {"MD-303", E, "instantiationToken is present and not empty", "FMI 3.0.2 §2.4.1 (instantiationToken)"},
     {"MD-304", E, "required attributes are present (modelName, name, valueReference, modelIdentifier, ...)",
      "FMI 3.0.2 §2.4.1-2.4.8 (use=\"required\" attributes)"},

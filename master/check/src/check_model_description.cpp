@@ -93,7 +93,8 @@ description_result check_model_description(const std::filesystem::path& xml, con
     master::reader_options reader; // reads FMI 2.0 and FMI 3.0 documents
     if (opts.schema_dir) {
         ignore none;
-        const bool fmi3 = master::read_model_description(xml, display, none, reader).is_fmi3();
+        const auto version = master::read_model_description(xml, display, none, reader).fmi_version;
+        const bool fmi3 = version == "3.0" || version.starts_with("3.0.");
         const char* xsd = fmi3 ? "fmi3ModelDescription.xsd" : "fmi2ModelDescription.xsd";
         reader.schema = *opts.schema_dir / xsd;
         std::error_code ec;
@@ -104,15 +105,16 @@ description_result check_model_description(const std::filesystem::path& xml, con
     }
     to_findings findings(display);
     result.md = master::read_model_description(xml, display, findings, reader);
-    result.fmi3 = result.md.is_fmi3();
+    // The reader reads fmiVersion 3.0 and 3.0.x as FMI 3.0; another version is its MD-002 finding,
+    // and the rest is read (and judged) as FMI 2.0.
+    result.fmi3 = result.md.fmi_version == "3.0" || result.md.fmi_version.starts_with("3.0.");
     result.refused = findings.flush(result.fmi3, out);
     if (!opts.schema_dir)
         out.note(std::string("XSD validation (") + (result.fmi3 ? "XS-301" : "XS-001") +
                  ") skipped: no --schema DIR");
-    const auto* md = result.fmi3 ? "MD-301" : "MD-001";
     const auto* cs = result.fmi3 ? "MD-306" : "MD-006";
     const auto* id = result.fmi3 ? "MD-308" : "MD-008";
-    result.usable = !result.md.co_simulation.model_identifier.empty() && out.count(md) == 0 &&
+    result.usable = !result.md.co_simulation.model_identifier.empty() && out.count("MD-001") == 0 &&
                     out.count(cs) == 0 && out.count(id) == 0;
     return result;
 }

@@ -1,5 +1,8 @@
 # Tests of flm_check (`flm-cosim check`): one generated broken fixture per rule (label unit), our
-# FMUs and the foreign-style fixtures clean, and the CLI (label e2e).
+# FMUs and the foreign-style fixtures clean, and the CLI (label e2e); the FMI 3.0 rules in fmi3/.
+# Every test of this folder also carries the label check (a directory label: gtest_discover_tests
+# takes one value per property).
+set_property(DIRECTORY PROPERTY LABELS check)
 # 1 in a sanitizer tree (FLM_SANITIZE set), else 0: some expectations differ there.
 if(FLM_SANITIZE)
   set(flm_sanitized 1)
@@ -67,3 +70,6 @@ target_compile_definitions(flm_check_cli_tests PRIVATE ${check_definitions}
   FLM_COSIM="$<TARGET_FILE:flm-cosim>")
 add_dependencies(flm_check_cli_tests flm-cosim ${check_libs} ${check_fmu_targets})
 gtest_discover_tests(flm_check_cli_tests TEST_PREFIX "check." PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
+
+# The FMI 3.0 rule family (labels unit, check, fmi3).
+add_subdirectory(fmi3)

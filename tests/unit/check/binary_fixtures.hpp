@@ -56,6 +56,52 @@ inline std::vector<std::string> fmi2_functions() {
             "fmi2GetStringStatus"};
 }
 
+/// The 62 functions of the FMI 3.0 common and co-simulation interface (fmi3Functions.h without
+/// fmi3InstantiateModelExchange, fmi3InstantiateScheduledExecution and the Model Exchange and
+/// Scheduled Execution functions).
+inline std::vector<std::string> fmi3_functions() {
+    std::vector<std::string> out = {"fmi3GetVersion",
+                                    "fmi3SetDebugLogging",
+                                    "fmi3InstantiateCoSimulation",
+                                    "fmi3FreeInstance",
+                                    "fmi3EnterInitializationMode",
+                                    "fmi3ExitInitializationMode",
+                                    "fmi3EnterEventMode",
+                                    "fmi3Terminate",
+                                    "fmi3Reset",
+                                    "fmi3GetNumberOfVariableDependencies",
+                                    "fmi3GetVariableDependencies",
+                                    "fmi3GetFMUState",
+                                    "fmi3SetFMUState",
+                                    "fmi3FreeFMUState",
+                                    "fmi3SerializedFMUStateSize",
+                                    "fmi3SerializeFMUState",
+                                    "fmi3DeserializeFMUState",
+                                    "fmi3GetDirectionalDerivative",
+                                    "fmi3GetAdjointDerivative",
+                                    "fmi3EnterConfigurationMode",
+                                    "fmi3ExitConfigurationMode",
+                                    "fmi3GetIntervalDecimal",
+                                    "fmi3GetIntervalFraction",
+                                    "fmi3GetShiftDecimal",
+                                    "fmi3GetShiftFraction",
+                                    "fmi3SetIntervalDecimal",
+                                    "fmi3SetIntervalFraction",
+                                    "fmi3SetShiftDecimal",
+                                    "fmi3SetShiftFraction",
+                                    "fmi3EvaluateDiscreteStates",
+                                    "fmi3UpdateDiscreteStates",
+                                    "fmi3EnterStepMode",
+                                    "fmi3GetOutputDerivatives",
+                                    "fmi3DoStep"};
+    for (const char* type : {"Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32",
+                             "Int64", "UInt64", "Boolean", "String", "Binary", "Clock"}) {
+        out.push_back(std::string("fmi3Get") + type);
+        out.push_back(std::string("fmi3Set") + type);
+    }
+    return out;
+}
+
 /// A PE DLL (PE32+ when `pe32_plus`, else PE32) for `machine` (0x8664 AMD64, 0x14c i386) with one
 /// section holding an export directory that names `exports`.
 inline std::string pe_dll(bool pe32_plus, std::uint16_t machine, const std::vector<std::string>& exports,

@@ -116,7 +116,8 @@ TEST_F(check_cli, violations_exit_5_one_line_each) {
     const auto f = make("bad.fmu", xml("check_fail_step", "1.0"), "check_fail_step");
     const auto r = cosim("check " + f.string());
     EXPECT_EQ(r.code, 5) << r.out;
-    EXPECT_EQ(r.out.rfind("ERROR MD-002 modelDescription.xml:2: fmiVersion is '1.0', not '2.0'\n", 0), 0u)
+    EXPECT_EQ(
+        r.out.rfind("ERROR MD-002 modelDescription.xml:2: fmiVersion is '1.0', not '2.0' or '3.0'\n", 0), 0u)
         << r.out;
     EXPECT_NE(r.out.find("bad.fmu: 1 error, 0 warnings"), std::string::npos) << r.out;
 }

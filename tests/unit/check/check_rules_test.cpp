@@ -154,7 +154,7 @@ const std::vector<std::pair<std::string, std::function<std::string()>>> xml_muta
      }},
     {"MD-002",
      [] {
-         return replace(good_xml, "fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
+         return replace(good_xml, "fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
      }},
     {"MD-003",
      [] {
@@ -458,7 +458,8 @@ TEST_F(check_rules, catalogue_has_stable_unique_ids_and_references) {
         EXPECT_EQ(id.size(), 6u) << id;
         EXPECT_EQ(id[2], '-') << id;
         EXPECT_TRUE(seen.insert(id).second) << "duplicate " << id;
-        EXPECT_NE(std::string(r.standard).find("FMI 2.0 §"), std::string::npos) << id;
+        const std::string standard = r.standard;
+        EXPECT_TRUE(standard.starts_with("FMI 2.0 §") || standard.starts_with("FMI 3.0.2 §")) << id;
         EXPECT_FALSE(std::string(r.title).empty()) << id;
         EXPECT_EQ(flm::check::find_rule(id), &r);
     }
@@ -487,8 +488,11 @@ TEST_F(check_rules, every_rule_has_a_broken_fixture) {
     std::set<std::string> covered;
     for (const auto& b : broken_fixtures())
         covered.insert(b.rule);
-    for (const auto& r : flm::check::catalogue())
+    for (const auto& r : flm::check::catalogue()) {
+        if (!std::string(r.standard).starts_with("FMI 2.0 §"))
+            continue; // the FMI 3.0 family's fixtures: fmi3/check3_rules_test.cpp
         EXPECT_EQ(covered.count(r.id), 1u) << r.id << " has no broken fixture";
+    }
 }
 
 TEST_F(check_rules, each_broken_fixture_trips_exactly_its_rule) {
@@ -797,7 +801,8 @@ TEST_F(check_rules, json_report_is_one_object_with_the_findings) {
 TEST_F(check_rules, text_report_has_one_line_per_finding_and_a_summary) {
     const auto r = flm::check::run_check(fmu(xml_mutations[1].second()), static_only());
     const std::string text = dump(r);
-    EXPECT_EQ(text.rfind("ERROR MD-002 modelDescription.xml:2: fmiVersion is '3.0', not '2.0'\n", 0), 0u)
+    EXPECT_EQ(text.rfind("ERROR MD-002 modelDescription.xml:2: fmiVersion is '1.0', not '2.0' or '3.0'\n", 0),
+              0u)
         << text;
     EXPECT_NE(text.find(": 1 error, 0 warnings"), std::string::npos) << text;
 }
