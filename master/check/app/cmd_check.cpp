@@ -17,14 +17,16 @@ int run_check(const std::vector<std::string>& argv) {
     using master::errc;
     using master::error;
     const std::vector<option_spec> specs = {
-        {"schema", "DIR", "also validate modelDescription.xml against DIR/fmi2ModelDescription.xsd"},
+        {"schema", "DIR",
+         "also validate modelDescription.xml against DIR/fmi2ModelDescription.xsd (FMI 3.0: "
+         "DIR/fmi3ModelDescription.xsd)"},
         {"stop-time", "T", "run the FMU to T (default: the DefaultExperiment's stopTime, else start + 1)"},
         {"step-size", "H", "communication step (default: the DefaultExperiment's stepSize)"},
         {"max-steps", "N", "stop the run stage after N steps, and say so (default 1000000)"},
         {"timeout", "S",
          "stop the run stage after S seconds of wall time, checked between steps, and say so"},
         {"glibc-floor", "VERSION",
-         "a linux64 binary needing a newer GLIBC symbol version (e.g. 2.28) is an error naming the symbols"},
+         "a linux binary needing a newer GLIBC symbol version (e.g. 2.28) is an error naming the symbols"},
         {"format", "text|json", "report format (default text)"},
         {"list-rules", nullptr, "print the rule catalogue (Markdown) and exit"},
     };
@@ -34,11 +36,12 @@ int run_check(const std::vector<std::string>& argv) {
     if (args.help) {
         std::cout << help_text(
             usage,
-            "Validates an FMI 2.0 co-simulation FMU against a numbered rule catalogue\n"
+            "Validates an FMI 2.0 or FMI 3.0 co-simulation FMU against a numbered rule catalogue\n"
             "(archive, XSD, model description, model structure, capabilities, platforms,\n"
             "binary, and a run of the whole default experiment: instantiate, initialise,\n"
             "steps, terminate). One line per finding, NOTE lines for skipped stages and\n"
             "limits, then a summary. Exit 0 when clean, 5 when any rule reports an error.\n"
+            "An FMI 3.0 FMU gets the FMI 3.0 rules (ids of the FMI 2.0 rule plus 300).\n"
             "The FMU's code runs in this process.",
             specs);
         return 0;
@@ -86,7 +89,7 @@ int run_check(const std::vector<std::string>& argv) {
 }
 
 subcommand check_command() {
-    return {"check", "validate an FMU against the FMI 2.0 co-simulation rules (exit 5 on violations)",
+    return {"check", "validate an FMU against the FMI 2.0 or 3.0 co-simulation rules (exit 5 on violations)",
             run_check};
 }
 

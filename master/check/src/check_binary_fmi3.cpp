@@ -235,9 +235,10 @@ void run3(const fs::path& fmu_file, const options& opts, sink& out) {
                 const double* x = std::get_if<double>(&values[k]);
                 const float* y = std::get_if<float>(&values[k]);
                 if ((x != nullptr && !std::isfinite(*x)) || (y != nullptr && !std::isfinite(*y)))
-                    throw master::fmu_error(master::errc::model_error, "check",
-                                            std::string("fmi3Get") + master::fmi3_type_name(v.type, v.number),
-                                            at, "output '" + v.name + "' is " + master::to_string(values[k]));
+                    throw master::fmu_error(
+                        master::errc::model_error, "check",
+                        std::string("fmi3Get") + master::fmi3_type_name(v.type, v.number), at,
+                        "returned " + master::to_string(values[k]) + " for output '" + v.name + "'");
             }
         };
         read_outputs(t);
@@ -268,7 +269,8 @@ void run3(const fs::path& fmu_file, const options& opts, sink& out) {
         finish_run(summary, plan, stopped_by_fmu, limit, opts, "fmi3DoStep returned terminateSimulation true",
                    out);
     } catch (const master::fmu_error& e) {
-        out.add(run_rule(e.function()), e.function(), e.detail() + " (t=" + format_real(e.time()) + ")");
+        out.add(run_rule(e.function()), e.function(),
+                e.function() + " " + e.detail() + " (at t=" + format_real(e.time()) + ")");
         summary.completed = false;
         summary.ended = "error";
     }

@@ -175,15 +175,12 @@ TEST_F(fmi3_cli, info_names_the_fmi3_attributes_and_platform) {
     EXPECT_EQ(r.out.find("canRunAsynchronuously"), std::string::npos) << r.out; // FMI 2.0 only
 }
 
-TEST_F(fmi3_cli, check_says_it_has_no_fmi3_rules) {
+TEST_F(fmi3_cli, check_applies_its_fmi3_rules) {
     const auto r = run("check " + fmu3("flm_lqr"));
-    EXPECT_EQ(r.code, 5) << r.out << r.err;
-    EXPECT_NE(r.out.find("ERROR MD-002 modelDescription.xml:2: fmiVersion is '3.0', not '2.0'"),
-              std::string::npos)
-        << r.out;
-    EXPECT_NE(r.out.find("flm-cosim check has rules for FMI 2.0 only"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("binary and run stages skipped: an FMI 3.0 FMU"), std::string::npos) << r.out;
-    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n') < 10, true) << r.out; // no list of FMI 2.0 noise
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_EQ(r.out.find("MD-002"), std::string::npos) << r.out; // once: "fmiVersion is '3.0', not '2.0'"
+    EXPECT_EQ(r.out.find("not an FMI 2.0 platform folder"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("flm_lqr.fmu: 0 errors, 0 warnings"), std::string::npos) << r.out;
 }
 
 TEST_F(fmi3_cli, paper_on_fmi3_writes_the_same_files_byte_for_byte) {
