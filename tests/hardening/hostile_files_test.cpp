@@ -297,8 +297,8 @@ std::vector<hostile_case> cases() {
                      good_archive_with(d.fmu(),
                                        replaced(good_xml, "fmiVersion=\"2.0\"", "fmiVersion=\"3.0\""));
                  },
-                 // read as FMI 3.0, whose root needs an instantiationToken; check reads FMI 2.0 only
-                 xml_error("lacks the required attribute 'instantiationToken'"), false, "MD-002"});
+                 // read as FMI 3.0, whose root needs an instantiationToken (check: the FMI 3.0 rule)
+                 xml_error("lacks the required attribute 'instantiationToken'"), false, "MD-303"});
     c.push_back({"model_exchange_only",
                  [](const case_dirs& d) {
                      good_archive_with(d.fmu(), replaced(good_xml, "<CoSimulation", "<ModelExchange"));
