@@ -63,10 +63,6 @@ const char* const other_functions[] = {"fmi2GetFMUstate",
                                        "fmi2GetBooleanStatus",
                                        "fmi2GetStringStatus"};
 
-struct dl_closer {
-    void operator()(void* h) const noexcept { dlclose(h); }
-};
-
 struct log_context {
     std::string last_error;
 };
@@ -378,6 +374,37 @@ void run::go() {
 
 } // namespace
 
+void dl_closer::operator()(void* h) const noexcept {
+    dlclose(h);
+}
+
+library_handle open_library(const fs::path& so, const std::string& rel, const char* rule, sink& out) {
+    dlerror();
+    library_handle handle(dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL));
+    if (!handle) {
+        const char* why = dlerror();
+        std::string text = why != nullptr ? why : "unknown reason";
+        // dlerror names the temporary folder: keep only the part after the path.
+        if (auto pos = text.find(rel); pos != std::string::npos)
+            text = text.substr(pos);
+        out.add(rule, rel, "cannot be loaded: " + text);
+        out.note("run stage skipped: the binary does not load");
+    }
+    return handle;
+}
+
+bool check_capability_functions(std::span<const gated_function> gated, void* handle, const std::string& rel,
+                                const char* rule, sink& out) {
+    bool complete = true;
+    for (const auto& g : gated)
+        if (g.flag && dlsym(handle, g.function) == nullptr) {
+            out.add(rule, rel,
+                    std::string(g.flag_name) + " is declared but " + g.function + " is not exported");
+            complete = false;
+        }
+    return complete;
+}
+
 std::string list(const std::vector<std::string>& items, std::size_t shown) {
     std::string out;
     for (std::size_t k = 0; k < items.size() && k < shown; ++k)
@@ -456,18 +483,9 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
     if (!so)
         return;
     const std::string rel = "binaries/linux64/" + cs.model_identifier + ".so";
-    dlerror();
-    std::unique_ptr<void, dl_closer> handle(dlopen(so->c_str(), RTLD_NOW | RTLD_LOCAL));
-    if (!handle) {
-        const char* why = dlerror();
-        std::string text = why != nullptr ? why : "unknown reason";
-        // dlerror names the temporary folder: keep only the part after the path.
-        if (auto pos = text.find(rel); pos != std::string::npos)
-            text = text.substr(pos);
-        out.add("BI-002", rel, "cannot be loaded: " + text);
-        out.note("run stage skipped: the binary does not load");
+    const library_handle handle = open_library(*so, rel, "BI-002", out);
+    if (!handle)
         return;
-    }
     bool complete = true;
     auto exported = [&](const char* name) {
         return dlsym(handle.get(), name) != nullptr;
@@ -478,12 +496,7 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
             complete = false;
         }
     }
-    struct gated {
-        bool flag;
-        const char* flag_name;
-        const char* function;
-    };
-    const gated capability[] = {
+    const gated_function capability[] = {
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate", "fmi2GetFMUstate"},
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate", "fmi2SetFMUstate"},
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate", "fmi2FreeFMUstate"},
@@ -496,12 +509,7 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
         {cs.can_run_asynchronuously, "canRunAsynchronuously", "fmi2CancelStep"},
         {cs.can_run_asynchronuously, "canRunAsynchronuously", "fmi2GetStatus"},
     };
-    for (const auto& g : capability)
-        if (g.flag && !exported(g.function)) {
-            out.add("CS-002", rel,
-                    std::string(g.flag_name) + " is declared but " + g.function + " is not exported");
-            complete = false;
-        }
+    complete = check_capability_functions(capability, handle.get(), rel, "CS-002", out) && complete;
     if (exported("fmi2GetVersion") && exported("fmi2GetTypesPlatform")) {
         using text_fn = const char*();
         auto* version = reinterpret_cast<text_fn*>(dlsym(handle.get(), "fmi2GetVersion"));

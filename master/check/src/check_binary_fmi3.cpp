@@ -98,10 +98,6 @@ constexpr const char* interface_functions[] = {"fmi3GetVersion",
 constexpr std::size_t interface_size = std::size(interface_functions);
 static_assert(interface_size == 62);
 
-struct dl_closer {
-    void operator()(void* h) const noexcept { dlclose(h); }
-};
-
 /// PL-302 for the tuples whose format the headers tell (x86_64-linux is loaded instead).
 void check_format(const std::string& tuple, const std::string& rel, const master::binary_image& img,
                   sink& out) {
@@ -286,17 +282,9 @@ void check_binary_and_run3(const fs::path& root, const fs::path& fmu_file, const
     if (!so)
         return;
     const std::string rel = "binaries/x86_64-linux/" + cs.model_identifier + ".so";
-    dlerror();
-    std::unique_ptr<void, dl_closer> handle(dlopen(so->c_str(), RTLD_NOW | RTLD_LOCAL));
-    if (!handle) {
-        const char* why = dlerror();
-        std::string text = why != nullptr ? why : "unknown reason";
-        if (auto pos = text.find(rel); pos != std::string::npos) // not the temporary folder
-            text = text.substr(pos);
-        out.add("BI-302", rel, "cannot be loaded: " + text);
-        out.note("run stage skipped: the binary does not load");
+    library_handle handle = open_library(*so, rel, "BI-302", out);
+    if (!handle)
         return;
-    }
     auto exported = [&](const char* name) {
         return dlsym(handle.get(), name) != nullptr;
     };
@@ -319,12 +307,7 @@ void check_binary_and_run3(const fs::path& root, const fs::path& fmu_file, const
                     complete = false;
                 }
             }
-    struct gated {
-        bool flag;
-        const char* flag_name;
-        const char* function;
-    };
-    const gated capability[] = {
+    const gated_function capability[] = {
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUState", "fmi3GetFMUState"},
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUState", "fmi3SetFMUState"},
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUState", "fmi3FreeFMUState"},
@@ -335,12 +318,7 @@ void check_binary_and_run3(const fs::path& root, const fs::path& fmu_file, const
          "fmi3GetDirectionalDerivative"},
         {cs.max_output_derivative_order > 0, "maxOutputDerivativeOrder > 0", "fmi3GetOutputDerivatives"},
     };
-    for (const auto& g : capability)
-        if (g.flag && !exported(g.function)) {
-            out.add("CS-302", rel,
-                    std::string(g.flag_name) + " is declared but " + g.function + " is not exported");
-            complete = false;
-        }
+    complete = check_capability_functions(capability, handle.get(), rel, "CS-302", out) && complete;
     if (const auto missing = missing_functions(exported); !missing.empty() && complete)
         out.add("BI-305", rel,
                 std::to_string(missing.size()) + " of the " + std::to_string(interface_size) +

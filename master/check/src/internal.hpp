@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -70,6 +71,26 @@ std::string list(const std::vector<std::string>& items, std::size_t shown);
 /// PL-304) naming every symbol above the floor.
 void check_glibc(const std::string& rel, const master::binary_image& img, const options& opts,
                  const char* floor_rule, sink& out);
+
+/// A dlopen handle, closed on destruction.
+struct dl_closer {
+    void operator()(void* h) const noexcept;
+};
+using library_handle = std::unique_ptr<void, dl_closer>;
+/// dlopen(RTLD_NOW | RTLD_LOCAL) of the FMU's binary `so` (`rel` in the archive). When it does not
+/// load: the finding `rule` (BI-002, BI-302) with dlerror's text from `rel` on (not the temporary
+/// folder), a NOTE, and nullptr.
+library_handle open_library(const std::filesystem::path& so, const std::string& rel, const char* rule,
+                            sink& out);
+/// A function a capability flag promises.
+struct gated_function {
+    bool flag;
+    const char* flag_name;
+    const char* function;
+};
+/// CS-002, CS-302: every function whose flag is set is exported by `handle`; false when one is not.
+bool check_capability_functions(std::span<const gated_function> gated, void* handle, const std::string& rel,
+                                const char* rule, sink& out);
 
 /// The communication steps of the run: the DefaultExperiment or --stop-time / --step-size.
 struct step_plan {
