@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "binary_fixtures.hpp"
+#include "check_test_support.hpp"
 #include "flm/check/check.hpp"
 #include "flm/master/errors.hpp"
 #include "test_support.hpp"
@@ -22,6 +23,11 @@ using flm::master::test::write_file;
 using flm::master::test::write_zip;
 using flm::master::test::zip_entry;
 namespace bin = flm::check::test;
+using flm::check::test::dump;
+using flm::check::test::ids;
+using flm::check::test::library;
+using flm::check::test::replace;
+using flm::check::test::static_only;
 
 // Every section the FMI 3.0 rules look at: a unit with a display unit, a Float64 type, the
 // independent variable, an input, a parameter, a state x with its derivative der_x, outputs of
@@ -67,74 +73,20 @@ const std::string good_xml = R"(<?xml version="1.0" encoding="UTF-8"?>
 
 const std::string end_of_variables = "  </ModelVariables>";
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-    const auto pos = text.find(from);
-    if (pos == std::string::npos)
-        throw std::logic_error("fixture mutation: '" + from + "' is not in the good XML");
-    if (text.find(from, pos + 1) != std::string::npos)
-        throw std::logic_error("fixture mutation: '" + from + "' is ambiguous");
-    return text.replace(pos, from.size(), to);
-}
-
 std::string xml_for(const std::string& id) {
     return replace(good_xml, "modelIdentifier=\"check3_good\"", "modelIdentifier=\"" + id + "\"");
 }
 
-std::string library(const std::string& id) {
-    const auto so = fs::path(FLM_CHECK_LIB_DIR) / (id + ".so");
-    if (!fs::exists(so))
-        throw std::logic_error("fixture library missing: " + so.string());
-    return read_file(so);
-}
-
-class check3_rules : public ::testing::Test {
+class check3_rules : public flm::check::test::scratch_test {
 public:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("flm-check3-test-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     /// An FMI 3.0 FMU from a model description, an optional binary (`id`.so under
     /// binaries/x86_64-linux) and extra entries.
     fs::path fmu(const std::string& xml, const std::string& binary_id = "",
                  std::vector<zip_entry> extra = {}) {
-        std::vector<zip_entry> entries{{"modelDescription.xml", xml}};
-        if (!binary_id.empty())
-            entries.push_back({"binaries/x86_64-linux/" + binary_id + ".so", library(binary_id), 0100755});
-        entries.push_back({"resources/readme.txt", "fixture"});
-        for (auto& e : extra)
-            entries.push_back(std::move(e));
-        const auto file = dir_ / (std::to_string(counter_++) + ".fmu");
-        write_zip(file, entries);
-        return file;
+        return zip(xml, binary_id.empty() ? "" : "binaries/x86_64-linux/" + binary_id + ".so",
+                   binary_id.empty() ? "" : library(binary_id), std::move(extra));
     }
-
-    fs::path dir_;
-    int counter_ = 0;
 };
-
-std::set<std::string> ids(const flm::check::report& r) {
-    std::set<std::string> out;
-    for (const auto& f : r.findings)
-        out.insert(f.rule_id);
-    return out;
-}
-
-std::string dump(const flm::check::report& r) {
-    std::ostringstream out;
-    flm::check::write_text(out, r);
-    return out.str();
-}
-
-flm::check::options static_only() {
-    flm::check::options o;
-    o.load_binary = false;
-    return o;
-}
 
 bool is_fmi3_rule(const flm::check::rule& r) {
     return std::string(r.standard).starts_with("FMI 3.0.2 §");
