@@ -88,31 +88,6 @@ std::string version_text(std::pair<int, int> v) {
 
 // --- Platforms: every binaries/<platform>/ folder, from the headers of its binary ---
 
-/// PL-002 for the formats this checker can tell from the headers (linux64 is loaded instead).
-void check_format(const std::string& platform, const std::string& rel, const master::binary_image& img,
-                  sink& out) {
-    using format = master::binary_image::format;
-    struct expected {
-        const char* platform;
-        format kind;
-        bool is_64bit;
-        std::uint16_t machine;
-        const char* text;
-    };
-    static constexpr expected table[] = {
-        {"win64", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
-        {"win32", format::pe, false, 0x14c, "a PE32 i386 DLL"},
-        {"linux32", format::elf, false, 3, "an ELF32 i386 shared object"},
-    };
-    for (const auto& e : table) {
-        if (platform != e.platform)
-            continue;
-        if (img.kind != e.kind || img.is_64bit != e.is_64bit || img.machine != e.machine ||
-            !img.shared_library)
-            out.add("PL-002", rel, "is " + describe(img) + "; " + platform + " needs " + e.text);
-    }
-}
-
 /// The platform stage. Returns the linux64 binary, when the FMU has one.
 std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
                                         sink& out) {
@@ -138,7 +113,7 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
         if (p.platform.rfind("darwin", 0) == 0)
             continue; // Mach-O: not read
         const master::binary_image img = master::read_binary_file(p.file);
-        check_format(p.platform, rel, img, out);
+        check_format(p.platform, rel, img, "PL-002", out);
         if (img.kind == master::binary_image::format::pe) {
             std::vector<std::string> missing;
             auto need = [&](const char* f) {
@@ -403,6 +378,33 @@ bool check_capability_functions(std::span<const gated_function> gated, void* han
             complete = false;
         }
     return complete;
+}
+
+void check_format(const std::string& platform, const std::string& rel, const master::binary_image& img,
+                  const char* rule, sink& out) {
+    using format = master::binary_image::format;
+    struct expected {
+        const char* platform;
+        format kind;
+        bool is_64bit;
+        std::uint16_t machine;
+        const char* text;
+    };
+    static constexpr expected table[] = {
+        // FMI 2.0 platforms
+        {"win64", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
+        {"win32", format::pe, false, 0x14c, "a PE32 i386 DLL"},
+        {"linux32", format::elf, false, 3, "an ELF32 i386 shared object"},
+        // FMI 3.0 platform tuples
+        {"x86_64-windows", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
+        {"x86-windows", format::pe, false, 0x14c, "a PE32 i386 DLL"},
+        {"x86-linux", format::elf, false, 3, "an ELF32 i386 shared object"},
+        {"aarch64-linux", format::elf, true, 183, "an ELF64 AArch64 shared object"},
+    };
+    for (const auto& e : table)
+        if (platform == e.platform && (img.kind != e.kind || img.is_64bit != e.is_64bit ||
+                                       img.machine != e.machine || !img.shared_library))
+            out.add(rule, rel, "is " + describe(img) + "; " + platform + " needs " + e.text);
 }
 
 std::string list(const std::vector<std::string>& items, std::size_t shown) {

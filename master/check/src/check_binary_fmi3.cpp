@@ -98,29 +98,6 @@ constexpr const char* interface_functions[] = {"fmi3GetVersion",
 constexpr std::size_t interface_size = std::size(interface_functions);
 static_assert(interface_size == 62);
 
-/// PL-302 for the tuples whose format the headers tell (x86_64-linux is loaded instead).
-void check_format(const std::string& tuple, const std::string& rel, const master::binary_image& img,
-                  sink& out) {
-    using format = master::binary_image::format;
-    struct expected {
-        const char* tuple;
-        format kind;
-        bool is_64bit;
-        std::uint16_t machine;
-        const char* text;
-    };
-    static constexpr expected table[] = {
-        {"x86_64-windows", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
-        {"x86-windows", format::pe, false, 0x14c, "a PE32 i386 DLL"},
-        {"x86-linux", format::elf, false, 3, "an ELF32 i386 shared object"},
-        {"aarch64-linux", format::elf, true, 183, "an ELF64 AArch64 shared object"},
-    };
-    for (const auto& e : table)
-        if (tuple == e.tuple && (img.kind != e.kind || img.is_64bit != e.is_64bit ||
-                                 img.machine != e.machine || !img.shared_library))
-            out.add("PL-302", rel, "is " + master::describe(img) + "; " + tuple + " needs " + e.text);
-}
-
 /// Names of the interface's functions that `has` does not find.
 template <class Has> std::vector<std::string> missing_functions(const Has& has) {
     std::vector<std::string> missing;
@@ -155,7 +132,7 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
         if (p.platform.ends_with("-darwin"))
             continue; // Mach-O: not read
         const master::binary_image img = master::read_binary_file(p.file);
-        check_format(p.platform, rel, img, out);
+        check_format(p.platform, rel, img, "PL-302", out);
         if (img.kind == master::binary_image::format::pe) {
             const auto missing = missing_functions([&](const char* f) {
                 return std::find(img.exports.begin(), img.exports.end(), f) != img.exports.end();

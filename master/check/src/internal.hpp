@@ -65,6 +65,10 @@ void check_binary_and_run3(const std::filesystem::path& root, const std::filesys
 
 // Pieces both binary stages use (check_binary.cpp).
 
+/// PL-002, PL-302: the binary of a platform whose format the headers tell (win32, win64, linux32;
+/// x86-windows, x86_64-windows, x86-linux, aarch64-linux) has that format; the host's is loaded instead.
+void check_format(const std::string& platform, const std::string& rel, const master::binary_image& img,
+                  const char* rule, sink& out);
 /// "a, b, c, ... (n in all)" after `shown` items.
 std::string list(const std::vector<std::string>& items, std::size_t shown);
 /// The glibc an ELF binary needs: a NOTE, and with --glibc-floor the error `floor_rule` (PL-004,
