@@ -385,15 +385,8 @@ TEST_F(check3_rules, every_fmi3_rule_has_a_broken_fixture) {
 }
 
 TEST_F(check3_rules, each_broken_fixture_trips_exactly_its_rule) {
-    for (const auto& b : broken_fixtures()) {
-        SCOPED_TRACE(b.rule);
-        const auto file = b.build(*this);
-        const auto r = flm::check::run_check(file, b.opts);
-        EXPECT_EQ(ids(r), std::set<std::string>{b.rule}) << dump(r);
-        const auto* rule = flm::check::find_rule(b.rule);
-        ASSERT_NE(rule, nullptr);
-        EXPECT_EQ(r.clean(), rule->level == flm::check::severity::warning) << dump(r);
-    }
+    for (const auto& b : broken_fixtures())
+        flm::check::test::expect_only_rule(b.rule, b.build(*this), b.opts);
 }
 
 TEST_F(check3_rules, good_fixture_is_clean_with_schema_and_runs_the_whole_experiment) {
