@@ -42,11 +42,13 @@ set(check_master_fixture_dir ${PROJECT_BINARY_DIR}/tests/unit/master/fixtures/ou
 
 string(REPLACE ";" "," check_fmu_list "${check_fmus}")
 get_filename_component(check_schema_dir ${FLM_SHARED_DIR}/fmi2-schema ABSOLUTE)
+get_filename_component(check_schema3_dir ${FLM_SHARED_DIR}/fmi3-schema ABSOLUTE)
 set(check_definitions
   FLM_FIXTURE_DIR="${check_master_fixture_dir}"
   FLM_CHECK_LIB_DIR="${check_lib_dir}"
   FLM_FMU_DIR="${FLM_CHECK_TEST_FMU_DIR}"
   FLM_SCHEMA_DIR="${check_schema_dir}"
+  FLM_SCHEMA3_DIR="${check_schema3_dir}"
   FLM_CHECK_FMUS="${check_fmu_list}"
   FLM_MASTER_README="${PROJECT_SOURCE_DIR}/master/README.md"
   FLM_CHECK_README="${PROJECT_SOURCE_DIR}/master/check/README.md")
@@ -69,6 +71,9 @@ target_link_libraries(flm_check_cli_tests PRIVATE flm_master GTest::gtest_main f
 target_compile_definitions(flm_check_cli_tests PRIVATE ${check_definitions}
   FLM_COSIM="$<TARGET_FILE:flm-cosim>")
 add_dependencies(flm_check_cli_tests flm-cosim ${check_libs} ${check_fmu_targets})
+if(TARGET flm_plant_fmu3 AND FLM_CHECK_TEST_FMU_DIR STREQUAL FLM_FMU_OUTPUT_DIR)
+  add_dependencies(flm_check_cli_tests flm_plant_fmu3) # an_fmi3_fmu_gets_the_fmi3_rules_and_exits_0
+endif()
 gtest_discover_tests(flm_check_cli_tests TEST_PREFIX "check." PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
 
 # The FMI 3.0 rule family (labels unit, check, fmi3).

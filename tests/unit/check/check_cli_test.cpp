@@ -163,6 +163,20 @@ TEST_F(check_cli, usage_and_input_errors) {
     const auto list = cosim("check --list-rules");
     EXPECT_EQ(list.code, 0);
     EXPECT_NE(list.out.find("| `MD-012` | error |"), std::string::npos) << list.out;
+    EXPECT_NE(list.out.find("| `AR-308` | warning |"), std::string::npos) << list.out; // FMI 3.0
+}
+
+TEST_F(check_cli, an_fmi3_fmu_gets_the_fmi3_rules_and_exits_0) {
+    const fs::path file = fs::path(FLM_FMU_DIR) / "fmi3" / "flm_plant.fmu";
+    if (!fs::exists(file))
+        GTEST_SKIP() << "no " << file;
+    const auto r = cosim("check " + file.string() + " --schema " FLM_SCHEMA3_DIR " --format json");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("\"findings\":[]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"completed\":true"), std::string::npos) << r.out;
+    const auto fmi2_schema = cosim("check " + file.string() + " --schema " FLM_SCHEMA_DIR);
+    EXPECT_EQ(fmi2_schema.code, 2) << fmi2_schema.out;
+    EXPECT_NE(fmi2_schema.out.find("has no fmi3ModelDescription.xsd"), std::string::npos) << fmi2_schema.out;
 }
 
 TEST_F(check_cli, info_lists_the_platforms_an_fmu_carries) {
