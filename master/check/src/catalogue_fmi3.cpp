@@ -71,10 +71,10 @@ constexpr rule fmi3[] = {
     {"MD-324", E, "a derivative attribute is the valueReference of a Float variable",
      "FMI 3.0.2 §2.4.7 (derivative)"},
     {"MD-325", W,
-     "features flm-cosim imports (co-simulation; not Clock or Enumeration variables, arrays, <Alias>, "
-     "structural parameters, clocked states): otherwise the master cannot run the FMU, which is not a "
-     "compliance error (the run stage is skipped)",
-     "FMI 3.0.2 §2.4.7 (variable types, <Dimension>, <Alias>, clocks)"},
+     "features flm-cosim imports (Co-Simulation; what the master's reader refuses, e.g. Clock variables, "
+     "is listed in docs/fmi3.md): otherwise the master cannot run the FMU, which is not a compliance error "
+     "(the run stage is skipped)",
+     "FMI 3.0.2 §2.4.1 (interface types), §2.4.7 (variables)"},
     {"MS-301", E, "every output variable is listed as an <Output>", "FMI 3.0.2 §2.4.8 (Output)"},
     {"MS-302", E, "<Output> lists only variables with causality output", "FMI 3.0.2 §2.4.8 (Output)"},
     {"MS-303", E, "<ModelStructure> entries and their dependencies are value references of variables",
