@@ -17,15 +17,18 @@ foreach(id ${check3_ids})
   list(APPEND check3_libs fixture_${id})
 endforeach()
 
-# Our FMI 3.0 FMUs, when this tree builds them, and the foreign-style FMI 3.0 fixtures, zipped by
-# tests/e2e/fmi3 (added by unit/master/fmi3) into its out/ folder.
+# Our FMI 3.0 FMUs in FLM_CHECK_TEST_FMU_DIR/fmi3 (../CMakeLists.txt: this tree's, built first, or
+# another tree's), and the foreign-style FMI 3.0 fixtures, zipped by tests/e2e/fmi3 (added by
+# unit/master/fmi3) into its out/ folder.
 set(check3_fmus flm_plant flm_lqr flm_pd flm_pd_hinf flm_hinf_designed flm_step)
 set(check3_fmu_targets)
-foreach(id ${check3_fmus})
-  if(TARGET ${id}_fmu3)
-    list(APPEND check3_fmu_targets ${id}_fmu3)
-  endif()
-endforeach()
+if(FLM_CHECK_TEST_FMU_DIR STREQUAL FLM_FMU_OUTPUT_DIR)
+  foreach(id ${check3_fmus})
+    if(TARGET ${id}_fmu3)
+      list(APPEND check3_fmu_targets ${id}_fmu3)
+    endif()
+  endforeach()
+endif()
 string(REPLACE ";" "," check3_fmu_list "${check3_fmus}")
 set(check3_fixture_list "")
 if(TARGET flm_fmi3_fixtures)
@@ -43,7 +46,7 @@ target_compile_definitions(flm_check3_tests PRIVATE
   FLM_FIXTURE_DIR="${PROJECT_BINARY_DIR}/tests/unit/master/fixtures/out"
   FLM_SCHEMA3_DIR="${check3_schema_dir}"
   FLM_SCHEMA_DIR="${check2_schema_dir}"
-  FLM_FMU3_DIR="${FLM_FMU_OUTPUT_DIR}/fmi3"
+  FLM_FMU3_DIR="${FLM_CHECK_TEST_FMU_DIR}/fmi3"
   FLM_CHECK_FMUS3="${check3_fmu_list}"
   FLM_FMI3_FIXTURE_DIR="${PROJECT_BINARY_DIR}/tests/unit/master/fmi3/e2e/out"
   FLM_FMI3_FIXTURES="${check3_fixture_list}")

@@ -516,7 +516,11 @@ TEST_F(check3_rules, our_fmi3_fmus_are_clean_and_complete_their_run) {
 TEST_F(check3_rules, foreign_style_fmi3_fixtures_pass_clean) {
     // Our raw-C fixtures export only the functions they need (BI-305, a warning); clocked3 and
     // scheduled3 use what the master refuses (MD-325, warnings); none has an error.
-    for (const auto& id : split(FLM_FMI3_FIXTURES)) {
+    const auto fixtures = split(FLM_FMI3_FIXTURES);
+    if (fixtures.empty())
+        GTEST_SKIP()
+            << "the FMI 3.0 fixtures are not built in this tree (unit/master is not among FLM_TEST_DIRS)";
+    for (const auto& id : fixtures) {
         const auto file = fs::path(FLM_FMI3_FIXTURE_DIR) / (id + ".fmu");
         ASSERT_TRUE(fs::exists(file)) << file;
         flm::check::options o;
