@@ -176,7 +176,15 @@ const char* run_rule(const std::string& function) {
 /// The run, through the master's FMI 3.0 slave: the whole DefaultExperiment (or --stop-time),
 /// bounded by --max-steps and --timeout; every output read after initialisation and each step.
 void run3(const fs::path& fmu_file, const options& opts, sink& out) {
-    const auto f = master::fmu::load(fmu_file); // the master's own reading: throws what it refuses
+    std::shared_ptr<const master::fmu> f;
+    try {
+        f = master::fmu::load(fmu_file); // the master's own reading and loading
+    } catch (const master::error& e) {
+        // After the rules above passed: the master's import asks for more than the run calls (it
+        // resolves the get/set of Float64, Int32, Boolean and String of every FMU).
+        out.note(std::string("run stage skipped: flm-cosim does not load the FMU (") + e.what() + ")");
+        return;
+    }
     const auto& md = f->description();
     const step_plan plan = plan_steps(md, opts, out);
     if (!plan.usable)
@@ -196,11 +204,14 @@ void run3(const fs::path& fmu_file, const options& opts, sink& out) {
     quiet.log_sink = [](master::log_level, const std::string&) {
     }; // errors come back in the exceptions
     double t = plan.start;
+    const char* stage = "RT-301"; // the rule of what runs, for an error that names no fmi3 function
     try {
         auto s = master::make_fmu_slave(f, "check", quiet);
+        stage = "RT-302";
         s->setup_experiment(plan.start, plan.stop, md.experiment.tolerance);
         s->enter_initialization_mode();
         s->exit_initialization_mode();
+        stage = "RT-303";
         auto read_outputs = [&](double at) {
             s->get(outputs, values);
             for (std::size_t k = 0; k < outputs.size(); ++k) {
@@ -238,12 +249,17 @@ void run3(const fs::path& fmu_file, const options& opts, sink& out) {
         }
         if (!stopped_by_fmu && !limit && plan.too_many)
             limit = "--max-steps";
+        stage = "RT-305";
         s->terminate();
         finish_run(summary, plan, stopped_by_fmu, limit, opts, "fmi3DoStep returned terminateSimulation true",
                    out);
     } catch (const master::fmu_error& e) {
         out.add(run_rule(e.function()), e.function(),
                 e.function() + " " + e.detail() + " (at t=" + format_real(e.time()) + ")");
+        summary.completed = false;
+        summary.ended = "error";
+    } catch (const master::error& e) {
+        out.add(stage, "", std::string(e.what()) + " (at t=" + format_real(t) + ")");
         summary.completed = false;
         summary.ended = "error";
     }
@@ -324,13 +340,7 @@ void check_binary_and_run3(const fs::path& root, const fs::path& fmu_file, const
         out.note("run stage skipped: the binary is incomplete");
         return;
     }
-    try {
-        run3(fmu_file, opts, out);
-    } catch (const master::error& e) {
-        // fmu::load after the rules above passed: the master's import asks for more than the run
-        // calls (it resolves the get/set of Float64, Int32, Boolean and String of every FMU).
-        out.note(std::string("run stage skipped: flm-cosim does not load the FMU (") + e.what() + ")");
-    }
+    run3(fmu_file, opts, out);
 }
 
 } // namespace flm::check::detail

@@ -3,7 +3,7 @@
 # FMUs and the foreign-style FMI 3.0 fixtures of tests/fixtures/fmi3 and tests/e2e/fmi3 clean.
 set_property(DIRECTORY PROPERTY LABELS check fmi3)
 set(check3_ids check3_good check3_no_dostep check3_bad_version check3_minimal check3_no_state
-    check3_null_instance check3_fail_init check3_fail_step check3_nan_output check3_fail_terminate check3_stop)
+    check3_float64_only check3_null_instance check3_fail_init check3_fail_step check3_nan_output check3_fail_terminate check3_stop)
 set(check3_lib_dir ${CMAKE_CURRENT_BINARY_DIR}/lib)
 set(check3_libs)
 foreach(id ${check3_ids})

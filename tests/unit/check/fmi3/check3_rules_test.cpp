@@ -471,6 +471,28 @@ TEST_F(check3_rules, refused_features_are_warnings_and_skip_the_run) {
     EXPECT_NE(text.find("1 MS-303/MD-318 findings not shown"), std::string::npos) << text;
 }
 
+// FMI 3.0 asks for every function of the interface (BI-305, a warning here); flm-cosim's loader
+// also asks for the get/set of Float64, Int32, Boolean and String of every FMU: a run it would
+// refuse is skipped with a NOTE, not reported as a violation.
+TEST_F(check3_rules, an_fmu_the_master_does_not_load_is_a_note) {
+    std::string xml = xml_for("check3_float64_only");
+    for (const char* gone :
+         {"    <Int32 name=\"count\" valueReference=\"6\" causality=\"output\" variability=\"discrete\"/>\n",
+          "    <Boolean name=\"flag\" valueReference=\"7\" causality=\"parameter\" variability=\"fixed\" "
+          "start=\"false\"/>\n",
+          "    <String name=\"label\" valueReference=\"9\" causality=\"parameter\" "
+          "variability=\"fixed\"><Start value=\"check\"/></String>\n",
+          "    <Output valueReference=\"6\" dependencies=\"\"/>\n",
+          "    <InitialUnknown valueReference=\"6\"/>\n"})
+        xml = replace(xml, gone, "");
+    const auto r = flm::check::run_check(fmu(xml, "check3_float64_only"));
+    EXPECT_EQ(ids(r), std::set<std::string>{"BI-305"}) << dump(r);
+    EXPECT_TRUE(r.clean()) << dump(r);
+    EXPECT_FALSE(r.run.has_value()) << dump(r);
+    EXPECT_NE(dump(r).find("NOTE run stage skipped: flm-cosim does not load the FMU ("), std::string::npos)
+        << dump(r);
+}
+
 TEST_F(check3_rules, a_schema_folder_without_the_fmi3_xsd_is_a_usage_error) {
     flm::check::options o = static_only();
     o.schema_dir = FLM_SCHEMA_DIR; // FMI 2.0's
