@@ -90,7 +90,8 @@ inline options static_only() {
 
 /// The report of `file` under `opts` has findings of `rule` and of no other rule, and is clean
 /// exactly when the rule is a warning.
-inline void expect_only_rule(const std::string& rule, const std::filesystem::path& file, const options& opts) {
+inline void expect_only_rule(const std::string& rule, const std::filesystem::path& file,
+                             const options& opts) {
     SCOPED_TRACE(rule);
     const auto r = run_check(file, opts);
     EXPECT_EQ(ids(r), std::set<std::string>{rule}) << dump(r);
