@@ -1,6 +1,7 @@
 #pragma once
-// flm_check: an FMI 2.0 co-simulation validator (`flm-cosim check`). Reports findings against a
-// numbered rule catalogue instead of stopping at the first problem, wherever the standard allows.
+// flm_check: an FMI 2.0 and FMI 3.0 co-simulation validator (`flm-cosim check`). Reports findings
+// against a numbered rule catalogue (an FMI 2.0 family and its FMI 3.0 twin, ids + 300) instead of
+// stopping at the first problem, wherever the standard allows.
 // The model-description rules are the master's reader's (flm/master/diagnostics.hpp); this
 // library adds the archive, platform, binary and run rules.
 
@@ -20,7 +21,8 @@ using master::rule;
 using master::severity;
 using master::to_string;
 
-/// The whole catalogue, in stage order (AR, XS, MD, MS, CS, BI, PL, RT), ids ascending in each.
+/// The whole catalogue: the FMI 2.0 rules in stage order (AR, XS, MD, MS, CS, BI, PL, RT), ids
+/// ascending in each, then the FMI 3.0 ones in the same order.
 std::span<const rule> catalogue() noexcept;
 /// The rule with `id`, or nullptr.
 const rule* find_rule(std::string_view id) noexcept;
@@ -33,12 +35,13 @@ struct finding {
 };
 
 struct options {
-    std::optional<std::filesystem::path> schema_dir; ///< folder with fmi2ModelDescription.xsd
-    std::optional<double> stop_time;                 ///< run to this time (default: DefaultExperiment)
-    std::optional<double> step_size;                 ///< communication step (default: DefaultExperiment)
-    std::size_t max_steps = 1'000'000;               ///< the run stage stops after this many steps
-    std::optional<double> timeout;                   ///< wall-clock seconds, checked between steps
-    /// linux32/linux64 binaries needing a newer GLIBC_x.y are an error (PL-004); without it the
+    /// Folder with fmi2ModelDescription.xsd and/or fmi3ModelDescription.xsd (the FMU's version's is used).
+    std::optional<std::filesystem::path> schema_dir;
+    std::optional<double> stop_time;   ///< run to this time (default: DefaultExperiment)
+    std::optional<double> step_size;   ///< communication step (default: DefaultExperiment)
+    std::size_t max_steps = 1'000'000; ///< the run stage stops after this many steps
+    std::optional<double> timeout;     ///< wall-clock seconds, checked between steps
+    /// Linux binaries needing a newer GLIBC_x.y are an error (PL-004, PL-304); without it the
     /// newest version needed is only reported.
     std::optional<std::pair<int, int>> glibc_floor;
     bool load_binary = true; ///< false: archive and XML rules only (no code of the FMU is loaded)
@@ -49,9 +52,10 @@ struct run_summary {
     double start_time = 0.0;
     double stop_time = 0.0; ///< where the experiment ends
     double end_time = 0.0;  ///< where the run ended
-    std::size_t steps = 0;  ///< fmi2DoStep calls that returned
+    std::size_t steps = 0;  ///< fmi2DoStep / fmi3DoStep calls that completed
     /// The whole experiment ran: to its stop time, or to where the FMU asked to stop (fmi2Discard
-    /// with fmi2Terminated). False after an error, --max-steps or --timeout.
+    /// with fmi2Terminated, fmi3DoStep's terminateSimulation). False after an error, --max-steps or
+    /// --timeout.
     bool completed = false;
     std::string ended; ///< "stop time", "the FMU asked to stop", "--max-steps", "--timeout", "error"
 };
