@@ -52,43 +52,14 @@ void print_table(const std::vector<std::vector<std::string>>& rows) {
     }
 }
 
-/// FMI 3.0's platform tuples <arch>-<os> and the file name of a model's binary in each; nullopt
-/// for another folder.
-std::optional<std::string> fmi3_binary_file_name(std::string_view platform, const std::string& id) {
-    for (const char* arch : {"x86_64", "x86", "aarch64", "aarch32"}) {
-        const std::string_view a = arch;
-        if (!platform.starts_with(a) || platform.size() <= a.size() || platform[a.size()] != '-')
-            continue;
-        const std::string_view os = platform.substr(a.size() + 1);
-        if (os == "linux")
-            return id + ".so";
-        if (os == "windows")
-            return id + ".dll";
-        if (os == "darwin")
-            return id + ".dylib";
-    }
-    return std::nullopt;
-}
-
 /// One row per binaries/<platform>/ folder: the model's binary and what its headers say. No code
 /// of the FMU is loaded; a linux binary's newest glibc symbol version is reported. `fmi3`: the
 /// folders are FMI 3.0's platform tuples (x86_64-linux, ...).
 void print_platforms(const std::filesystem::path& root, const std::string& id, bool fmi3) {
-    auto platforms = list_platform_binaries(root, id);
+    const auto platforms = list_platform_binaries(root, id, fmi3);
     std::cout << "platforms (" << platforms.size() << ")\n";
-    for (auto& p : platforms) {
+    for (const auto& p : platforms) {
         const std::string folder = "binaries/" + p.platform + "/";
-        if (fmi3) { // list_platform_binaries knows FMI 2.0's names only
-            p.known_platform = false;
-            if (const auto name = fmi3_binary_file_name(p.platform, id)) {
-                p.known_platform = true;
-                std::error_code ec;
-                if (std::filesystem::is_regular_file(root / folder / *name, ec) && p.file.empty()) {
-                    p.file = root / folder / *name;
-                    p.other_files -= p.other_files > 0 ? 1 : 0;
-                }
-            }
-        }
         const std::string others = p.other_files == 0 ? ""
                                                       : ", " + std::to_string(p.other_files) + " other file" +
                                                             (p.other_files == 1 ? "" : "s");
