@@ -144,6 +144,33 @@ TEST(platform_listing, names_each_folder_and_the_models_binary) {
     EXPECT_EQ(flm::master::binary_file_name("linux65", "m"), std::nullopt);
 }
 
+TEST(platform_listing, fmi3_folders_are_platform_tuples) {
+    using flm::master::fmi3_binary_file_name;
+    using flm::master::is_fmi3_platform_tuple;
+    EXPECT_EQ(fmi3_binary_file_name("x86_64-linux", "m"), "m.so");
+    EXPECT_EQ(fmi3_binary_file_name("x86_64-windows", "m"), "m.dll");
+    EXPECT_EQ(fmi3_binary_file_name("aarch64-darwin", "m"), "m.dylib");
+    EXPECT_EQ(fmi3_binary_file_name("riscv64-linux", "m"), "m.so");
+    // An ABI part (static libraries, FMI 3.0's x86_64-windows-msvc140mt) is a tuple without a shared library.
+    EXPECT_TRUE(is_fmi3_platform_tuple("x86_64-windows-msvc140mt"));
+    EXPECT_EQ(fmi3_binary_file_name("x86_64-windows-msvc140mt", "m"), std::nullopt);
+    for (const char* other : {"linux64", "win64", "x86_64", "x86_64-", "x86_64-linux-", "x86_64-freebsd",
+                              "amd64-linux", "-linux", ""}) {
+        EXPECT_FALSE(is_fmi3_platform_tuple(other)) << other;
+        EXPECT_EQ(fmi3_binary_file_name(other, "m"), std::nullopt) << other;
+    }
+    flm::master::temp_dir dir("flm-platforms3-");
+    const fs::path root = dir.path();
+    flm::master::test::write_file(root / "binaries/x86_64-linux/m.so", "x");
+    flm::master::test::write_file(root / "binaries/linux64/m.so", "x");
+    const auto list = flm::master::list_platform_binaries(root, "m", true);
+    ASSERT_EQ(list.size(), 2u);
+    EXPECT_EQ(list[0].platform, "linux64");
+    EXPECT_FALSE(list[0].known_platform); // an FMI 2.0 name in an FMI 3.0 FMU
+    EXPECT_TRUE(list[1].known_platform);
+    EXPECT_EQ(list[1].file, root / "binaries/x86_64-linux/m.so");
+}
+
 // --- check on FMUs without a linux64 binary ---
 
 const std::string xml = R"(<?xml version="1.0" encoding="UTF-8"?>
