@@ -6,8 +6,9 @@
 // "3.0.x" is what makes a document FMI 3.0; another version is MD-002 and the document is judged
 // as FMI 2.0), MD-012/MD-013 (FMI 2.0 alias sets), MD-022
 // (Enumeration items: the reader refuses FMI 3.0 enumerations, MD-325).
-// FMI 3.0.2 = "Functional Mock-up Interface Specification", version 3.0.2 (2024); section numbers
-// are those of that document.
+// FMI 3.0.2 = "Functional Mock-up Interface Specification", version 3.0.2; section numbers are
+// those of that document (§2.2 API, §2.3 states, §2.4 description schema, §2.5 distribution, §4
+// Co-Simulation).
 
 #include <iterator>
 
@@ -47,9 +48,9 @@ constexpr rule fmi3[] = {
      "elements",
      "FMI 3.0.2 §2.4.1, §2.4.7, §2.4.8"},
     {"MD-308", E, "modelIdentifier is a valid C identifier (it names the binary and the function prefix)",
-     "FMI 3.0.2 §2.4.1 (modelIdentifier)"},
+     "FMI 3.0.2 §2.4.2 (modelIdentifier)"},
     {"MD-309", E, "variable names are unique", "FMI 3.0.2 §2.4.7 (name)"},
-    {"MD-310", E, "names of Units, type definitions and log Categories are unique", "FMI 3.0.2 §2.4.2-2.4.4"},
+    {"MD-310", E, "names of Units, type definitions and log Categories are unique", "FMI 3.0.2 §2.4.3-2.4.5 (units, variable types, log categories)"},
     {"MD-311", E, "value references are unique (one variable per valueReference)",
      "FMI 3.0.2 §2.4.7 (valueReference)"},
     {"MD-314", E, "causality x variability is one of the legal combinations",
@@ -61,13 +62,13 @@ constexpr rule fmi3[] = {
     {"MD-317", E, "no start value when initial is calculated or for the independent variable",
      "FMI 3.0.2 §2.4.7 (start)"},
     {"MD-318", E, "declaredType names a type definition of the variable's type",
-     "FMI 3.0.2 §2.4.3, §2.4.7 (declaredType)"},
+     "FMI 3.0.2 §2.4.4, §2.4.7 (declaredType)"},
     {"MD-319", E, "unit and displayUnit are defined in <UnitDefinitions>",
-     "FMI 3.0.2 §2.4.2 (UnitDefinitions)"},
-    {"MD-320", E, "min <= max", "FMI 3.0.2 §2.4.3, §2.4.7 (min, max)"},
+     "FMI 3.0.2 §2.4.3 (UnitDefinitions)"},
+    {"MD-320", E, "min <= max", "FMI 3.0.2 §2.4.4, §2.4.7 (min, max)"},
     {"MD-321", E, "min <= start <= max", "FMI 3.0.2 §2.4.7 (start, min, max)"},
     {"MD-323", E, "DefaultExperiment: startTime < stopTime, stepSize > 0, tolerance > 0",
-     "FMI 3.0.2 §2.4.5 (DefaultExperiment)"},
+     "FMI 3.0.2 §2.4.6 (DefaultExperiment)"},
     {"MD-324", E, "a derivative attribute is the valueReference of a Float variable",
      "FMI 3.0.2 §2.4.7 (derivative)"},
     {"MD-325", W,
@@ -99,9 +100,9 @@ constexpr rule fmi3[] = {
      "dependencies of <Output> and <ContinuousStateDerivative> are not on parameters or constants (FMPy "
      "and the Reference FMUs accept parameters, as for FMI 2.0: MS-010)",
      "FMI 3.0.2 §2.4.8 (dependencies)"},
-    {"CS-301", W, "canSerializeFMUState implies canGetAndSetFMUState", "FMI 3.0.2 §4.3 (capability flags)"},
+    {"CS-301", W, "canSerializeFMUState implies canGetAndSetFMUState", "FMI 3.0.2 §2.4.2 (capability flags)"},
     {"CS-302", E, "each capability flag set to true has its functions exported by the x86_64-linux library",
-     "FMI 3.0.2 §4.3 (capability flags)"},
+     "FMI 3.0.2 §2.4.2 (capability flags)"},
     {"BI-301", E,
      "the FMU carries a binary of its modelIdentifier for some platform tuple (without an x86_64-linux one "
      "the run stage is skipped, a NOTE)",
