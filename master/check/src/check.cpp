@@ -332,6 +332,7 @@ report run_check(const fs::path& fmu_file, const options& opts) {
     // layout rules come after it.
     const auto md = detail::check_model_description(archive->root() / "modelDescription.xml",
                                                     "modelDescription.xml", opts, out);
+    r.fmi3 = md.fmi3;
     detail::check_layout(entries, md.fmi3, out);
     if (opts.stop_time) {
         const double start = md.md.experiment.start_time.value_or(0.0);

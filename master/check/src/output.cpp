@@ -1,6 +1,8 @@
 // Text and JSON reports, and the catalogue as Markdown.
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "flm/check/check.hpp"
 #include "flm/master/number_format.hpp"
@@ -43,6 +45,17 @@ std::string line_of(const finding& f) {
 
 } // namespace
 
+namespace {
+/// The rules of the FMI 2.0 family, or of the FMI 3.0 one.
+std::size_t family_size(bool fmi3) {
+    const auto all = catalogue();
+    const auto n3 = static_cast<std::size_t>(std::count_if(all.begin(), all.end(), [](const rule& x) {
+        return std::string_view(x.standard).starts_with("FMI 3.0");
+    }));
+    return fmi3 ? n3 : all.size() - n3;
+}
+} // namespace
+
 void write_text(std::ostream& out, const report& r) {
     for (const auto& f : r.findings)
         out << line_of(f) << "\n";
@@ -50,7 +63,7 @@ void write_text(std::ostream& out, const report& r) {
         out << "NOTE " << n << "\n";
     out << detail::sanitize(r.file.filename().string()) << ": " << r.errors() << " error"
         << (r.errors() == 1 ? "" : "s") << ", " << r.warnings() << " warning"
-        << (r.warnings() == 1 ? "" : "s") << " (" << catalogue().size() << " rules)"
+        << (r.warnings() == 1 ? "" : "s") << " (" << family_size(r.fmi3) << " rules)"
         << (r.clean() ? ": clean" : "") << "\n";
 }
 

@@ -409,6 +409,11 @@ TEST_F(check3_rules, an_fmi3_fmu_is_checked_not_refused_with_md002) {
     const std::string text = dump(r);
     EXPECT_EQ(text.find("rules for FMI 2.0 only"), std::string::npos) << text;
     EXPECT_EQ(text.find("FMI 3.0 FMU"), std::string::npos) << text;
+    const auto all = flm::check::catalogue();
+    const auto family = std::count_if(all.begin(), all.end(), is_fmi3_rule);
+    EXPECT_NE(text.find(": 0 errors, 0 warnings (" + std::to_string(family) + " rules): clean"),
+              std::string::npos)
+        << text;
 }
 
 // The old AR-008 said "binaries/x86_64-linux is not an FMI 2.0 platform folder" of every FMI 3.0 FMU.

@@ -62,6 +62,7 @@ struct run_summary {
 
 struct report {
     std::filesystem::path file;
+    bool fmi3 = false; ///< judged by the FMI 3.0 rule family (fmiVersion 3.0 or 3.0.x)
     std::vector<finding> findings;
     /// Stages not run and why, limits hit, and facts worth knowing ("binaries/linux64/m.so needs
     /// GLIBC_2.34"): printed as NOTE lines.
@@ -77,7 +78,7 @@ struct report {
 report run_check(const std::filesystem::path& fmu_file, const options& opts = {});
 
 /// "ERROR MD-012 modelDescription.xml:42: ...", one line per finding, the NOTE lines, then a
-/// summary line.
+/// summary line with the number of rules of the family applied.
 void write_text(std::ostream& out, const report& r);
 /// {"file", "findings": [{"id", "severity", "location", "message", "rule", "standard"}], "notes",
 /// "run": {...} or null, "errors", "warnings", "clean"}
