@@ -63,10 +63,6 @@ const char* const other_functions[] = {"fmi2GetFMUstate",
                                        "fmi2GetBooleanStatus",
                                        "fmi2GetStringStatus"};
 
-struct dl_closer {
-    void operator()(void* h) const noexcept { dlclose(h); }
-};
-
 struct log_context {
     std::string last_error;
 };
@@ -86,45 +82,11 @@ void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2Str
     }
 }
 
-std::string list(const std::vector<std::string>& items, std::size_t shown) {
-    std::string out;
-    for (std::size_t k = 0; k < items.size() && k < shown; ++k)
-        out += (k == 0 ? "" : ", ") + items[k];
-    if (items.size() > shown)
-        out += ", ... (" + std::to_string(items.size()) + " in all)";
-    return out;
-}
-
 std::string version_text(std::pair<int, int> v) {
     return std::to_string(v.first) + "." + std::to_string(v.second);
 }
 
 // --- Platforms: every binaries/<platform>/ folder, from the headers of its binary ---
-
-/// PL-002 for the formats this checker can tell from the headers (linux64 is loaded instead).
-void check_format(const std::string& platform, const std::string& rel, const master::binary_image& img,
-                  sink& out) {
-    using format = master::binary_image::format;
-    struct expected {
-        const char* platform;
-        format kind;
-        bool is_64bit;
-        std::uint16_t machine;
-        const char* text;
-    };
-    static constexpr expected table[] = {
-        {"win64", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
-        {"win32", format::pe, false, 0x14c, "a PE32 i386 DLL"},
-        {"linux32", format::elf, false, 3, "an ELF32 i386 shared object"},
-    };
-    for (const auto& e : table) {
-        if (platform != e.platform)
-            continue;
-        if (img.kind != e.kind || img.is_64bit != e.is_64bit || img.machine != e.machine ||
-            !img.shared_library)
-            out.add("PL-002", rel, "is " + describe(img) + "; " + platform + " needs " + e.text);
-    }
-}
 
 /// The platform stage. Returns the linux64 binary, when the FMU has one.
 std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
@@ -151,7 +113,7 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
         if (p.platform.rfind("darwin", 0) == 0)
             continue; // Mach-O: not read
         const master::binary_image img = master::read_binary_file(p.file);
-        check_format(p.platform, rel, img, out);
+        check_format(p.platform, rel, img, "PL-002", out);
         if (img.kind == master::binary_image::format::pe) {
             std::vector<std::string> missing;
             auto need = [&](const char* f) {
@@ -165,20 +127,8 @@ std::optional<fs::path> check_platforms(const fs::path& root, const std::string&
                         std::to_string(missing.size()) +
                             " of the 34 FMI 2.0 functions are not exported: " + list(missing, 12));
         }
-        if (img.kind == master::binary_image::format::elf) {
-            const auto* newest = master::newest_glibc(img);
-            if (newest != nullptr)
-                out.note(rel + " needs " + newest->version + " (its newest glibc symbol version)");
-            else if (!img.has_version_table)
-                out.note(rel + " has no symbol version table: the glibc it needs is unknown");
-            if (opts.glibc_floor && newest != nullptr &&
-                *master::glibc_version(newest->version) > *opts.glibc_floor) {
-                const auto above = master::symbols_above_glibc(img, *opts.glibc_floor);
-                out.add("PL-004", rel,
-                        "needs " + newest->version + ", newer than the floor " +
-                            version_text(*opts.glibc_floor) + ": " + list(above, 20));
-            }
-        }
+        if (img.kind == master::binary_image::format::elf)
+            check_glibc(rel, img, opts, "PL-004", out);
     }
     if (!host) {
         if (carried.empty()) {
@@ -313,25 +263,14 @@ bool run::asked_to_stop(double t) {
 }
 
 void run::go() {
-    // Times: the DefaultExperiment or --stop-time / --step-size.
-    const auto& e = md_.experiment;
-    const double start = e.start_time.value_or(0.0);
-    const double stop = opts_.stop_time.value_or(e.stop_time.value_or(start + 1.0));
-    const double h = opts_.step_size ? *opts_.step_size : e.step_size ? *e.step_size : (stop - start) / 100.0;
-    if (!(h > 0) || !std::isfinite(h) || !(stop > start) || !std::isfinite(stop)) {
-        out_.note("run stage skipped: no usable experiment (start " + format_real(start) + ", stop " +
-                  format_real(stop) + ", step " + format_real(h) + ")");
+    const step_plan plan = plan_steps(md_, opts_, out_);
+    if (!plan.usable)
         return;
-    }
-    // An integer number of steps when (stop - start)/h is one up to rounding; else one more,
-    // shorter, last step if the FMU can vary its step, or the whole steps that fit.
-    const double span = (stop - start) / h;
-    const double nearest = std::round(span);
-    const bool on_grid = std::abs(span - nearest) <= 1e-9 * std::max(1.0, span);
-    const bool shorten = !on_grid && md_.co_simulation.can_handle_variable_communication_step_size;
-    const double whole = on_grid ? nearest : shorten ? std::ceil(span) : std::floor(span);
-    const bool too_many = whole > static_cast<double>(opts_.max_steps);
-    const std::size_t steps = too_many ? opts_.max_steps : static_cast<std::size_t>(whole);
+    const auto& e = md_.experiment;
+    const double start = plan.start;
+    const double stop = plan.stop;
+    const double h = plan.h;
+    const std::size_t steps = plan.steps;
 
     auto& summary = out_.result().run.emplace();
     summary.start_time = start;
@@ -365,7 +304,7 @@ void run::go() {
             break;
         }
         const double t = start + static_cast<double>(k) * h;
-        const double step = k + 1 == steps && shorten && !too_many ? stop - t : h;
+        const double step = plan.step(k);
         const fmi2Status s = fn_.doStep(c_, t, step, fmi2True);
         if (s == fmi2Pending) {
             fail("RT-003", "fmi2DoStep",
@@ -394,28 +333,11 @@ void run::go() {
             summary.end_time = t + step;
         }
     }
-    if (ok && !stopped_by_fmu && !limit && too_many)
+    if (ok && !stopped_by_fmu && !limit && plan.too_many)
         limit = "--max-steps";
-    if (!errored_) {
-        summary.completed = !limit;
-        summary.ended = stopped_by_fmu ? "the FMU asked to stop" : limit ? *limit : "stop time";
-        if (stopped_by_fmu)
-            out_.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(start) +
-                      ".." + format_real(stop) +
-                      ": the FMU asked to stop (fmi2DoStep returned fmi2Discard with fmi2Terminated true)");
-        else if (limit == "--timeout")
-            out_.note("run stage stopped by --timeout " + format_real(*opts_.timeout) +
-                      " s at t=" + format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
-                      " steps, before the stop time " + format_real(stop) + ": the rest was not run");
-        else if (limit == "--max-steps")
-            out_.note("run stage stopped by --max-steps " + std::to_string(opts_.max_steps) +
-                      " at t=" + format_real(summary.end_time) + ", before the stop time " +
-                      format_real(stop) + " (" + format_real(whole) + " steps): the rest was not run");
-        else if (!on_grid && !shorten)
-            out_.note("run stage ended at t=" + format_real(summary.end_time) +
-                      ", the last whole step before the stop time " + format_real(stop) +
-                      " (the FMU cannot shorten a step)");
-    }
+    if (!errored_)
+        finish_run(summary, plan, stopped_by_fmu, limit, opts_,
+                   "fmi2DoStep returned fmi2Discard with fmi2Terminated true", out_);
     if (fatal_)
         return; // fmi2Fatal: no further call is allowed, not even fmi2FreeInstance
     if (initialised && !errored_)
@@ -427,6 +349,135 @@ void run::go() {
 
 } // namespace
 
+void dl_closer::operator()(void* h) const noexcept {
+    dlclose(h);
+}
+
+library_handle open_library(const fs::path& so, const std::string& rel, const char* rule, sink& out) {
+    dlerror();
+    library_handle handle(dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL));
+    if (!handle) {
+        const char* why = dlerror();
+        std::string text = why != nullptr ? why : "unknown reason";
+        // dlerror names the temporary folder: keep only the part after the path.
+        if (auto pos = text.find(rel); pos != std::string::npos)
+            text = text.substr(pos);
+        out.add(rule, rel, "cannot be loaded: " + text);
+        out.note("run stage skipped: the binary does not load");
+    }
+    return handle;
+}
+
+bool check_capability_functions(std::span<const gated_function> gated, void* handle, const std::string& rel,
+                                const char* rule, sink& out) {
+    bool complete = true;
+    for (const auto& g : gated)
+        if (g.flag && dlsym(handle, g.function) == nullptr) {
+            out.add(rule, rel,
+                    std::string(g.flag_name) + " is declared but " + g.function + " is not exported");
+            complete = false;
+        }
+    return complete;
+}
+
+void check_format(const std::string& platform, const std::string& rel, const master::binary_image& img,
+                  const char* rule, sink& out) {
+    using format = master::binary_image::format;
+    struct expected {
+        const char* platform;
+        format kind;
+        bool is_64bit;
+        std::uint16_t machine;
+        const char* text;
+    };
+    static constexpr expected table[] = {
+        // FMI 2.0 platforms
+        {"win64", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
+        {"win32", format::pe, false, 0x14c, "a PE32 i386 DLL"},
+        {"linux32", format::elf, false, 3, "an ELF32 i386 shared object"},
+        // FMI 3.0 platform tuples
+        {"x86_64-windows", format::pe, true, 0x8664, "a PE32+ AMD64 DLL"},
+        {"x86-windows", format::pe, false, 0x14c, "a PE32 i386 DLL"},
+        {"x86-linux", format::elf, false, 3, "an ELF32 i386 shared object"},
+        {"aarch64-linux", format::elf, true, 183, "an ELF64 AArch64 shared object"},
+    };
+    for (const auto& e : table)
+        if (platform == e.platform && (img.kind != e.kind || img.is_64bit != e.is_64bit ||
+                                       img.machine != e.machine || !img.shared_library))
+            out.add(rule, rel, "is " + describe(img) + "; " + platform + " needs " + e.text);
+}
+
+std::string list(const std::vector<std::string>& items, std::size_t shown) {
+    std::string out;
+    for (std::size_t k = 0; k < items.size() && k < shown; ++k)
+        out += (k == 0 ? "" : ", ") + items[k];
+    if (items.size() > shown)
+        out += ", ... (" + std::to_string(items.size()) + " in all)";
+    return out;
+}
+
+void check_glibc(const std::string& rel, const master::binary_image& img, const options& opts,
+                 const char* floor_rule, sink& out) {
+    const auto* newest = master::newest_glibc(img);
+    if (newest != nullptr)
+        out.note(rel + " needs " + newest->version + " (its newest glibc symbol version)");
+    else if (!img.has_version_table)
+        out.note(rel + " has no symbol version table: the glibc it needs is unknown");
+    if (opts.glibc_floor && newest != nullptr &&
+        *master::glibc_version(newest->version) > *opts.glibc_floor) {
+        const auto above = master::symbols_above_glibc(img, *opts.glibc_floor);
+        out.add(floor_rule, rel,
+                "needs " + newest->version + ", newer than the floor " + version_text(*opts.glibc_floor) +
+                    ": " + list(above, 20));
+    }
+}
+
+step_plan plan_steps(const master::model_description& md, const options& opts, sink& out) {
+    step_plan p;
+    const auto& e = md.experiment;
+    p.start = e.start_time.value_or(0.0);
+    p.stop = opts.stop_time.value_or(e.stop_time.value_or(p.start + 1.0));
+    p.h = opts.step_size ? *opts.step_size : e.step_size ? *e.step_size : (p.stop - p.start) / 100.0;
+    if (!(p.h > 0) || !std::isfinite(p.h) || !(p.stop > p.start) || !std::isfinite(p.stop)) {
+        out.note("run stage skipped: no usable experiment (start " + format_real(p.start) + ", stop " +
+                 format_real(p.stop) + ", step " + format_real(p.h) + ")");
+        return p;
+    }
+    // An integer number of steps when (stop - start)/h is one up to rounding; else one more,
+    // shorter, last step if the FMU can vary its step, or the whole steps that fit.
+    const double span = (p.stop - p.start) / p.h;
+    const double nearest = std::round(span);
+    p.on_grid = std::abs(span - nearest) <= 1e-9 * std::max(1.0, span);
+    p.shorten = !p.on_grid && md.co_simulation.can_handle_variable_communication_step_size;
+    p.whole = p.on_grid ? nearest : p.shorten ? std::ceil(span) : std::floor(span);
+    p.too_many = p.whole > static_cast<double>(opts.max_steps);
+    p.steps = p.too_many ? opts.max_steps : static_cast<std::size_t>(p.whole);
+    p.usable = true;
+    return p;
+}
+
+void finish_run(run_summary& summary, const step_plan& plan, bool stopped_by_fmu,
+                const std::optional<std::string>& limit, const options& opts, const std::string& stop_reason,
+                sink& out) {
+    summary.completed = !limit;
+    summary.ended = stopped_by_fmu ? "the FMU asked to stop" : limit ? *limit : "stop time";
+    if (stopped_by_fmu)
+        out.note("run stage ended at t=" + format_real(summary.end_time) + " of " + format_real(plan.start) +
+                 ".." + format_real(plan.stop) + ": the FMU asked to stop (" + stop_reason + ")");
+    else if (limit == "--timeout")
+        out.note("run stage stopped by --timeout " + format_real(*opts.timeout) +
+                 " s at t=" + format_real(summary.end_time) + " after " + std::to_string(summary.steps) +
+                 " steps, before the stop time " + format_real(plan.stop) + ": the rest was not run");
+    else if (limit == "--max-steps")
+        out.note("run stage stopped by --max-steps " + std::to_string(opts.max_steps) +
+                 " at t=" + format_real(summary.end_time) + ", before the stop time " +
+                 format_real(plan.stop) + " (" + format_real(plan.whole) + " steps): the rest was not run");
+    else if (!plan.on_grid && !plan.shorten)
+        out.note("run stage ended at t=" + format_real(summary.end_time) +
+                 ", the last whole step before the stop time " + format_real(plan.stop) +
+                 " (the FMU cannot shorten a step)");
+}
+
 void check_binary_and_run(const fs::path& root, const master::model_description& md, bool run_it,
                           const options& opts, sink& out) {
     const auto& cs = md.co_simulation;
@@ -434,18 +485,9 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
     if (!so)
         return;
     const std::string rel = "binaries/linux64/" + cs.model_identifier + ".so";
-    dlerror();
-    std::unique_ptr<void, dl_closer> handle(dlopen(so->c_str(), RTLD_NOW | RTLD_LOCAL));
-    if (!handle) {
-        const char* why = dlerror();
-        std::string text = why != nullptr ? why : "unknown reason";
-        // dlerror names the temporary folder: keep only the part after the path.
-        if (auto pos = text.find(rel); pos != std::string::npos)
-            text = text.substr(pos);
-        out.add("BI-002", rel, "cannot be loaded: " + text);
-        out.note("run stage skipped: the binary does not load");
+    const library_handle handle = open_library(*so, rel, "BI-002", out);
+    if (!handle)
         return;
-    }
     bool complete = true;
     auto exported = [&](const char* name) {
         return dlsym(handle.get(), name) != nullptr;
@@ -456,12 +498,7 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
             complete = false;
         }
     }
-    struct gated {
-        bool flag;
-        const char* flag_name;
-        const char* function;
-    };
-    const gated capability[] = {
+    const gated_function capability[] = {
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate", "fmi2GetFMUstate"},
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate", "fmi2SetFMUstate"},
         {cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate", "fmi2FreeFMUstate"},
@@ -474,12 +511,7 @@ void check_binary_and_run(const fs::path& root, const master::model_description&
         {cs.can_run_asynchronuously, "canRunAsynchronuously", "fmi2CancelStep"},
         {cs.can_run_asynchronuously, "canRunAsynchronuously", "fmi2GetStatus"},
     };
-    for (const auto& g : capability)
-        if (g.flag && !exported(g.function)) {
-            out.add("CS-002", rel,
-                    std::string(g.flag_name) + " is declared but " + g.function + " is not exported");
-            complete = false;
-        }
+    complete = check_capability_functions(capability, handle.get(), rel, "CS-002", out) && complete;
     if (exported("fmi2GetVersion") && exported("fmi2GetTypesPlatform")) {
         using text_fn = const char*();
         auto* version = reinterpret_cast<text_fn*>(dlsym(handle.get(), "fmi2GetVersion"));

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "binary_fixtures.hpp"
+#include "check_test_support.hpp"
 #include "flm/check/check.hpp"
 #include "flm/master/errors.hpp"
 #include "flm/master/platform_binaries.hpp"
@@ -25,6 +26,11 @@ using flm::master::test::write_file;
 using flm::master::test::write_zip;
 using flm::master::test::zip_entry;
 namespace bin = flm::check::test;
+using flm::check::test::dump;
+using flm::check::test::ids;
+using flm::check::test::library;
+using flm::check::test::replace;
+using flm::check::test::static_only;
 
 // A good co-simulation model description that exercises every section the rules look at:
 // units with a display unit, a Real and an Enumeration type, an independent variable, an input, a
@@ -67,76 +73,20 @@ const std::string good_xml = R"(<?xml version="1.0" encoding="UTF-8"?>
 
 const std::string end_of_variables = "  </ModelVariables>";
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-    const auto pos = text.find(from);
-    if (pos == std::string::npos)
-        throw std::logic_error("fixture mutation: '" + from + "' is not in the good XML");
-    if (text.find(from, pos + 1) != std::string::npos)
-        throw std::logic_error("fixture mutation: '" + from + "' is ambiguous");
-    return text.replace(pos, from.size(), to);
-}
-
 std::string xml_for(const std::string& id) {
     return replace(good_xml, "modelIdentifier=\"check_good\"", "modelIdentifier=\"" + id + "\"");
 }
 
-std::string library(const std::string& id) {
-    const auto so = fs::path(FLM_CHECK_LIB_DIR) / (id + ".so");
-    if (!fs::exists(so))
-        throw std::logic_error("fixture library missing: " + so.string());
-    return read_file(so);
-}
-
-class check_rules : public ::testing::Test {
+class check_rules : public flm::check::test::scratch_test {
 public:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() /
-               ("flm-check-test-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
     /// An FMU from a model description, an optional binary (`id`.so) and extra entries.
     fs::path fmu(const std::string& xml, const std::string& binary_id = "", std::vector<zip_entry> extra = {},
                  const std::string& binary_data = "") {
-        std::vector<zip_entry> entries{{"modelDescription.xml", xml}};
-        if (!binary_id.empty())
-            entries.push_back({"binaries/linux64/" + binary_id + ".so",
-                               binary_data.empty() ? library(binary_id) : binary_data, 0100755});
-        entries.push_back({"resources/readme.txt", "fixture"});
-        for (auto& e : extra)
-            entries.push_back(std::move(e));
-        std::string name = std::to_string(counter_++);
-        name.append(".fmu");
-        const auto file = dir_ / name;
-        write_zip(file, entries);
-        return file;
+        return zip(xml, binary_id.empty() ? "" : "binaries/linux64/" + binary_id + ".so",
+                   binary_data.empty() && !binary_id.empty() ? library(binary_id) : binary_data,
+                   std::move(extra));
     }
-
-    fs::path dir_;
-    int counter_ = 0;
 };
-
-std::set<std::string> ids(const flm::check::report& r) {
-    std::set<std::string> out;
-    for (const auto& f : r.findings)
-        out.insert(f.rule_id);
-    return out;
-}
-
-std::string dump(const flm::check::report& r) {
-    std::ostringstream out;
-    flm::check::write_text(out, r);
-    return out.str();
-}
-
-flm::check::options static_only() {
-    flm::check::options o;
-    o.load_binary = false;
-    return o;
-}
 
 // --- One broken fixture per rule ---
 
@@ -154,7 +104,7 @@ const std::vector<std::pair<std::string, std::function<std::string()>>> xml_muta
      }},
     {"MD-002",
      [] {
-         return replace(good_xml, "fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
+         return replace(good_xml, "fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
      }},
     {"MD-003",
      [] {
@@ -458,7 +408,8 @@ TEST_F(check_rules, catalogue_has_stable_unique_ids_and_references) {
         EXPECT_EQ(id.size(), 6u) << id;
         EXPECT_EQ(id[2], '-') << id;
         EXPECT_TRUE(seen.insert(id).second) << "duplicate " << id;
-        EXPECT_NE(std::string(r.standard).find("FMI 2.0 §"), std::string::npos) << id;
+        const std::string standard = r.standard;
+        EXPECT_TRUE(standard.starts_with("FMI 2.0 §") || standard.starts_with("FMI 3.0.2 §")) << id;
         EXPECT_FALSE(std::string(r.title).empty()) << id;
         EXPECT_EQ(flm::check::find_rule(id), &r);
     }
@@ -487,20 +438,16 @@ TEST_F(check_rules, every_rule_has_a_broken_fixture) {
     std::set<std::string> covered;
     for (const auto& b : broken_fixtures())
         covered.insert(b.rule);
-    for (const auto& r : flm::check::catalogue())
+    for (const auto& r : flm::check::catalogue()) {
+        if (!std::string(r.standard).starts_with("FMI 2.0 §"))
+            continue; // the FMI 3.0 family's fixtures: fmi3/check3_rules_test.cpp
         EXPECT_EQ(covered.count(r.id), 1u) << r.id << " has no broken fixture";
+    }
 }
 
 TEST_F(check_rules, each_broken_fixture_trips_exactly_its_rule) {
-    for (const auto& b : broken_fixtures()) {
-        SCOPED_TRACE(b.rule);
-        const auto file = b.build(*this);
-        const auto r = flm::check::run_check(file, b.opts);
-        EXPECT_EQ(ids(r), std::set<std::string>{b.rule}) << dump(r);
-        const auto* rule = flm::check::find_rule(b.rule);
-        ASSERT_NE(rule, nullptr);
-        EXPECT_EQ(r.clean(), rule->level == flm::check::severity::warning) << dump(r);
-    }
+    for (const auto& b : broken_fixtures())
+        flm::check::test::expect_only_rule(b.rule, b.build(*this), b.opts);
 }
 
 bool completed(const flm::check::report& r) {
@@ -797,7 +744,8 @@ TEST_F(check_rules, json_report_is_one_object_with_the_findings) {
 TEST_F(check_rules, text_report_has_one_line_per_finding_and_a_summary) {
     const auto r = flm::check::run_check(fmu(xml_mutations[1].second()), static_only());
     const std::string text = dump(r);
-    EXPECT_EQ(text.rfind("ERROR MD-002 modelDescription.xml:2: fmiVersion is '3.0', not '2.0'\n", 0), 0u)
+    EXPECT_EQ(text.rfind("ERROR MD-002 modelDescription.xml:2: fmiVersion is '1.0', not '2.0' or '3.0'\n", 0),
+              0u)
         << text;
     EXPECT_NE(text.find(": 1 error, 0 warnings"), std::string::npos) << text;
 }
