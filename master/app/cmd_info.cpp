@@ -213,10 +213,17 @@ int run_info(const std::vector<std::string>& argv) {
         std::string type = md.is_fmi3() ? fmi3_type_name(v.type, v.number) : to_string(v.type);
         if (!v.declared_type.empty())
             type += "(" + v.declared_type + ")";
+        for (std::size_t d = 0; d < v.dimensions.size(); ++d) { // an FMI 3.0 array's element: "Int32[2x3]"
+            type.push_back(d == 0 ? '[' : 'x'); // appended: GCC 12 warns falsely on string + at -O3
+            type.append(std::to_string(v.dimensions[d]));
+            if (d + 1 == v.dimensions.size())
+                type.push_back(']');
+        }
         std::string desc = v.description;
         if (v.alias_of != i + 1)
             desc = "alias of " + md.variables[v.alias_of - 1].name + (desc.empty() ? "" : "; " + desc);
-        rows.push_back({v.name, std::to_string(v.vr), type, to_string(v.causality_),
+        rows.push_back({v.name, std::to_string(v.vr), type,
+                        v.structural ? "structuralParameter" : to_string(v.causality_),
                         to_string(v.variability_), to_string(v.initial), v.start ? to_string(*v.start) : "",
                         v.unit, desc});
     }

@@ -154,15 +154,24 @@ void apply_sets(system_structure& sys, const parsed_args& args, const std::strin
         const std::string text = s.substr(eq + 1);
         const variable_id id =
             single_instance.empty() ? variable_id::parse(name) : variable_id{single_instance, name};
+        bool structural = false;
         try {
             const variable_ref r = sys.resolve(id);
             const auto& md = *sys.instances()[r.instance].description;
-            sys.set_parameter(id, parse_value(sys.variable(r), md, text, "--set " + name));
+            structural = sys.variable(r).structural;
+            if (!structural)
+                sys.set_parameter(id, parse_value(sys.variable(r), md, text, "--set " + name));
         } catch (const error& e) {
             throw error(errc::usage, std::string(e.what()).rfind("--set", 0) == 0
                                          ? e.what()
                                          : "--set " + name + ": " + e.what());
         }
+        if (structural) // FMI 3.0: a size of arrays, changed only in Configuration Mode
+            throw error(
+                errc::invalid_connection,
+                "--set " + name +
+                    ": a structural parameter cannot be set: that needs FMI 3.0 Configuration Mode, "
+                    "which flm-cosim does not use (the arrays it sizes keep the size of its start value)");
     }
 }
 

@@ -3,9 +3,12 @@
 // Terminated), with event mode, early return and intermediate update all off, and offers the same
 // interface as the FMI 2.0 slave: Float64 variables are the master's Reals, Int32 its Integers.
 
+#include <algorithm>
 #include <cfloat>
 #include <cstdlib>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <vector>
 
 #include "flm/master/errors.hpp"
@@ -171,9 +174,14 @@ public:
                 out[k] = real_scratch_[k];
             return;
         }
+        got_.clear(); // arrays are read once per call, and anew at each call
         for (std::size_t k = 0; k < indices.size(); ++k) {
             FLM_INPUT_CHECK(indices[k] < md_.variables.size());
-            get_one(md_.variables[indices[k]], out[k]);
+            const scalar_variable& v = md_.variables[indices[k]];
+            if (!v.dimensions.empty())
+                out[k] = element_of(got_, indices[k], [&](std::size_t first) { return get_array(first); });
+            else
+                get_one(v, out[k]);
         }
     }
 
@@ -188,14 +196,280 @@ public:
                 return;
             }
         }
+        changed_.clear();
         for (std::size_t k = 0; k < indices.size(); ++k) {
             FLM_INPUT_CHECK(indices[k] < md_.variables.size());
-            set_one(md_.variables[indices[k]], values[k]);
+            const scalar_variable& v = md_.variables[indices[k]];
+            if (v.structural)
+                throw error(
+                    errc::invalid_connection,
+                    name_ + "." + v.name +
+                        ": a structural parameter cannot be set: that needs FMI 3.0 Configuration Mode, "
+                        "which flm-cosim does not use (the arrays it sizes keep the size of its start "
+                        "value)");
+            if (v.dimensions.empty()) {
+                set_one(v, values[k]);
+                continue;
+            }
+            // An array element: the array's copy changes, and the array is sent whole below.
+            element_of(sent_, indices[k], [&](std::size_t first) { return last_sent(first); }) = values[k];
+            if (std::find(changed_.begin(), changed_.end(), indices[k] - v.element) == changed_.end())
+                changed_.push_back(indices[k] - v.element);
         }
+        for (const std::size_t first : changed_)
+            set_array(first, sent_.find(md_.variables[first].vr)->second);
     }
 
 private:
     enum class state { instantiated, initialization, step_mode, terminated, error, fatal };
+
+    // FMI 3.0 arrays. A get or set carries all elements of each value reference (nValues = the
+    // array's size, row-major), while the master's variables are the elements: a get reads each
+    // array it needs once, and a set changes this instance's copy of the array and sends it whole.
+    using arrays = std::map<value_reference, std::vector<value>>;
+
+    /// The element `index` (0-based variable index) in `cache`, filling its array with
+    /// `fetch(first element index)` when it is not there.
+    template <class Fetch> value& element_of(arrays& cache, std::size_t index, Fetch&& fetch) {
+        const scalar_variable& v = md_.variables[index];
+        auto it = cache.find(v.vr);
+        if (it == cache.end())
+            it = cache.emplace(v.vr, fetch(index - v.element)).first;
+        FLM_INPUT_CHECK(v.element < it->second.size());
+        return it->second[v.element];
+    }
+
+    /// What the array starting at `first` holds before the master's first set of it: its start
+    /// values (the FMU's own before Initialization Mode), else what the FMU says it holds.
+    std::vector<value> last_sent(std::size_t first) {
+        const auto n = static_cast<std::size_t>(md_.variables[first].array_size());
+        FLM_INPUT_CHECK(first + n <= md_.variables.size());
+        const bool all_start = std::all_of(md_.variables.begin() + static_cast<std::ptrdiff_t>(first),
+                                           md_.variables.begin() + static_cast<std::ptrdiff_t>(first + n),
+                                           [](const scalar_variable& e) { return e.start.has_value(); });
+        if (!all_start && state_ != state::instantiated)
+            return get_array(first);
+        std::vector<value> out;
+        out.reserve(n);
+        for (std::size_t j = 0; j < n; ++j)
+            out.push_back(md_.variables[first + j].start.value_or(zero_of(md_.variables[first + j])));
+        return out;
+    }
+
+    static value zero_of(const scalar_variable& v) {
+        switch (v.type) {
+        case var_type::real:
+            return v.number == number_type::float32 ? value(0.0f) : value(0.0);
+        case var_type::integer:
+        case var_type::enumeration:
+            return *integer_as(value(0), v.number);
+        case var_type::boolean:
+            return false;
+        case var_type::string:
+            return std::string();
+        case var_type::binary:
+            return binary_value();
+        }
+        return 0.0;
+    }
+
+    /// The values, in order, for a trace line.
+    static std::string joined(const std::vector<value>& xs) {
+        std::string out;
+        for (std::size_t j = 0; j < xs.size(); ++j)
+            out.append(j == 0 ? "" : ", ").append(to_string(xs[j]));
+        return out;
+    }
+
+    /// fmi3Get<T> of one array (nValues = its size), as the master's values.
+    template <class T, class F>
+    std::vector<value> get_values(const char* fn, F* getter, fmi3ValueReference vr, std::size_t n) {
+        std::unique_ptr<T[]> x(new T[n]());
+        log_.call = fn;
+        const fmi3Status s = getter(instance_, &vr, 1, x.get(), n);
+        std::vector<value> out;
+        out.reserve(n);
+        for (std::size_t j = 0; j < n; ++j)
+            out.push_back(as_value(x[j]));
+        call(fn, s, vr, [&] { return joined(out); });
+        return out;
+    }
+
+    std::vector<value> get_array(std::size_t first) {
+        const scalar_variable& v = md_.variables[first];
+        const fmi3ValueReference vr = v.vr;
+        const auto n = static_cast<std::size_t>(v.array_size());
+        switch (v.number) {
+        case number_type::float32:
+            return get_values<fmi3Float32>("fmi3GetFloat32", fn_.getFloat32, vr, n);
+        case number_type::int8:
+            return get_values<fmi3Int8>("fmi3GetInt8", fn_.getInt8, vr, n);
+        case number_type::uint8:
+            return get_values<fmi3UInt8>("fmi3GetUInt8", fn_.getUInt8, vr, n);
+        case number_type::int16:
+            return get_values<fmi3Int16>("fmi3GetInt16", fn_.getInt16, vr, n);
+        case number_type::uint16:
+            return get_values<fmi3UInt16>("fmi3GetUInt16", fn_.getUInt16, vr, n);
+        case number_type::uint32:
+            return get_values<fmi3UInt32>("fmi3GetUInt32", fn_.getUInt32, vr, n);
+        case number_type::int64:
+            return get_values<fmi3Int64>("fmi3GetInt64", fn_.getInt64, vr, n);
+        case number_type::uint64:
+            return get_values<fmi3UInt64>("fmi3GetUInt64", fn_.getUInt64, vr, n);
+        case number_type::native:
+            break;
+        }
+        switch (v.type) {
+        case var_type::real:
+            return get_values<fmi3Float64>("fmi3GetFloat64", fn_.getFloat64, vr, n);
+        case var_type::integer:
+        case var_type::enumeration:
+            return get_values<fmi3Int32>("fmi3GetInt32", fn_.getInt32, vr, n);
+        case var_type::boolean:
+            return get_values<fmi3Boolean>("fmi3GetBoolean", fn_.getBoolean, vr, n);
+        case var_type::string: {
+            std::unique_ptr<fmi3String[]> x(new fmi3String[n]());
+            log_.call = "fmi3GetString";
+            const fmi3Status s = fn_.getString(instance_, &vr, 1, x.get(), n);
+            std::vector<value> out;
+            out.reserve(n);
+            for (std::size_t j = 0; j < n; ++j)
+                out.emplace_back(std::string(x[j] != nullptr ? x[j] : ""));
+            call("fmi3GetString", s, vr, [&] { return joined(out); });
+            return out;
+        }
+        case var_type::binary: { // the FMU's bytes, copied before the next call may move them
+            std::unique_ptr<size_t[]> sizes(new size_t[n]());
+            std::unique_ptr<fmi3Binary[]> bytes(new fmi3Binary[n]());
+            log_.call = "fmi3GetBinary";
+            const fmi3Status s = fn_.getBinary(instance_, &vr, 1, sizes.get(), bytes.get(), n);
+            std::vector<value> out;
+            out.reserve(n);
+            const bool ok = s == fmi3OK || s == fmi3Warning;
+            for (std::size_t j = 0; j < n; ++j) {
+                if (ok && bytes[j] == nullptr && sizes[j] != 0) {
+                    state_ = state::error;
+                    fail("fmi3GetBinary", "returned NULL for " + std::to_string(sizes[j]) + " bytes");
+                }
+                binary_value copy;
+                if (ok && bytes[j] != nullptr)
+                    copy.assign(bytes[j], bytes[j] + sizes[j]);
+                out.emplace_back(std::move(copy));
+            }
+            call("fmi3GetBinary", s, vr, [&] { return joined(out); });
+            return out;
+        }
+        }
+        return {};
+    }
+
+    /// fmi3Set<T> of one array: `convert` makes each element's C value (and checks it).
+    template <class T, class F, class Convert>
+    void set_values(const char* fn, F* setter, std::size_t first, const std::vector<value>& xs,
+                    Convert&& convert) {
+        const std::size_t n = xs.size();
+        std::unique_ptr<T[]> c(new T[n]());
+        for (std::size_t j = 0; j < n; ++j)
+            c[j] = static_cast<T>(convert(xs[j], md_.variables[first + j])); // in range: checked
+        const fmi3ValueReference vr = md_.variables[first].vr;
+        log_.call = fn;
+        call(fn, setter(instance_, &vr, 1, c.get(), n), vr, [&] { return joined(xs); });
+    }
+
+    void set_array(std::size_t first, const std::vector<value>& xs) {
+        const scalar_variable& v = md_.variables[first];
+        const auto as_int = [this](const value& x, const scalar_variable& e) {
+            return std::get<int>(expect_integer(x, e));
+        };
+        switch (v.number) {
+        case number_type::float32:
+            set_values<fmi3Float32>(
+                "fmi3SetFloat32", fn_.setFloat32, first, xs,
+                [this](const value& x, const scalar_variable& e) { return to_float32(x, e); });
+            return;
+        case number_type::int8:
+            set_values<fmi3Int8>("fmi3SetInt8", fn_.setInt8, first, xs, as_int);
+            return;
+        case number_type::uint8:
+            set_values<fmi3UInt8>("fmi3SetUInt8", fn_.setUInt8, first, xs, as_int);
+            return;
+        case number_type::int16:
+            set_values<fmi3Int16>("fmi3SetInt16", fn_.setInt16, first, xs, as_int);
+            return;
+        case number_type::uint16:
+            set_values<fmi3UInt16>("fmi3SetUInt16", fn_.setUInt16, first, xs, as_int);
+            return;
+        case number_type::uint32:
+            set_values<fmi3UInt32>(
+                "fmi3SetUInt32", fn_.setUInt32, first, xs, [this](const value& x, const scalar_variable& e) {
+                    return static_cast<fmi3UInt32>(std::get<std::int64_t>(expect_integer(x, e)));
+                });
+            return;
+        case number_type::int64:
+            set_values<fmi3Int64>("fmi3SetInt64", fn_.setInt64, first, xs,
+                                  [this](const value& x, const scalar_variable& e) {
+                                      return std::get<std::int64_t>(expect_integer(x, e));
+                                  });
+            return;
+        case number_type::uint64:
+            set_values<fmi3UInt64>("fmi3SetUInt64", fn_.setUInt64, first, xs,
+                                   [this](const value& x, const scalar_variable& e) {
+                                       return std::get<std::uint64_t>(expect_integer(x, e));
+                                   });
+            return;
+        case number_type::native:
+            break;
+        }
+        switch (v.type) {
+        case var_type::real:
+            set_values<fmi3Float64>(
+                "fmi3SetFloat64", fn_.setFloat64, first, xs,
+                [this](const value& x, const scalar_variable& e) { return expect_real(x, e); });
+            return;
+        case var_type::integer:
+        case var_type::enumeration:
+            set_values<fmi3Int32>("fmi3SetInt32", fn_.setInt32, first, xs, as_int);
+            return;
+        case var_type::boolean:
+            set_values<fmi3Boolean>(
+                "fmi3SetBoolean", fn_.setBoolean, first, xs,
+                [this](const value& x, const scalar_variable& e) { return expect<bool>(x, e); });
+            return;
+        case var_type::string:
+            set_values<fmi3String>("fmi3SetString", fn_.setString, first, xs,
+                                   [this](const value& x, const scalar_variable& e) {
+                                       return expect<std::string>(x, e).c_str(); // xs outlives the call
+                                   });
+            return;
+        case var_type::binary: {
+            const std::size_t n = xs.size();
+            std::unique_ptr<size_t[]> sizes(new size_t[n]());
+            std::unique_ptr<fmi3Binary[]> bytes(new fmi3Binary[n]());
+            for (std::size_t j = 0; j < n; ++j) {
+                const binary_value& b = expect<binary_value>(xs[j], md_.variables[first + j]);
+                sizes[j] = b.size();
+                bytes[j] = b.data();
+            }
+            const fmi3ValueReference vr = v.vr;
+            log_.call = "fmi3SetBinary";
+            call("fmi3SetBinary", fn_.setBinary(instance_, &vr, 1, sizes.get(), bytes.get(), n), vr,
+                 [&] { return joined(xs); });
+            return;
+        }
+        }
+    }
+
+    /// A value as a Float32 (the nearest float), or the error of a value beyond its range.
+    float to_float32(const value& x, const scalar_variable& v) const {
+        const std::optional<float> f = float32_of(x);
+        if (!f) {
+            (void)expect_real(x, v); // throws for a value that is no number
+            throw error(errc::invalid_connection, name_ + "." + v.name + ": value " + to_string(x) +
+                                                      " is outside the range of Float32 (+-" +
+                                                      format_float32(FLT_MAX) + ")");
+        }
+        return *f;
+    }
 
     /// fmi3Get<T> of one variable (a scalar: nValues = 1), traced as its value.
     template <class T, class F> T get_scalar(const char* fn, F* getter, fmi3ValueReference vr) {
@@ -215,6 +489,7 @@ private:
     static value as_value(fmi3UInt64 x) { return x; }
     static value as_value(fmi3Int64 x) { return x; }
     static value as_value(fmi3UInt32 x) { return static_cast<std::int64_t>(x); }
+    static value as_value(fmi3Boolean x) { return x; }
     template <class T> static value as_value(T x) { return static_cast<int>(x); } // 8 to 32 bits
 
     // FMI 3.0 Float32 and the integers other than Int32.
@@ -253,14 +528,7 @@ private:
     void set_number(const scalar_variable& v, const value& x) {
         const fmi3ValueReference vr = v.vr;
         if (v.number == number_type::float32) {
-            const std::optional<float> f = float32_of(x);
-            if (!f) {
-                (void)expect_real(x, v); // throws for a value that is no number
-                throw error(errc::invalid_connection, name_ + "." + v.name + ": value " + to_string(x) +
-                                                          " is outside the range of Float32 (+-" +
-                                                          format_float32(FLT_MAX) + ")");
-            }
-            set_scalar<fmi3Float32>("fmi3SetFloat32", fn_.setFloat32, vr, *f);
+            set_scalar<fmi3Float32>("fmi3SetFloat32", fn_.setFloat32, vr, to_float32(x, v));
             return;
         }
         const value in = expect_integer(x, v); // in the width's range: the casts below are exact
@@ -438,6 +706,9 @@ private:
     fmi3Instance instance_ = nullptr;
     state state_ = state::instantiated;
     std::optional<double> stop_, tolerance_;
+    arrays got_;  ///< the arrays read by the current get
+    arrays sent_; ///< each array's values as last sent (or its start values before the first set)
+    std::vector<std::size_t> changed_; ///< the first elements of the arrays the current set changes
 };
 
 } // namespace

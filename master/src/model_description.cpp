@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <tuple>
 
 #include "flm/master/errors.hpp"
 #include "flm/master/number_format.hpp"
@@ -307,8 +308,8 @@ std::vector<std::size_t> model_description::aliases(std::size_t index) const {
     std::vector<std::size_t> out;
     if (index < 1 || index > variables.size())
         return out;
-    auto key = [&](std::size_t i) {
-        return std::pair(value_class(variables[i].type), variables[i].vr);
+    auto key = [&](std::size_t i) { // an FMI 3.0 array's elements share its vr, but are no aliases
+        return std::tuple(value_class(variables[i].type), variables[i].vr, variables[i].element);
     };
     const auto wanted = key(index - 1);
     if (by_reference_.size() != variables.size()) {

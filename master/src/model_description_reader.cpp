@@ -316,8 +316,29 @@ private:
     bool over_dependency_limit_ = false;
     bool accept_fmi3_ = true;
     bool fmi3_ = false; ///< fmiVersion 3.0: the FMI 3.0 branches below
-    /// FMI 3.0: value reference -> 1-based index (value references are unique in FMI 3.0).
+    /// FMI 3.0: value reference -> 1-based index (value references are unique in FMI 3.0; an
+    /// array's is that of its first element entry).
     std::map<value_reference, std::size_t> by_vr_;
+    /// FMI 3.0: what a <Dimension valueReference> may name, read before the variables (a structural
+    /// parameter may follow the arrays it sizes).
+    struct sizing_variable {
+        std::string name;
+        std::string_view element; ///< "UInt64", ...
+        bool structural = false;
+        std::optional<std::string_view> start;
+    };
+    std::map<value_reference, sizing_variable> sizing_;
+    /// FMI 3.0: the array read_variable just read (no dimensions: a scalar), expanded by expand_array.
+    struct pending_array {
+        std::vector<std::uint64_t> dimensions;
+        bool has_start = false;
+        std::vector<std::string_view> starts; ///< the start attribute's tokens, or the <Start> values
+    };
+    pending_array array_;
+    std::uint64_t array_elements_ = 0; ///< element entries made so far (bounded by max_array_elements)
+    void scan_sizing_variables(xml_element n);
+    template <class W> std::optional<std::uint64_t> dimension(xml_element d, const W& who);
+    void expand_array();
 
     /// FMI 3.0: a feature flm-cosim does not import (fatal). Filed under MD-002, the rule of the FMI
     /// version the master reads: `check`, which reports rules, never reads FMI 3.0 documents.
@@ -656,6 +677,8 @@ void description_reader::default_experiment(xml_element n) {
 void description_reader::variables(xml_element n) {
     md_.variables.reserve(n.child_count());
     facts_.reserve(n.child_count());
+    if (fmi3_)
+        scan_sizing_variables(n);
     for (const xml_element c : n.children()) {
         if (fmi3_ && fmi3_unsupported_type(c.name())) {
             // A clock ticks in Event Mode only, and FMI 3.0 makes eventModeUsed mandatory for an
@@ -669,12 +692,14 @@ void description_reader::variables(xml_element n) {
             continue;
         }
         read_variable(c);
+        if (fmi3_)
+            expand_array();
     }
     if (md_.variables.empty())
         add("MD-007", n, "<ModelVariables> has no variable", false);
     if (fmi3_) // FMI 3.0: one variable per value reference (aliases are <Alias> children)
         for (std::size_t i = 0; i < md_.variables.size(); ++i) {
-            if (!facts_[i].vr_ok)
+            if (!facts_[i].vr_ok || md_.variables[i].element != 0) // an array's elements share its vr
                 continue;
             const auto [it, fresh] = by_vr_.emplace(md_.variables[i].vr, i + 1);
             if (!fresh)
@@ -744,9 +769,11 @@ void description_reader::read_variable(xml_element n) {
     v.description = optional_text(n, "description");
 
     bool enums_ok = true;
+    array_ = pending_array{};
     if (auto c = n.attribute("causality"); fmi3_ && c == "structuralParameter") {
-        unsupported(n, who() + ": structural parameters are");
-        enums_ok = false;
+        // A parameter that may size arrays (<Dimension valueReference>): read as one, flagged.
+        v.causality_ = causality::parameter;
+        v.structural = true;
     } else if (c) {
         if (auto parsed = causality_from_string(text(*c))) {
             v.causality_ = *parsed;
@@ -764,13 +791,18 @@ void description_reader::read_variable(xml_element n) {
         for (const xml_element c : n.children()) {
             if (c.name() == "Annotations")
                 continue;
-            if (c.name() == "Dimension")
-                unsupported(c, who() + ": array variables (<Dimension>) are");
-            else if (c.name() == "Alias")
+            if (c.name() == "Dimension") {
+                if (auto size = dimension(c, who))
+                    array_.dimensions.push_back(*size);
+                else
+                    array_.dimensions.push_back(1); // after a fatal finding: read on as if 1
+            } else if (c.name() == "Alias")
                 unsupported(c, who() + ": <Alias> elements are");
-            else if (c.name() == "Start" && (n.name() == "String" || n.name() == "Binary") && !start_text)
-                start_text = c.attribute("value").value_or("");
-            else
+            else if (c.name() == "Start" && (n.name() == "String" || n.name() == "Binary")) {
+                array_.starts.push_back(c.attribute("value").value_or(""));
+                if (!start_text)
+                    start_text = array_.starts.back();
+            } else
                 add("MD-007", c, who() + ": unexpected element <" + text(c.name()) + ">", true);
         }
     }
@@ -801,6 +833,23 @@ void description_reader::read_variable(xml_element n) {
         start_text = t.attribute("start");
     v.type = type;
     f.type_ok = true;
+    if (!array_.dimensions.empty()) {
+        // An array's start values are read per element by expand_array.
+        if (v.causality_ == causality::independent)
+            add("MD-005", n, who() + ": the independent variable cannot be an array", true);
+        if (v.structural)
+            add("MD-005", n, who() + ": a structural parameter cannot be an array", true);
+        array_.has_start = start_text.has_value();
+        if (array_.has_start && type != var_type::string && type != var_type::binary) {
+            array_.starts.clear();
+            for_each_token(*start_text, [&](std::string_view tok) {
+                array_.starts.push_back(tok);
+                return true;
+            });
+        }
+        f.has_start = array_.has_start;
+        start_text.reset();
+    }
 
     if (auto s = n.attribute("variability")) {
         if (auto parsed = variability_from_string(text(*s))) {
@@ -991,6 +1040,187 @@ void description_reader::read_variable(xml_element n) {
             false);
 }
 
+void description_reader::scan_sizing_variables(xml_element n) {
+    for (const xml_element c : n.children()) {
+        const auto vr = c.attribute("valueReference");
+        const auto parsed = vr ? parse_u32(*vr) : std::nullopt;
+        if (!parsed || !fmi3_type(c.name()))
+            continue; // findings of read_variable
+        sizing_variable s;
+        s.name = text(c.attribute("name").value_or(""));
+        s.element = c.name();
+        s.structural = c.attribute("causality") == "structuralParameter";
+        s.start = c.attribute("start");
+        sizing_.emplace(*parsed, std::move(s)); // a second one with the vr: MD-011 later
+    }
+}
+
+/// One <Dimension>: `start` (a fixed size) or `valueReference` (the start value of a UInt64
+/// structural parameter, FMI 3.0's only variables that may size an array); nullopt after a fatal
+/// finding.
+template <class W> std::optional<std::uint64_t> description_reader::dimension(xml_element d, const W& who) {
+    const auto start = d.attribute("start");
+    const auto vr = d.attribute("valueReference");
+    if (start.has_value() == vr.has_value()) {
+        add("MD-005", d, str(who) + ": a <Dimension> needs either start or valueReference", true);
+        return std::nullopt;
+    }
+    std::string why;
+    std::optional<value> size;
+    if (start) {
+        size = parse_integer(*start, number_type::uint64, why);
+        if (!size) {
+            add("MD-005", d, str(who) + ": <Dimension start='" + text(*start) + "'> " + why, true);
+            return std::nullopt;
+        }
+    } else {
+        const auto ref = parse_u32(*vr);
+        const auto it = ref ? sizing_.find(*ref) : sizing_.end();
+        const std::string dim = "<Dimension valueReference='" + text(*vr) + "'>";
+        if (it == sizing_.end()) {
+            add("MD-005", d, str(who) + ": " + dim + " is no variable's value reference", true);
+            return std::nullopt;
+        }
+        const sizing_variable& p = it->second;
+        if (!p.structural || p.element != "UInt64") {
+            add("MD-005", d,
+                str(who) + ": " + dim + " names '" + p.name + "', a " + text(p.element) +
+                    (p.structural ? " structural parameter"
+                                  : " variable that is not a structural parameter") +
+                    "; a dimension is the value of a UInt64 structural parameter",
+                true);
+            return std::nullopt;
+        }
+        if (!p.start) {
+            add("MD-005", d, str(who) + ": " + dim + " names '" + p.name + "', which has no start value",
+                true);
+            return std::nullopt;
+        }
+        size = parse_integer(*p.start, number_type::uint64, why);
+        if (!size)
+            return std::nullopt; // the parameter's own finding
+    }
+    const std::uint64_t n = std::get<std::uint64_t>(*size);
+    if (n == 0) {
+        unsupported(d, str(who) + ": arrays without elements (a dimension of size 0) are");
+        return std::nullopt;
+    }
+    return n;
+}
+
+void description_reader::expand_array() {
+    if (array_.dimensions.empty() || md_.variables.empty())
+        return;
+    const std::size_t first = md_.variables.size() - 1;
+    const xml_element at = facts_[first].type_node ? facts_[first].type_node : facts_[first].node;
+    const std::string who = "variable '" + md_.variables[first].name + "'";
+    // The element count, bounded (an entry per element, from a few bytes of XML).
+    std::uint64_t total = 1;
+    for (const std::uint64_t d : array_.dimensions) {
+        if (total > limits_.max_array_elements / d) {
+            total = limits_.max_array_elements + std::uint64_t{1};
+            break;
+        }
+        total *= d;
+    }
+    if (total >
+        limits_.max_array_elements - std::min<std::uint64_t>(array_elements_, limits_.max_array_elements)) {
+        add("MD-001", at,
+            who + ": more than " + std::to_string(limits_.max_array_elements) +
+                " array elements in all (the reader's limit)",
+            true);
+        return;
+    }
+    array_elements_ += total;
+    scalar_variable& v = md_.variables[first];
+    // Start values: one per element (row-major), or one for all.
+    std::vector<value> starts;
+    if (array_.has_start && facts_[first].type_ok) {
+        if (array_.starts.size() != 1 && array_.starts.size() != total) {
+            add("MD-005", at,
+                who + ": " + std::to_string(array_.starts.size()) + " start values for " +
+                    std::to_string(total) +
+                    " array elements (give one per element, row-major, or one for all)",
+                true);
+            return;
+        }
+        for (const std::string_view tok : array_.starts) {
+            std::string why;
+            std::optional<value> x;
+            if (v.number != number_type::native)
+                x = v.type == var_type::real ? parse_float32(tok, why) : parse_integer(tok, v.number, why);
+            else
+                switch (v.type) {
+                case var_type::real:
+                    if (auto r = parse_real(tok))
+                        x = *r;
+                    why = "is not a real number";
+                    break;
+                case var_type::integer:
+                case var_type::enumeration:
+                    if (auto i = parse_int(tok))
+                        x = *i;
+                    why = "is not an integer";
+                    break;
+                case var_type::boolean:
+                    if (auto b = parse_bool(tok))
+                        x = *b;
+                    why = "is not a boolean";
+                    break;
+                case var_type::string:
+                    x = text(tok);
+                    break;
+                case var_type::binary:
+                    if (auto b = parse_hex(tok))
+                        x = std::move(*b);
+                    why = "is not hexadecimal bytes";
+                    break;
+                }
+            if (!x) {
+                add("MD-005", at,
+                    who + ": start value " + std::to_string(starts.size() + 1) + " '" + text(tok) + "' " +
+                        why,
+                    true);
+                return;
+            }
+            starts.push_back(std::move(*x));
+        }
+    }
+    v.dimensions = array_.dimensions;
+    const scalar_variable model = v;
+    const variable_facts facts = facts_[first];
+    md_.variables.pop_back();
+    facts_.pop_back();
+    md_.variables.reserve(md_.variables.size() + total);
+    facts_.reserve(facts_.size() + total);
+    std::vector<std::uint64_t> index(model.dimensions.size());
+    for (std::uint64_t k = 0; k < total; ++k) {
+        // Row-major: the last index runs fastest; names are 1-based as in Modelica and in the
+        // scalar names (A_k[1,2]) of FMI 2.0 FMUs.
+        std::uint64_t rest = k;
+        for (std::size_t d = model.dimensions.size(); d-- > 0;) {
+            index[d] = rest % model.dimensions[d];
+            rest /= model.dimensions[d];
+        }
+        scalar_variable& e = md_.variables.emplace_back(model);
+        e.name.push_back('[');
+        for (std::size_t d = 0; d < index.size(); ++d) {
+            if (d > 0)
+                e.name.push_back(',');
+            e.name.append(std::to_string(index[d] + 1));
+        }
+        e.name.push_back(']');
+        e.element = k;
+        e.alias_of = md_.variables.size();
+        variable_facts& f = facts_.emplace_back(facts);
+        if (!starts.empty()) {
+            e.start = starts[starts.size() == 1 ? 0 : k];
+            if (e.type == var_type::real || e.type == var_type::integer)
+                f.start_number = number_as_double(*e.start);
+        }
+    }
+}
+
 // derivative="i": a Real variable's index (needs the whole list).
 void description_reader::derivatives() {
     const std::size_t count = md_.variables.size();
@@ -1006,6 +1236,9 @@ void description_reader::derivatives() {
         if (d && fmi3_) { // FMI 3.0: the value reference of the state
             const auto it = by_vr_.find(*d);
             d = it != by_vr_.end() ? static_cast<std::uint32_t>(it->second) : 0;
+            // An array of derivatives: element k is the derivative of the state's element k.
+            if (*d != 0 && v.element < md_.variables[*d - 1].array_size())
+                *d += static_cast<std::uint32_t>(v.element);
         }
         if (!d) {
             add("MD-005", f.type_node,
@@ -1155,7 +1388,9 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
         if (index <= previous)
             add("MS-008", u,
                 who() + (seen[index] != 0 ? " is listed twice" : " is out of ascending index order"), false);
-        previous = std::max(previous, index);
+        // FMI 3.0 arrays: the entry stands for each element (the entries index .. last).
+        const std::size_t last = index + static_cast<std::size_t>(md_.variables[index - 1].array_size()) - 1;
+        previous = std::max(previous, last);
         seen[index] = 1;
         unknown item;
         item.index = index;
@@ -1194,6 +1429,18 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
                     return true;
                 }
                 listed.push_back(*d);
+                const std::uint64_t elements = md_.variables[*d - 1].array_size();
+                if (elements > 1 && (dependencies_ += elements - 1) > limits_.max_dependencies) {
+                    add("MD-001", u,
+                        "more than " + std::to_string(limits_.max_dependencies) +
+                            " dependency indices in <ModelStructure> (the reader's limit; arrays count "
+                            "each element)",
+                        true);
+                    over_dependency_limit_ = true;
+                    return false;
+                }
+                for (std::uint64_t k = 1; k < elements; ++k) // an array: each of its elements
+                    listed.push_back(*d + k);
                 if (knowns[*d] != 0)
                     return true;
                 const std::string dep = "dependency " + text(tok) + " ('" + md_.variables[*d - 1].name + "')";
@@ -1234,7 +1481,24 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
                         std::to_string(n_deps) + " dependencies",
                     false);
         }
+        const std::size_t at = out.size();
         out.push_back(std::move(item));
+        for (std::size_t e = index + 1; e <= last; ++e) { // the other elements of an array
+            if (out[at].dependencies && !over_dependency_limit_ &&
+                (dependencies_ += out[at].dependencies->size()) > limits_.max_dependencies) {
+                add("MD-001", u,
+                    "more than " + std::to_string(limits_.max_dependencies) +
+                        " dependency indices in <ModelStructure> (the reader's limit; arrays count each "
+                        "element)",
+                    true);
+                over_dependency_limit_ = true;
+            }
+            if (over_dependency_limit_)
+                break;
+            unknown element = out[at];
+            element.index = e;
+            out.push_back(std::move(element));
+        }
     }
     return out;
 }

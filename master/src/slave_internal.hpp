@@ -105,7 +105,7 @@ protected:
     /// Throws for the failed call `fn`. When the FMU had logged an error during an earlier call that
     /// it reported as successful, that call is the one named: it is where things went wrong first.
     [[noreturn]] void fail(const char* fn, const std::string& what);
-    /// True when not tracing and every variable is a Real (a Float64 for FMI 3.0); then vr_scratch_
+    /// True when not tracing and every variable is a Real (a scalar Float64 for FMI 3.0); then vr_scratch_
     /// holds their value references. (Out-of-range indices are refused by the one-at-a-time path.)
     bool gather_reals(std::span<const std::size_t> indices) {
         if (trace_)
@@ -117,7 +117,8 @@ protected:
         vr_scratch_.resize(indices.size());
         for (std::size_t k = 0; k < indices.size(); ++k) {
             if (indices[k] >= md_.variables.size() || md_.variables[indices[k]].type != var_type::real ||
-                (Widths && md_.variables[indices[k]].number != number_type::native))
+                (Widths && (md_.variables[indices[k]].number != number_type::native ||
+                            !md_.variables[indices[k]].dimensions.empty())))
                 return false;
             vr_scratch_[k] = md_.variables[indices[k]].vr;
         }
@@ -144,9 +145,11 @@ protected:
     std::function<void(const std::string&)> trace_sink_;
     log_context log_;
     bool once_registered_ = false;
-    /// Some variable is an FMI 3.0 Float32 or Int8..UInt64 (not batched with the Float64s).
-    bool has_widths_ = std::any_of(md_.variables.begin(), md_.variables.end(),
-                                   [](const scalar_variable& v) { return v.number != number_type::native; });
+    /// Some variable is an FMI 3.0 Float32, Int8..UInt64 or array element (not batched with the
+    /// scalar Float64s).
+    bool has_widths_ = std::any_of(md_.variables.begin(), md_.variables.end(), [](const scalar_variable& v) {
+        return v.number != number_type::native || !v.dimensions.empty();
+    });
     double time_ = 0.0;
     std::vector<value_reference> vr_scratch_; ///< reused by get/set: a transfer sweep allocates nothing
     std::vector<double>

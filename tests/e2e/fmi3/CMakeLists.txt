@@ -7,7 +7,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/tests/fixtures/fmi3 ${CMAKE_CURRENT_BINAR
 flm_fmi3_fixture_fmu(stair_stop3 SOURCE stair_stop3/stair_stop3.c XML ${CMAKE_CURRENT_SOURCE_DIR}/stair_stop3/modelDescription.xml)
 add_custom_target(flm_fmi3_fixtures)
 add_dependencies(flm_fmi3_fixtures flm_fmi3_fixture_stair_stop3 flm_fmi3_fixture_clocked3 flm_fmi3_fixture_scheduled3
-  flm_fmi3_fixture_types3 flm_fmi3_fixture_binary3)
+  flm_fmi3_fixture_types3 flm_fmi3_fixture_binary3 flm_fmi3_fixture_arrays3)
 
 add_executable(flm_fmi3_e2e_tests fmi3_cli_test.cpp)
 target_link_libraries(flm_fmi3_e2e_tests PRIVATE flm_master GTest::gtest_main flm_warnings)
@@ -22,12 +22,13 @@ add_dependencies(flm_fmi3_e2e_tests flm-cosim flm_master_fixtures flm_fmi3_fixtu
   flm_plant_fmu3 flm_lqr_fmu3 flm_pd_fmu3 flm_pd_hinf_fmu3 flm_hinf_designed_fmu3 flm_step_fmu3)
 gtest_discover_tests(flm_fmi3_e2e_tests TEST_PREFIX "e2e." PROPERTIES LABELS e2e TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 
-# The foreign-style FMI 3.0 fixtures of tests/fixtures/fmi3 (labels e2e, fmi3): refusals and types.
+# The foreign-style FMI 3.0 fixtures of tests/fixtures/fmi3 (labels e2e, fmi3): refusals, types and arrays.
 add_executable(flm_fmi3_import_e2e_tests fmi3_import_test.cpp)
 target_link_libraries(flm_fmi3_import_e2e_tests PRIVATE flm_master GTest::gtest_main flm_warnings)
 target_compile_definitions(flm_fmi3_import_e2e_tests PRIVATE
   FLM_COSIM="$<TARGET_FILE:flm-cosim>"
   FLM_FIXTURE_DIR="${FLM_FIXTURE_DIR}"
-  FLM_FMI3_FIXTURE_DIR="${FLM_FMI3_FIXTURE_DIR}")
+  FLM_FMI3_FIXTURE_DIR="${FLM_FMI3_FIXTURE_DIR}"
+  FLM_FMI3_FIXTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures/fmi3")
 add_dependencies(flm_fmi3_import_e2e_tests flm-cosim flm_fmi3_fixtures)
 gtest_discover_tests(flm_fmi3_import_e2e_tests TEST_PREFIX "e2e." PROPERTIES LABELS e2e TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -2,9 +2,10 @@
 // refuse (clocks, which need event mode; Scheduled Execution, which needs a scheduler) is refused by
 // info, simulate and run with exit 3 and "<file>:<line>: <feature>", and nothing is written; Float32
 // and every integer width (types3) are set, read and recorded exactly, and connected to Real and
-// Integer connectors with a range check.
+// Integer connectors with a range check; arrays (arrays3) are recorded, set and connected per element.
 
 #include <algorithm>
+#include <tuple>
 
 #include "../master/cli_support.hpp"
 
@@ -272,6 +273,165 @@ TEST_F(fmi3_import, connections_map_float32_and_integer_widths_with_a_range_chec
     EXPECT_FALSE(fs::exists(path("big.csv")));
     EXPECT_FALSE(fs::exists(path("wide.csv")));
     EXPECT_NE(big.err.find("the run did not complete"), std::string::npos) << big.err;
+}
+
+// arrays3: array variables, one column per element (1-based, row-major; a name with a comma is
+// quoted as every CSV field with one is), every get and set carrying whole arrays (the fixture
+// refuses any other nValues).
+class fmi3_arrays : public fmi3_import {};
+
+const std::string arrays3_header =
+    "time,y[1],y[2],y[3],\"m[1,1]\",\"m[1,2]\",\"m[1,3]\",\"m[2,1]\",\"m[2,2]\","
+    "\"m[2,3]\",v[1],v[2],v[3],v[4],f[1],f[2],b[1],b[2],b[3],echo[1],echo[2]\n";
+
+TEST_F(fmi3_arrays, records_each_element_in_row_major_order_in_process_and_isolated) {
+    // y = 2 u (u = 1 2 3), m[i,j] = 100 i + 10 j + round(10 t), v[k] = k round(10 t) with n = 4
+    // elements (the structural parameter's start), f = u[1..2] / 4, b = u > 1.5, echo = names.
+    const std::string expected =
+        arrays3_header + "0,2,4,6,110,120,130,210,220,230,0,0,0,0,0.25,0.5,0,1,1,\"left\",\"right\"\n"
+                         "0.1,2,4,6,111,121,131,211,221,231,1,2,3,4,0.25,0.5,0,1,1,\"left\",\"right\"\n"
+                         "0.2,2,4,6,112,122,132,212,222,232,2,4,6,8,0.25,0.5,0,1,1,\"left\",\"right\"\n";
+    const auto in = run("simulate " + quoted3("arrays3") + " --output-file in.csv");
+    ASSERT_EQ(in.code, 0) << in.err;
+    EXPECT_EQ(read_file(path("in.csv")), expected);
+    const auto out = run("simulate " + quoted3("arrays3") + " --isolate --output-file out.csv");
+    ASSERT_EQ(out.code, 0) << out.err;
+    EXPECT_EQ(read_file(path("out.csv")), expected);
+}
+
+TEST_F(fmi3_arrays, set_of_one_element_sends_the_whole_array) {
+    const auto r = run("simulate " + quoted3("arrays3") +
+                       " --set 'u[2]=5' --set 'names[2]=zz' --stop-time 0.1 --trace-fmi --output-file s.csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto rows = csv("s.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    // y[2] = 10, f[2] = 1.25, b unchanged, echo[2] = zz; the other elements keep their starts.
+    EXPECT_EQ(read_file(path("s.csv")),
+              arrays3_header +
+                  "0,2,10,6,110,120,130,210,220,230,0,0,0,0,0.25,1.25,0,1,1,\"left\",\"zz\"\n"
+                  "0.1,2,10,6,111,121,131,211,221,231,1,2,3,4,0.25,1.25,0,1,1,\"left\",\"zz\"\n");
+    // One set per array, with all its elements; one get per array and time (--trace-fmi: stdout).
+    const std::string& trace = r.out;
+    EXPECT_NE(trace.find("fmi3SetFloat64(vr=[2], nvr=1) -> fmi3OK value=[1, 5, 3]"), std::string::npos)
+        << trace;
+    EXPECT_NE(trace.find("fmi3SetString(vr=[8], nvr=1) -> fmi3OK value=[left, zz]"), std::string::npos)
+        << trace;
+    EXPECT_NE(trace.find("fmi3GetInt32(vr=[4], nvr=1) -> fmi3OK value=[111, 121, 131, 211, 221, 231]"),
+              std::string::npos)
+        << trace;
+    std::size_t sets = 0;
+    for (std::size_t at = trace.find("fmi3SetFloat64("); at != std::string::npos;
+         at = trace.find("fmi3SetFloat64(", at + 1))
+        ++sets;
+    EXPECT_EQ(sets, 1u) << trace;
+    // The isolated child gets the same values.
+    const auto iso = run("simulate " + quoted3("arrays3") +
+                         " --set 'u[2]=5' --set 'names[2]=zz' --stop-time 0.1 --isolate --output-file i.csv");
+    ASSERT_EQ(iso.code, 0) << iso.err;
+    EXPECT_EQ(read_file(path("i.csv")), read_file(path("s.csv")));
+}
+
+TEST_F(fmi3_arrays, set_of_a_structural_parameter_is_refused) {
+    const auto r = run("simulate " + quoted3("arrays3") + " --set n=5 --output-file n.csv");
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(
+        r.err.find("--set n: a structural parameter cannot be set: that needs FMI 3.0 Configuration Mode"),
+        std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(path("n.csv")));
+}
+
+TEST_F(fmi3_arrays, info_lists_the_elements_with_the_arrays_dimensions) {
+    const auto r = run("info " + quoted3("arrays3"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("variables (27)"), std::string::npos) << r.out;
+    for (const char* text :
+         {"m[2,3]   4  Int32[2x3]", "v[4]     5  Float64[4]", "u[2]     2  Float64[3] input",
+          "names[2] 8  String[2]  parameter", "n        1  UInt64     structuralParameter"})
+        EXPECT_NE(r.out.find(text), std::string::npos) << text << " not in:\n" << r.out;
+}
+
+// arrays3's modelDescription.xml with `from` replaced by `to`, as bad3.fmu (no binary: the
+// description is refused before one is looked for).
+void write_changed_arrays3(const fs::path& fmu, const std::string& from, const std::string& to) {
+    std::string xml = read_file(FLM_FMI3_FIXTURE_SOURCE_DIR "/arrays3/modelDescription.xml");
+    const auto at = xml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    xml.replace(at, from.size(), to);
+    write_zip(fmu, {{"modelDescription.xml", xml}});
+}
+
+TEST_F(fmi3_arrays, a_bad_start_count_and_a_non_structural_dimension_are_refused_with_their_line) {
+    const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+        {"start=\"1 2 3\"", "start=\"1 2\"",
+         "bad3.fmu/modelDescription.xml:11: variable 'u': 2 start values for 3 array elements"},
+        {"<Dimension valueReference=\"1\"/>", "<Dimension valueReference=\"3\"/>",
+         "bad3.fmu/modelDescription.xml:22: variable 'v': <Dimension valueReference='3'> names 'y', a "
+         "Float64 "
+         "variable that is not a structural parameter"}};
+    for (const auto& [from, to, message] : cases) {
+        SCOPED_TRACE(to);
+        write_changed_arrays3(path("bad3.fmu"), from, to);
+        for (const std::string command : {"info bad3.fmu", "simulate bad3.fmu --output-file bad.csv"}) {
+            const auto r = run(command);
+            EXPECT_EQ(r.code, 3) << r.err;
+            EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+            EXPECT_FALSE(fs::exists(path("bad.csv")));
+        }
+    }
+}
+
+// arrays3 (a) -> the FMI 2.0 passthrough (p) -> arrays3 (b): SSP connectors name array elements.
+const char* const arrays_ssd = R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="arr"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon">
+  <ssd:System name="arr">
+    <ssd:Elements>
+      <ssd:Component name="a" source="arrays3.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="y[2]" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="p" source="passthrough.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="m_in" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="m_out" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="b" source="arrays3.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="u[3]" kind="input"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="y[2]" endElement="p" endConnector="m_in"/>
+      <ssd:Connection startElement="p" startConnector="m_out" endElement="b" endConnector="u[3]"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.2"/>
+</ssd:SystemStructureDescription>
+)";
+
+TEST_F(fmi3_arrays, connectors_name_array_elements_in_a_system_with_an_fmi2_fmu) {
+    fs::copy_file(fixture3("arrays3"), path("arrays3.fmu"));
+    fs::copy_file(fixture("passthrough.fmu"), path("passthrough.fmu"));
+    write_file(path("arr.ssd"), arrays_ssd);
+    const std::string args = " --set 'a.u[2]=5' --output-variables 'a.y[2],p.m_out,b.u[3],b.y[3],b.y[1]' "
+                             "--step-size 0.1";
+    const auto r = run("run arr.ssd" + args + " --output-file r.csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    // a.y[2] = 2 * 5; the passthrough copies its input in fmi2DoStep, and arrays3 computes y in
+    // fmi3DoStep: b.y[3] = 2 * 10 from the second step on. b.y[1] stays 2 * 1: the set of u[3]
+    // sends the whole array with u[1] and u[2] as they were.
+    EXPECT_EQ(read_file(path("r.csv")), "time,a.y[2],p.m_out,b.u[3],b.y[3],b.y[1]\n"
+                                        "0,10,0,0,0,2\n"
+                                        "0.1,10,10,10,0,2\n"
+                                        "0.2,10,10,10,20,2\n");
+    const auto iso = run("run arr.ssd" + args + " --isolate --output-file i.csv");
+    ASSERT_EQ(iso.code, 0) << iso.err;
+    EXPECT_EQ(read_file(path("i.csv")), read_file(path("r.csv")));
 }
 
 } // namespace

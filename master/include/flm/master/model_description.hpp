@@ -1,5 +1,5 @@
 #pragma once
-// Model-description layer: modelDescription.xml (FMI 2.0, or FMI 3.0 co-simulation with scalar
+// Model-description layer: modelDescription.xml (FMI 2.0, or FMI 3.0 co-simulation with scalar and array
 // Float32, Float64, Int8..UInt64, Boolean, String and Binary variables: docs/fmi3.md) → plain
 // structs, by one reader that reports every finding to a diagnostics sink (diagnostics.hpp). The
 // master stops at the first fatal one (parse_model_description); `flm-cosim check` lists them all.
@@ -132,6 +132,20 @@ struct scalar_variable {
         0; ///< 1-based index of the first variable with the same type and VR (itself if none)
     /// Real with a derivative attribute: the 1-based index of the variable it is the derivative of.
     std::optional<std::size_t> derivative_of;
+    /// FMI 3.0 array variables are read as one entry per element, named `a[i]`, `a[i,j]`, ...
+    /// (1-based, row-major), each with the array's value reference. `dimensions` are the array's
+    /// sizes (empty: a scalar), `element` this entry's 0-based row-major index in it.
+    std::vector<std::uint64_t> dimensions;
+    std::uint64_t element = 0;
+    /// FMI 3.0 causality="structuralParameter": read as a parameter (causality_) with this flag.
+    bool structural = false;
+    /// The number of elements of the array this entry belongs to (1 for a scalar).
+    std::uint64_t array_size() const noexcept {
+        std::uint64_t n = 1;
+        for (const std::uint64_t d : dimensions)
+            n *= d;
+        return n;
+    }
 };
 
 /// One entry of <Outputs>, <Derivatives> or <InitialUnknowns>.
@@ -219,6 +233,9 @@ struct model_description_limits {
     std::size_t max_elements = 8'000'000;                ///< XML elements, about 2.5 million variables
     std::size_t max_attributes = 32'000'000;             ///< XML attributes
     std::size_t max_dependencies = std::size_t{1} << 25; ///< indices in all dependencies lists (32 Mi)
+    /// FMI 3.0 array elements in all (1 Mi): each is a variable of the master (a few hundred bytes),
+    /// and a few bytes of XML can declare any number of them.
+    std::size_t max_array_elements = std::size_t{1} << 20;
 };
 
 struct reader_options {

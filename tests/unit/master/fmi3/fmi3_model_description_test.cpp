@@ -258,15 +258,6 @@ TEST(fmi3_model_description, declared_type_must_have_the_variables_width) {
         7, "variable 'v': declaredType 'T' is Int8, the variable is Int16");
 }
 
-TEST(fmi3_model_description, refuses_arrays) {
-    expect_refused(document(variables(time_var + "\n" +
-                                      R"(<Float64 name="a" valueReference="1" causality="local" start="0 0">
-<Dimension start="2"/>
-</Float64>)")),
-                   7,
-                   "FMI 3.0 variable 'a': array variables (<Dimension>) are not supported by flm-cosim yet");
-}
-
 TEST(fmi3_model_description, refuses_aliases) {
     expect_refused(document(variables(time_var + "\n" +
                                       R"(<Float64 name="a" valueReference="1" causality="local">
@@ -284,14 +275,6 @@ TEST(fmi3_model_description, refuses_clocked_variables_and_states) {
         document(variables(time_var + "\n" + R"(<Float64 name="a" valueReference="1" causality="local"/>)",
                            "<ModelStructure>\n<ClockedState valueReference=\"1\"/>\n</ModelStructure>")),
         9, "FMI 3.0 clocked states (<ClockedState>) are not supported by flm-cosim yet");
-}
-
-TEST(fmi3_model_description, refuses_structural_parameters) {
-    expect_refused(
-        document(variables(
-            time_var + "\n" +
-            R"(<Int32 name="n" valueReference="1" causality="structuralParameter" variability="fixed" start="2"/>)")),
-        6, "variable 'n': structural parameters are not supported by flm-cosim yet");
 }
 
 TEST(fmi3_model_description, refuses_type_definitions_of_refused_types) {
@@ -358,6 +341,188 @@ TEST(fmi3_model_description, other_versions_are_still_refused) {
     expect_refused(document(variables(time_var), R"(<CoSimulation modelIdentifier="m"/>)",
                             R"(fmiVersion="4.0" modelName="m" instantiationToken="{t}")"),
                    2, "fmiVersion is '4.0', not '2.0' or '3.0'");
+}
+
+// Arrays: one entry per element, named a[i] / a[i,j] (1-based, row-major), sharing the array's
+// value reference; `element` is the 0-based row-major index.
+std::vector<std::string> names_of(const model_description& md) {
+    std::vector<std::string> out;
+    for (const auto& v : md.variables)
+        out.push_back(v.name);
+    return out;
+}
+
+TEST(fmi3_arrays, an_array_is_one_entry_per_element_row_major) {
+    const auto md = parse_model_description_text(
+        document(variables(time_var + "\n" +
+                           R"(<Float64 name="u" valueReference="1" causality="input" start="1 2.5 -3">
+<Dimension start="3"/>
+</Float64>
+<Int32 name="m" valueReference="2" causality="parameter" variability="fixed" start="11 12 13 21 22 23">
+<Dimension start="2"/><Dimension start="3"/>
+</Int32>
+<Float64 name="x" valueReference="3" causality="local"/>)")),
+        display);
+    EXPECT_EQ(names_of(md), (std::vector<std::string>{"time", "u[1]", "u[2]", "u[3]", "m[1,1]", "m[1,2]",
+                                                      "m[1,3]", "m[2,1]", "m[2,2]", "m[2,3]", "x"}));
+    for (std::size_t k = 0; k < 3; ++k) {
+        const auto& e = md.variables[1 + k];
+        EXPECT_EQ(e.vr, 1u);
+        EXPECT_EQ(e.element, k);
+        EXPECT_EQ(e.dimensions, (std::vector<std::uint64_t>{3}));
+        EXPECT_EQ(e.causality_, causality::input);
+        EXPECT_EQ(e.alias_of, 2 + k); // each element is its own variable, no alias of another
+        EXPECT_EQ(md.aliases(2 + k), (std::vector<std::size_t>{2 + k}));
+    }
+    EXPECT_EQ(std::get<double>(*md.find("u[2]")->start), 2.5);
+    EXPECT_EQ(std::get<double>(*md.find("u[3]")->start), -3.0);
+    const auto* m23 = md.find("m[2,3]");
+    ASSERT_NE(m23, nullptr);
+    EXPECT_EQ(m23->element, 5u);
+    EXPECT_EQ(m23->dimensions, (std::vector<std::uint64_t>{2, 3}));
+    EXPECT_EQ(m23->array_size(), 6u);
+    EXPECT_EQ(std::get<int>(*m23->start), 23);
+    EXPECT_EQ(std::get<int>(*md.find("m[1,2]")->start), 12);
+    EXPECT_TRUE(md.find("x")->dimensions.empty());
+    EXPECT_EQ(md.find("u"), nullptr); // the array itself is no variable of the master
+}
+
+TEST(fmi3_arrays, every_type_reads_its_start_values) {
+    const auto md = parse_model_description_text(
+        document(variables(
+            time_var + "\n" +
+            R"(<Float32 name="f" valueReference="1" causality="parameter" variability="fixed" start="0.1 1e-45"><Dimension start="2"/></Float32>
+<Int8 name="i8" valueReference="2" causality="parameter" variability="fixed" start="-128 127"><Dimension start="2"/></Int8>
+<UInt64 name="u64" valueReference="3" causality="parameter" variability="fixed" start="18446744073709551615 0"><Dimension start="2"/></UInt64>
+<Boolean name="b" valueReference="4" causality="parameter" variability="fixed" start="true false"><Dimension start="2"/></Boolean>
+<String name="s" valueReference="5" causality="parameter" variability="fixed"><Dimension start="2"/><Start value="a b"/><Start value=""/></String>
+<Binary name="h" valueReference="6" causality="parameter" variability="fixed"><Dimension start="2"/><Start value="00FF"/><Start value=""/></Binary>
+<Int16 name="one" valueReference="7" causality="parameter" variability="fixed" start="-7"><Dimension start="3"/></Int16>)")),
+        display);
+    EXPECT_EQ(std::get<float>(*md.find("f[1]")->start), 0.1f);
+    EXPECT_EQ(std::get<float>(*md.find("f[2]")->start), 1e-45f);
+    EXPECT_EQ(std::get<int>(*md.find("i8[1]")->start), -128);
+    EXPECT_EQ(md.find("i8[2]")->number, number_type::int8);
+    EXPECT_EQ(std::get<std::uint64_t>(*md.find("u64[1]")->start), UINT64_MAX);
+    EXPECT_EQ(std::get<bool>(*md.find("b[1]")->start), true);
+    EXPECT_EQ(std::get<bool>(*md.find("b[2]")->start), false);
+    EXPECT_EQ(std::get<std::string>(*md.find("s[1]")->start), "a b"); // one <Start> per element
+    EXPECT_EQ(std::get<std::string>(*md.find("s[2]")->start), "");
+    EXPECT_EQ(std::get<binary_value>(*md.find("h[1]")->start), (binary_value{0x00, 0xff}));
+    EXPECT_TRUE(std::get<binary_value>(*md.find("h[2]")->start).empty());
+    for (const char* name : {"one[1]", "one[2]", "one[3]"}) // one start value for every element
+        EXPECT_EQ(std::get<int>(*md.find(name)->start), -7) << name;
+}
+
+TEST(fmi3_arrays, a_start_value_count_other_than_one_or_the_size_is_refused) {
+    expect_refused(document(variables(time_var + "\n" +
+                                      R"(<Float64 name="u" valueReference="1" causality="input" start="1 2">
+<Dimension start="3"/>
+</Float64>)")),
+                   6, "variable 'u': 2 start values for 3 array elements");
+    expect_refused(
+        document(variables(time_var + "\n" +
+                           R"(<String name="s" valueReference="1" causality="parameter" variability="fixed">
+<Dimension start="3"/><Start value="a"/><Start value="b"/>
+</String>)")),
+        6, "variable 's': 2 start values for 3 array elements");
+    expect_refused(document(variables(time_var + "\n" +
+                                      R"(<Int8 name="i" valueReference="1" causality="input" start="1 200">
+<Dimension start="2"/>
+</Int8>)")),
+                   6, "variable 'i': start value 2 '200' is outside the range of Int8 [-128, 127]");
+}
+
+TEST(fmi3_arrays, a_dimension_is_a_size_or_a_uint64_structural_parameter) {
+    const std::string n_param =
+        R"(<UInt64 name="n" valueReference="9" causality="structuralParameter" variability="tunable" start="4"/>)";
+    // The parameter may follow the array it sizes.
+    const auto md = parse_model_description_text(
+        document(variables(
+            time_var + "\n" +
+            R"(<Float64 name="v" valueReference="1" causality="output"><Dimension valueReference="9"/></Float64>)" +
+            "\n" + n_param)),
+        display);
+    EXPECT_EQ(names_of(md), (std::vector<std::string>{"time", "v[1]", "v[2]", "v[3]", "v[4]", "n"}));
+    const auto* n = md.find("n");
+    ASSERT_NE(n, nullptr);
+    EXPECT_TRUE(n->structural);
+    EXPECT_EQ(n->causality_, causality::parameter);
+    EXPECT_EQ(std::get<std::uint64_t>(*n->start), 4u);
+
+    const std::string array = R"(<Float64 name="v" valueReference="1" causality="output">
+<Dimension valueReference="%"/>
+</Float64>)";
+    auto with = [&](const std::string& vr, const std::string& other) {
+        std::string a = array;
+        a.replace(a.find('%'), 1, vr);
+        return document(variables(time_var + "\n" + a + "\n" + other));
+    };
+    expect_refused(
+        with("8",
+             R"(<UInt64 name="p" valueReference="8" causality="parameter" variability="fixed" start="2"/>)"),
+        7,
+        "variable 'v': <Dimension valueReference='8'> names 'p', a UInt64 variable that is not a structural "
+        "parameter; a dimension is the value of a UInt64 structural parameter");
+    expect_refused(
+        with(
+            "8",
+            R"(<Int32 name="p" valueReference="8" causality="structuralParameter" variability="fixed" start="2"/>)"),
+        7, "names 'p', a Int32 structural parameter");
+    expect_refused(with("7", n_param), 7,
+                   "variable 'v': <Dimension valueReference='7'> is no variable's value reference");
+    expect_refused(document(variables(time_var + "\n" +
+                                      R"(<Float64 name="v" valueReference="1" causality="local">
+<Dimension start="2" valueReference="9"/>
+</Float64>)" + "\n" + n_param)),
+                   7, "variable 'v': a <Dimension> needs either start or valueReference");
+    expect_refused(document(variables(time_var + "\n" +
+                                      R"(<Float64 name="v" valueReference="1" causality="local">
+<Dimension start="0"/>
+</Float64>)")),
+                   7,
+                   "FMI 3.0 variable 'v': arrays without elements (a dimension of size 0) are not supported");
+}
+
+TEST(fmi3_arrays, an_array_output_is_an_output_per_element_with_the_arrays_dependencies) {
+    const auto md = parse_model_description_text(
+        document(variables(
+            time_var + "\n" +
+                R"(<Float64 name="u" valueReference="1" causality="input" start="0"><Dimension start="2"/></Float64>
+<Float64 name="w" valueReference="2" causality="input" start="0"/>
+<Float64 name="y" valueReference="3" causality="output"><Dimension start="3"/></Float64>
+<Float64 name="z" valueReference="4" causality="output"/>)",
+            R"(<ModelStructure>
+<Output valueReference="3" dependencies="1"/>
+<Output valueReference="4" dependencies="2"/>
+</ModelStructure>)")),
+        display);
+    // time u[1] u[2] w y[1] y[2] y[3] z: 1-based indices 1..8.
+    ASSERT_EQ(md.outputs.size(), 4u);
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(md.outputs[k].index, 5 + k);
+        EXPECT_EQ(md.outputs[k].dependencies, (std::vector<std::size_t>{2, 3}));
+        EXPECT_TRUE(md.output_depends_on(5 + k, 3));
+        EXPECT_FALSE(md.output_depends_on(5 + k, 4));
+    }
+    EXPECT_EQ(md.outputs[3].index, 8u);
+    EXPECT_FALSE(md.output_depends_on(8, 2));
+}
+
+TEST(fmi3_arrays, the_element_count_is_bounded) {
+    collecting_sink sink;
+    reader_options small;
+    small.limits.max_array_elements = 100;
+    (void)read_model_description_text(
+        document(variables(
+            time_var + "\n" +
+            R"(<Float64 name="big" valueReference="1" causality="local"><Dimension start="4294967296"/><Dimension start="4294967296"/></Float64>)")),
+        display, sink, small);
+    bool limit = false;
+    for (const auto& d : sink.all)
+        limit = limit || (std::string(d.violated->id) == "MD-001" && d.fatal &&
+                          d.message.find("array elements in all (the reader's limit)") != std::string::npos);
+    EXPECT_TRUE(limit);
 }
 
 } // namespace
