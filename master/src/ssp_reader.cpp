@@ -126,14 +126,14 @@ void ssd_parser::connectors(const xmlNode* n, std::vector<ssp_connector>& out) {
         c.line = xmlGetLineNo(k);
         for (const xmlNode* t : children(k)) {
             const std::string tn = name_of(t);
-            if (tn == "Real" || tn == "Integer" || tn == "Boolean" || tn == "String" || tn == "Enumeration") {
+            // ssc:Binary: an FMI 3.0 Binary variable's (its mime-type is not checked).
+            if (tn == "Real" || tn == "Integer" || tn == "Boolean" || tn == "String" || tn == "Enumeration" ||
+                tn == "Binary") {
                 if (!c.type.empty())
                     file_.fail(t, "connector '" + c.name + "' has two types");
                 c.type = tn;
                 if (tn == "Real")
                     c.unit = attribute(t, "unit").value_or("");
-            } else if (tn == "Binary") {
-                file_.outside(t, "binary connectors");
             } else if (tn == "ConnectorGeometry") {
                 file_.notice(t, "graphical element");
             } else if (tn != "Annotations") {

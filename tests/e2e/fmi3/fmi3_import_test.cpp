@@ -434,4 +434,92 @@ TEST_F(fmi3_arrays, connectors_name_array_elements_in_a_system_with_an_fmi2_fmu)
     EXPECT_EQ(read_file(path("i.csv")), read_file(path("r.csv")));
 }
 
+// binary3 (a) -> binary3 (b) through ssc:Binary connectors.
+const char* const binary_ssd = R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="bin"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon">
+  <ssd:System name="bin">
+    <ssd:Elements>
+      <ssd:Component name="a" source="binary3.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="data_out" kind="output"><ssc:Binary mime-type="application/octet-stream"/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="b" source="binary3.fmu">
+        <ssd:Connectors>
+          <ssd:Connector name="data_in" kind="input"><ssc:Binary/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="a" startConnector="data_out" endElement="b" endConnector="data_in"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.2"/>
+</ssd:SystemStructureDescription>
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos)
+        text.replace(at, from.size(), to);
+    return text;
+}
+
+TEST_F(fmi3_import, binary_connectors_link_binary_variables_and_refuse_other_types) {
+    fs::copy_file(fixture3("binary3"), path("binary3.fmu"));
+    fs::copy_file(fixture("passthrough.fmu"), path("passthrough.fmu"));
+    write_file(path("bin.ssd"), binary_ssd);
+    // a.data_out = 0102ab reversed; b reverses it back. b's output lags by two samples: the master
+    // reads a.data_out in Initialization Mode, before a has computed it (no bytes), and binary3
+    // computes its output in fmi3DoStep from the input it had at the step's start.
+    const std::string expected = "time,a.data_out,a.nothing,b.data_out,b.nothing\n"
+                                 "0,ab0201,,,\n0.1,ab0201,,,\n0.2,ab0201,,0102ab,\n";
+    for (const char* isolate : {"", " --isolate"}) {
+        SCOPED_TRACE(isolate);
+        const auto r = run(
+            std::string("run bin.ssd --set a.data_in=0102AB --step-size 0.1 --output-file b.csv") + isolate);
+        ASSERT_EQ(r.code, 0) << r.err;
+        EXPECT_EQ(read_file(path("b.csv")), expected);
+    }
+    // ssc:Binary on a variable of another type, and another type on a Binary variable.
+    write_file(path("real.ssd"),
+               replaced(binary_ssd, R"(kind="input"><ssc:Binary/>)", R"(kind="input"><ssc:Real/>)"));
+    const auto real = run("run real.ssd --output-file x.csv");
+    EXPECT_EQ(real.code, 3) << real.err;
+    EXPECT_NE(
+        real.err.find(
+            "real.ssd:12: connector 'b.data_in' is declared ssc:Real, but the FMU's variable is Binary"),
+        std::string::npos)
+        << real.err;
+    write_file(path("onreal.ssd"),
+               replaced(replaced(replaced(binary_ssd, R"(<ssd:Component name="b" source="binary3.fmu">)",
+                                          R"(<ssd:Component name="b" source="passthrough.fmu">)"),
+                                 R"(name="data_in" kind="input")", R"(name="m_in" kind="input")"),
+                        R"(endConnector="data_in")", R"(endConnector="m_in")"));
+    const auto onreal = run("run onreal.ssd --output-file x.csv");
+    EXPECT_EQ(onreal.code, 3) << onreal.err;
+    EXPECT_NE(onreal.err.find("connector 'b.m_in' is declared ssc:Binary, but the FMU's variable is Real"),
+              std::string::npos)
+        << onreal.err;
+    // Untyped connectors: the connection itself refuses Binary -> String.
+    write_file(
+        path("string.ssd"),
+        replaced(
+            replaced(replaced(replaced(binary_ssd, R"(<ssd:Component name="b" source="binary3.fmu">)",
+                                       R"(<ssd:Component name="b" source="passthrough.fmu">)"),
+                              R"(<ssd:Connector name="data_in" kind="input"><ssc:Binary/></ssd:Connector>)",
+                              R"(<ssd:Connector name="s_in" kind="input"/>)"),
+                     R"(endConnector="data_in")", R"(endConnector="s_in")"),
+            R"(<ssc:Binary mime-type="application/octet-stream"/>)", ""));
+    const auto str = run("run string.ssd --output-file x.csv");
+    EXPECT_EQ(str.code, 3) << str.err;
+    EXPECT_NE(str.err.find("connection a.data_out -> b.s_in: types differ (Binary -> String)"),
+              std::string::npos)
+        << str.err;
+    EXPECT_FALSE(fs::exists(path("x.csv")));
+}
+
 } // namespace
