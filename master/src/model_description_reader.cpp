@@ -298,6 +298,22 @@ private:
     void structure(xml_element n);
     std::vector<unknown> unknowns(const std::vector<xml_element>& items, const std::string& list_name,
                                   const std::vector<char>& knowns, bool initial);
+    /// Counts `more` dependency indices (an array's elements each count); true, after the one
+    /// fatal MD-001 finding, once they are over the reader's limit.
+    bool count_dependencies(xml_element at, std::uint64_t more) {
+        if (over_dependency_limit_)
+            return true;
+        dependencies_ += more;
+        if (dependencies_ <= limits_.max_dependencies)
+            return false;
+        add("MD-001", at,
+            "more than " + std::to_string(limits_.max_dependencies) +
+                " dependency indices in <ModelStructure> (the reader's limit" +
+                (fmi3_ ? "; an array counts each element)" : ")"),
+            true);
+        over_dependency_limit_ = true;
+        return true;
+    }
     bool parameter_like(std::size_t index) const {
         const auto& v = md_.variables[index - 1];
         return v.causality_ == causality::parameter || v.causality_ == causality::calculated_parameter ||
@@ -1400,14 +1416,8 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
             std::vector<std::size_t> listed;
             for_each_token(*deps, [&](std::string_view tok) {
                 ++n_deps;
-                if (++dependencies_ > limits_.max_dependencies) {
-                    add("MD-001", u,
-                        "more than " + std::to_string(limits_.max_dependencies) +
-                            " dependency indices in <ModelStructure> (the reader's limit)",
-                        true);
-                    over_dependency_limit_ = true;
+                if (count_dependencies(u, 1))
                     return false;
-                }
                 std::optional<std::uint32_t> d;
                 if (fmi3_) { // FMI 3.0: dependencies are value references
                     if (const std::size_t i = index_of_vr(u, tok, [&] { return who() + ": dependency"; }))
@@ -1430,15 +1440,8 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
                 }
                 listed.push_back(*d);
                 const std::uint64_t elements = md_.variables[*d - 1].array_size();
-                if (elements > 1 && (dependencies_ += elements - 1) > limits_.max_dependencies) {
-                    add("MD-001", u,
-                        "more than " + std::to_string(limits_.max_dependencies) +
-                            " dependency indices in <ModelStructure> (the reader's limit; arrays count "
-                            "each element)",
-                        true);
-                    over_dependency_limit_ = true;
+                if (count_dependencies(u, elements - 1))
                     return false;
-                }
                 for (std::uint64_t k = 1; k < elements; ++k) // an array: each of its elements
                     listed.push_back(*d + k);
                 if (knowns[*d] != 0)
@@ -1484,16 +1487,8 @@ std::vector<unknown> description_reader::unknowns(const std::vector<xml_element>
         const std::size_t at = out.size();
         out.push_back(std::move(item));
         for (std::size_t e = index + 1; e <= last; ++e) { // the other elements of an array
-            if (out[at].dependencies && !over_dependency_limit_ &&
-                (dependencies_ += out[at].dependencies->size()) > limits_.max_dependencies) {
-                add("MD-001", u,
-                    "more than " + std::to_string(limits_.max_dependencies) +
-                        " dependency indices in <ModelStructure> (the reader's limit; arrays count each "
-                        "element)",
-                    true);
-                over_dependency_limit_ = true;
-            }
-            if (over_dependency_limit_)
+            if (over_dependency_limit_ ||
+                (out[at].dependencies && count_dependencies(u, out[at].dependencies->size())))
                 break;
             unknown element = out[at];
             element.index = e;
