@@ -1207,8 +1207,6 @@ void description_reader::expand_array() {
     const variable_facts facts = facts_[first];
     md_.variables.pop_back();
     facts_.pop_back();
-    md_.variables.reserve(md_.variables.size() + total);
-    facts_.reserve(facts_.size() + total);
     std::vector<std::uint64_t> index(model.dimensions.size());
     for (std::uint64_t k = 0; k < total; ++k) {
         // Row-major: the last index runs fastest; names are 1-based as in Modelica and in the
