@@ -509,6 +509,18 @@ TEST(fmi3_arrays, an_array_output_is_an_output_per_element_with_the_arrays_depen
     EXPECT_FALSE(md.output_depends_on(8, 2));
 }
 
+TEST(fmi3_arrays, an_array_of_derivatives_pairs_element_with_element) {
+    const auto md = parse_model_description_text(
+        document(variables(
+            time_var + "\n" +
+            R"(<Float64 name="x" valueReference="1" causality="local"><Dimension start="2"/></Float64>
+<Float64 name="dx" valueReference="2" causality="local" derivative="1"><Dimension start="2"/></Float64>)")),
+        display);
+    // time x[1] x[2] dx[1] dx[2]: 1-based indices 1..5.
+    EXPECT_EQ(md.find("dx[1]")->derivative_of, std::optional<std::size_t>(2));
+    EXPECT_EQ(md.find("dx[2]")->derivative_of, std::optional<std::size_t>(3));
+}
+
 TEST(fmi3_arrays, the_element_count_is_bounded) {
     collecting_sink sink;
     reader_options small;
