@@ -30,5 +30,5 @@ target_compile_definitions(flm_fmi3_import_e2e_tests PRIVATE
   FLM_FIXTURE_DIR="${FLM_FIXTURE_DIR}"
   FLM_FMI3_FIXTURE_DIR="${FLM_FMI3_FIXTURE_DIR}"
   FLM_FMI3_FIXTURE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures/fmi3")
-add_dependencies(flm_fmi3_import_e2e_tests flm-cosim flm_fmi3_fixtures)
+add_dependencies(flm_fmi3_import_e2e_tests flm-cosim flm_fmi3_fixtures flm_master_fixtures) # passthrough.fmu
 gtest_discover_tests(flm_fmi3_import_e2e_tests TEST_PREFIX "e2e." PROPERTIES LABELS e2e TIMEOUT 300 DISCOVERY_TIMEOUT 60)
