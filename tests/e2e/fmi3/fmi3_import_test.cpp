@@ -331,6 +331,15 @@ TEST_F(fmi3_arrays, set_of_one_element_sends_the_whole_array) {
     EXPECT_EQ(read_file(path("i.csv")), read_file(path("s.csv")));
 }
 
+TEST_F(fmi3_arrays, an_input_file_names_elements_as_columns) {
+    write_file(path("in.csv"), "time,u[2],u[3]\n0,7,1\n0.1,8,1\n0.2,9,1\n");
+    const auto r = run("simulate " + quoted3("arrays3") +
+                       " --input-file in.csv --output-variables 'y[1],y[2],y[3]' --output-file o.csv");
+    ASSERT_EQ(r.code, 0) << r.err;
+    // arrays3 computes y in fmi3DoStep from the inputs at the step's start; u[1] keeps its start 1.
+    EXPECT_EQ(read_file(path("o.csv")), "time,y[1],y[2],y[3]\n0,2,14,2\n0.1,2,14,2\n0.2,2,16,2\n");
+}
+
 TEST_F(fmi3_arrays, set_of_a_structural_parameter_is_refused) {
     const auto r = run("simulate " + quoted3("arrays3") + " --set n=5 --output-file n.csv");
     EXPECT_EQ(r.code, 3) << r.err;
