@@ -348,6 +348,36 @@ TEST_F(fmi3_arrays, set_of_a_structural_parameter_is_refused) {
         std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(path("n.csv")));
+    // The same for an SSP parameter value bound to it (refused by the slave, before any step).
+    fs::copy_file(fixture3("arrays3"), path("arrays3.fmu"));
+    write_file(path("p.ssd"), R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="one"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssd:System name="one">
+    <ssd:Elements>
+      <ssd:Component name="c" source="arrays3.fmu">
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="p">
+                <ssv:Parameters>
+                  <ssv:Parameter name="n"><ssv:Integer value="5"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.2"/>
+</ssd:SystemStructureDescription>
+)");
+    const auto ssp = run("run p.ssd --step-size 0.1 --output-file p.csv");
+    EXPECT_EQ(ssp.code, 3) << ssp.err;
+    EXPECT_NE(ssp.err.find("c.n: a structural parameter cannot be set"), std::string::npos) << ssp.err;
+    EXPECT_FALSE(fs::exists(path("p.csv")));
 }
 
 TEST_F(fmi3_arrays, info_lists_the_elements_with_the_arrays_dimensions) {
