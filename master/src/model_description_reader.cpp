@@ -190,12 +190,13 @@ public:
     void run();
 
 private:
-    void add(const char* id, xml_element at, std::string message, bool fatal) {
+    void add(const char* id, xml_element at, std::string message, bool fatal, bool not_imported = false) {
         diagnostic d;
         d.violated = &rule_by_id(id);
         d.line = at ? at.line() : 0;
         d.message = std::move(message);
         d.fatal = fatal;
+        d.not_imported = not_imported;
         sink_.report(d);
     }
 
@@ -357,9 +358,10 @@ private:
     void expand_array();
 
     /// FMI 3.0: a feature flm-cosim does not import (fatal). Filed under MD-002, the rule of the FMI
-    /// version the master reads: `check`, which reports rules, never reads FMI 3.0 documents.
+    /// version the master reads, and marked not_imported: `check` reports it as such, not as a
+    /// violation.
     void unsupported(xml_element at, const std::string& feature) {
-        add("MD-002", at, "FMI 3.0 " + feature + " not supported by flm-cosim yet", true);
+        add("MD-002", at, "FMI 3.0 " + feature + " not supported by flm-cosim yet", true, true);
     }
     /// FMI 3.0: the 1-based index of the variable with value reference `text`, or 0 after a finding.
     template <class W> std::size_t index_of_vr(xml_element at, std::string_view text, const W& who);
@@ -420,7 +422,7 @@ void description_reader::run() {
                      ? "Model Exchange FMU"
                      : "Scheduled Execution FMU (model partitions activated by clocks)") +
                 "; flm-cosim imports FMI 3.0 Co-Simulation only",
-            true);
+            true, true);
     else
         add("MD-006", root, "no <CoSimulation> element: not a co-simulation FMU", true);
     if (const xml_element u = get("UnitDefinitions"))

@@ -13,16 +13,6 @@ namespace flm::check::detail {
 
 namespace {
 
-/// How the reader files an FMI 3.0 feature the master does not import (MD-002, fatal for the
-/// master), and an FMI 3.0 FMU of another interface type (MD-006).
-constexpr std::string_view refused_suffix = " not supported by flm-cosim yet";
-constexpr std::string_view other_interface_suffix = "; flm-cosim imports FMI 3.0 Co-Simulation only";
-
-bool refused_feature(std::string_view id, const std::string& message) {
-    return (id == "MD-002" && message.ends_with(refused_suffix)) ||
-           (id == "MD-006" && message.ends_with(other_interface_suffix));
-}
-
 /// Holds the reader's findings until the FMI version, and with it the rule family, is known.
 class to_findings final : public master::diagnostics_sink {
 public:
@@ -30,8 +20,8 @@ public:
     void report(const master::diagnostic& d) override {
         if (counts_[d.rule_id()]++ > sink::max_per_rule)
             return; // the sink shows no more of them either
-        held_.push_back(
-            {d.rule_id(), d.line > 0 ? display_ + ":" + std::to_string(d.line) : display_, d.message});
+        held_.push_back({d.rule_id(), d.line > 0 ? display_ + ":" + std::to_string(d.line) : display_,
+                         d.message, d.not_imported});
     }
     /// Files the findings under the FMI 2.0 ids, or the FMI 3.0 ones. FMI 3.0: a feature the master
     /// cannot run is not a violation of the standard (MD-325, a warning); the reader skips the
@@ -41,18 +31,13 @@ public:
         bool refused = false;
         if (fmi3)
             for (const auto& f : held_)
-                refused = refused || refused_feature(f.id, f.message);
+                refused = refused || f.not_imported;
         std::size_t skipped = 0;
         for (const auto& f : held_) {
             if (!fmi3) {
                 out.add(f.id.data(), f.where, f.message);
-            } else if (refused_feature(f.id, f.message)) {
-                const auto& suffix = f.id == "MD-002" ? refused_suffix : other_interface_suffix;
-                out.add("MD-325", f.where,
-                        f.message.substr(0, f.message.size() - suffix.size()) +
-                            (f.id == "MD-002" ? " not imported by flm-cosim"
-                                              : "; flm-cosim imports co-simulation only") +
-                            ": the master cannot run this FMU");
+            } else if (f.not_imported) {
+                out.add("MD-325", f.where, f.message + ": the master cannot run this FMU");
             } else if (const std::string id = fmi3_rule_id(f.id);
                        refused && (id == "MS-303" || id == "MD-318")) {
                 ++skipped;
@@ -72,6 +57,7 @@ private:
     struct held {
         std::string_view id; // the reader's catalogue entry: static storage
         std::string where, message;
+        bool not_imported = false; // the reader's mark: a valid feature the master does not import
     };
     std::string display_;
     std::map<std::string, std::size_t, std::less<>> counts_;

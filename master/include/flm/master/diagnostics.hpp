@@ -29,6 +29,9 @@ struct diagnostic {
     /// The description cannot be used as read (the master refuses it). Other findings are
     /// violations an importer can live with, which only `check` reports.
     bool fatal = false;
+    /// A valid FMI 3.0 feature the master does not import (clocks, Model Exchange only, ...): fatal
+    /// for the master, but no violation of the standard (`check` reports it apart).
+    bool not_imported = false;
 
     const char* rule_id() const noexcept { return violated->id; }
     severity level() const noexcept { return violated->level; }

@@ -292,6 +292,30 @@ TEST(fmi3_model_description, refuses_model_exchange_and_scheduled_execution_only
                    "imports FMI 3.0 Co-Simulation only");
 }
 
+// The reader marks what is valid FMI 3.0 but not imported, so `check` tells it from a violation
+// without matching message text (it once did: a reworded message would have become a violation).
+TEST(fmi3_model_description, marks_features_it_does_not_import_apart_from_violations) {
+    const auto marked = [](const std::string& text) {
+        collecting_sink sink;
+        read_model_description_text(text, display, sink);
+        std::vector<std::string> ids;
+        for (const auto& d : sink.all)
+            if (d.not_imported)
+                ids.emplace_back(d.rule_id());
+        return ids;
+    };
+    EXPECT_EQ(marked(document(
+                  variables(time_var + "\n<Clock name=\"v\" valueReference=\"1\" causality=\"local\"/>"))),
+              std::vector<std::string>{"MD-002"});
+    EXPECT_EQ(marked(document(variables(time_var), R"(<ModelExchange modelIdentifier="m"/>)")),
+              std::vector<std::string>{"MD-006"});
+    // Violations are not marked: no CoSimulation at all, an unknown value reference.
+    EXPECT_TRUE(marked(document(variables(time_var), "")).empty());
+    EXPECT_TRUE(marked(document(variables(
+                           time_var, "<ModelStructure><Output valueReference=\"99\"/></ModelStructure>")))
+                    .empty());
+}
+
 TEST(fmi3_model_description, requires_the_instantiation_token) {
     expect_refused(document(variables(time_var), R"(<CoSimulation modelIdentifier="m"/>)",
                             R"(fmiVersion="3.0" modelName="m" guid="{g}")"),
