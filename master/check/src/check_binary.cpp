@@ -25,43 +25,44 @@ namespace {
 namespace fs = std::filesystem;
 using master::format_real;
 
-/// Required of every co-simulation FMU and called by the run: BI-003 on linux64.
-const char* const required_functions[] = {"fmi2GetTypesPlatform",
-                                          "fmi2GetVersion",
-                                          "fmi2SetDebugLogging",
-                                          "fmi2Instantiate",
-                                          "fmi2FreeInstance",
-                                          "fmi2SetupExperiment",
-                                          "fmi2EnterInitializationMode",
-                                          "fmi2ExitInitializationMode",
-                                          "fmi2Terminate",
-                                          "fmi2Reset",
-                                          "fmi2GetReal",
-                                          "fmi2GetInteger",
-                                          "fmi2GetBoolean",
-                                          "fmi2GetString",
-                                          "fmi2SetReal",
-                                          "fmi2SetInteger",
-                                          "fmi2SetBoolean",
-                                          "fmi2SetString",
-                                          "fmi2DoStep"};
-
-/// The rest of fmi2Functions.h for co-simulation: with the above, the 34 a DLL exports (PL-003).
-const char* const other_functions[] = {"fmi2GetFMUstate",
-                                       "fmi2SetFMUstate",
-                                       "fmi2FreeFMUstate",
-                                       "fmi2SerializedFMUstateSize",
-                                       "fmi2SerializeFMUstate",
-                                       "fmi2DeSerializeFMUstate",
-                                       "fmi2GetDirectionalDerivative",
-                                       "fmi2SetRealInputDerivatives",
-                                       "fmi2GetRealOutputDerivatives",
-                                       "fmi2CancelStep",
-                                       "fmi2GetStatus",
-                                       "fmi2GetRealStatus",
-                                       "fmi2GetIntegerStatus",
-                                       "fmi2GetBooleanStatus",
-                                       "fmi2GetStringStatus"};
+/// The functions of fmi2Functions.h for co-simulation, the 34 a DLL exports (PL-003); the first 19
+/// are required of every co-simulation FMU and called by the run (BI-003 on linux64).
+const char* const fmi2_functions[] = {"fmi2GetTypesPlatform",
+                                      "fmi2GetVersion",
+                                      "fmi2SetDebugLogging",
+                                      "fmi2Instantiate",
+                                      "fmi2FreeInstance",
+                                      "fmi2SetupExperiment",
+                                      "fmi2EnterInitializationMode",
+                                      "fmi2ExitInitializationMode",
+                                      "fmi2Terminate",
+                                      "fmi2Reset",
+                                      "fmi2GetReal",
+                                      "fmi2GetInteger",
+                                      "fmi2GetBoolean",
+                                      "fmi2GetString",
+                                      "fmi2SetReal",
+                                      "fmi2SetInteger",
+                                      "fmi2SetBoolean",
+                                      "fmi2SetString",
+                                      "fmi2DoStep",
+                                      "fmi2GetFMUstate",
+                                      "fmi2SetFMUstate",
+                                      "fmi2FreeFMUstate",
+                                      "fmi2SerializedFMUstateSize",
+                                      "fmi2SerializeFMUstate",
+                                      "fmi2DeSerializeFMUstate",
+                                      "fmi2GetDirectionalDerivative",
+                                      "fmi2SetRealInputDerivatives",
+                                      "fmi2GetRealOutputDerivatives",
+                                      "fmi2CancelStep",
+                                      "fmi2GetStatus",
+                                      "fmi2GetRealStatus",
+                                      "fmi2GetIntegerStatus",
+                                      "fmi2GetBooleanStatus",
+                                      "fmi2GetStringStatus"};
+static_assert(std::size(fmi2_functions) == 34);
+const std::span<const char* const> required_functions = std::span(fmi2_functions).first(19);
 
 struct log_context {
     std::string last_error;
@@ -87,62 +88,6 @@ std::string version_text(std::pair<int, int> v) {
 }
 
 // --- Platforms: every binaries/<platform>/ folder, from the headers of its binary ---
-
-/// The platform stage. Returns the linux64 binary, when the FMU has one.
-std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
-                                        sink& out) {
-    std::optional<fs::path> host;
-    std::vector<std::string> carried;
-    for (const auto& p : master::list_platform_binaries(root, id)) {
-        if (!p.known_platform)
-            continue; // AR-008 said so
-        const std::string folder = "binaries/" + p.platform + "/";
-        const std::string expected = *master::binary_file_name(p.platform, id);
-        if (p.file.empty()) {
-            out.add("PL-001", folder,
-                    "no " + expected + " (modelIdentifier '" + id + "')" +
-                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) +
-                                                 " other file" + (p.other_files == 1 ? "" : "s")
-                                           : std::string()));
-            continue;
-        }
-        carried.push_back(p.platform);
-        const std::string rel = folder + expected;
-        if (p.platform == master::host_platform)
-            host = p.file;
-        if (p.platform.rfind("darwin", 0) == 0)
-            continue; // Mach-O: not read
-        const master::binary_image img = master::read_binary_file(p.file);
-        check_format(p.platform, rel, img, "PL-002", out);
-        if (img.kind == master::binary_image::format::pe) {
-            std::vector<std::string> missing;
-            auto need = [&](const char* f) {
-                if (std::find(img.exports.begin(), img.exports.end(), f) == img.exports.end())
-                    missing.emplace_back(f);
-            };
-            std::for_each(std::begin(required_functions), std::end(required_functions), need);
-            std::for_each(std::begin(other_functions), std::end(other_functions), need);
-            if (!missing.empty())
-                out.add("PL-003", rel,
-                        std::to_string(missing.size()) +
-                            " of the 34 FMI 2.0 functions are not exported: " + list(missing, 12));
-        }
-        if (img.kind == master::binary_image::format::elf)
-            check_glibc(rel, img, opts, "PL-004", out);
-    }
-    if (!host) {
-        if (carried.empty()) {
-            out.add("BI-001", "binaries/",
-                    "no binary of modelIdentifier '" + id + "' for any platform (binaries/linux64/" + id +
-                        ".so, binaries/win64/" + id + ".dll, ...)");
-            out.note("run stage skipped: no binary");
-        } else {
-            out.note("run stage skipped: no " + std::string(master::host_platform) +
-                     " binary (the FMU carries " + list(carried, 6) + ")");
-        }
-    }
-    return host;
-}
 
 // --- The run: the whole DefaultExperiment (or --stop-time), bounded by --max-steps, --timeout ---
 
@@ -478,10 +423,71 @@ void finish_run(run_summary& summary, const step_plan& plan, bool stopped_by_fmu
                  " (the FMU cannot shorten a step)");
 }
 
+std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
+                                        const platform_family& family, sink& out) {
+    std::optional<fs::path> host;
+    std::vector<std::string> carried;
+    for (const auto& p : master::list_platform_binaries(root, id, family.fmi3)) {
+        if (!p.known_platform)
+            continue; // AR-008/AR-308 said so (or an FMI 3.0 tuple with an ABI part: static libraries)
+        const std::string folder = "binaries/" + p.platform + "/";
+        const std::string expected = *(family.fmi3 ? master::fmi3_binary_file_name(p.platform, id)
+                                                   : master::binary_file_name(p.platform, id));
+        if (p.file.empty()) {
+            out.add(family.no_file, folder,
+                    "no " + expected + " (modelIdentifier '" + id + "')" +
+                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) +
+                                                 " other file" + (p.other_files == 1 ? "" : "s")
+                                           : std::string()));
+            continue;
+        }
+        carried.push_back(p.platform);
+        const std::string rel = folder + expected;
+        if (p.platform == family.host)
+            host = p.file;
+        if (family.fmi3 ? p.platform.ends_with("-darwin") : p.platform.starts_with("darwin"))
+            continue; // Mach-O: not read
+        const master::binary_image img = master::read_binary_file(p.file);
+        check_format(p.platform, rel, img, family.format, out);
+        if (img.kind == master::binary_image::format::pe) {
+            std::vector<std::string> missing;
+            for (const char* f : family.dll_exports)
+                if (std::find(img.exports.begin(), img.exports.end(), f) == img.exports.end())
+                    missing.emplace_back(f);
+            if (!missing.empty())
+                out.add(family.exports, rel,
+                        std::to_string(missing.size()) + " of the " +
+                            std::to_string(family.dll_exports.size()) + " " + family.standard +
+                            " functions are not exported: " + list(missing, 12));
+        }
+        if (img.kind == master::binary_image::format::elf)
+            check_glibc(rel, img, opts, family.glibc, out);
+    }
+    if (!host) {
+        if (carried.empty()) {
+            out.add(family.no_binary, "binaries/",
+                    "no binary of modelIdentifier '" + id + "' for any " + family.folder_kind +
+                        " (binaries/" + std::string(family.host) + "/" + id + ".so, binaries/" +
+                        family.windows + "/" + id + ".dll, ...)");
+            out.note("run stage skipped: no binary");
+        } else {
+            out.note("run stage skipped: no " + std::string(family.host) + " binary (the FMU carries " +
+                     list(carried, 6) + ")");
+        }
+    }
+    return host;
+}
+
 void check_binary_and_run(const fs::path& root, const master::model_description& md, bool run_it,
                           const options& opts, sink& out) {
     const auto& cs = md.co_simulation;
-    const auto so = check_platforms(root, cs.model_identifier, opts, out);
+    const platform_family family{false,          master::host_platform,
+                                 "win64",        "platform",
+                                 fmi2_functions, "FMI 2.0",
+                                 "PL-001",       "PL-002",
+                                 "PL-003",       "PL-004",
+                                 "BI-001"};
+    const auto so = check_platforms(root, cs.model_identifier, opts, family, out);
     if (!so)
         return;
     const std::string rel = "binaries/linux64/" + cs.model_identifier + ".so";

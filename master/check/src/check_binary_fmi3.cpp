@@ -107,59 +107,6 @@ template <class Has> std::vector<std::string> missing_functions(const Has& has) 
     return missing;
 }
 
-/// The platform stage. Returns the x86_64-linux binary, when the FMU has one.
-std::optional<fs::path> check_platforms(const fs::path& root, const std::string& id, const options& opts,
-                                        sink& out) {
-    std::optional<fs::path> host;
-    std::vector<std::string> carried;
-    for (const auto& p : master::list_platform_binaries(root, id, true)) {
-        if (!p.known_platform)
-            continue; // AR-308 said so, or a tuple with an ABI part (static libraries)
-        const std::string folder = "binaries/" + p.platform + "/";
-        const std::string expected = *master::fmi3_binary_file_name(p.platform, id);
-        if (p.file.empty()) {
-            out.add("PL-301", folder,
-                    "no " + expected + " (modelIdentifier '" + id + "')" +
-                        (p.other_files > 0 ? "; the folder holds " + std::to_string(p.other_files) +
-                                                 " other file" + (p.other_files == 1 ? "" : "s")
-                                           : std::string()));
-            continue;
-        }
-        carried.push_back(p.platform);
-        const std::string rel = folder + expected;
-        if (p.platform == master::host_platform_tuple)
-            host = p.file;
-        if (p.platform.ends_with("-darwin"))
-            continue; // Mach-O: not read
-        const master::binary_image img = master::read_binary_file(p.file);
-        check_format(p.platform, rel, img, "PL-302", out);
-        if (img.kind == master::binary_image::format::pe) {
-            const auto missing = missing_functions([&](const char* f) {
-                return std::find(img.exports.begin(), img.exports.end(), f) != img.exports.end();
-            });
-            if (!missing.empty())
-                out.add("PL-303", rel,
-                        std::to_string(missing.size()) + " of the " + std::to_string(interface_size) +
-                            " FMI 3.0 functions are not exported: " + list(missing, 12));
-        }
-        if (img.kind == master::binary_image::format::elf)
-            check_glibc(rel, img, opts, "PL-304", out);
-    }
-    if (!host) {
-        if (carried.empty()) {
-            out.add("BI-301", "binaries/",
-                    "no binary of modelIdentifier '" + id +
-                        "' for any platform tuple (binaries/x86_64-linux/" + id +
-                        ".so, binaries/x86_64-windows/" + id + ".dll, ...)");
-            out.note("run stage skipped: no binary");
-        } else {
-            out.note("run stage skipped: no " + std::string(master::host_platform_tuple) +
-                     " binary (the FMU carries " + list(carried, 6) + ")");
-        }
-    }
-    return host;
-}
-
 /// The run rule of an fmi3 function the slave names in its error.
 const char* run_rule(const std::string& function) {
     if (function == "fmi3InstantiateCoSimulation")
@@ -271,7 +218,18 @@ void check_binary_and_run3(const fs::path& root, const fs::path& fmu_file, const
                            bool run_it, const options& opts, sink& out) {
     const auto& md = d.md;
     const auto& cs = md.co_simulation;
-    const auto so = check_platforms(root, cs.model_identifier, opts, out);
+    const platform_family family{true,
+                                 master::host_platform_tuple,
+                                 "x86_64-windows",
+                                 "platform tuple",
+                                 interface_functions,
+                                 "FMI 3.0",
+                                 "PL-301",
+                                 "PL-302",
+                                 "PL-303",
+                                 "PL-304",
+                                 "BI-301"};
+    const auto so = check_platforms(root, cs.model_identifier, opts, family, out);
     if (!so)
         return;
     const std::string rel = "binaries/x86_64-linux/" + cs.model_identifier + ".so";

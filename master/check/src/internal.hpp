@@ -76,6 +76,24 @@ std::string list(const std::vector<std::string>& items, std::size_t shown);
 void check_glibc(const std::string& rel, const master::binary_image& img, const options& opts,
                  const char* floor_rule, sink& out);
 
+/// What the platform stage needs of one FMI version: its folder names, rules and the functions a
+/// Windows DLL of it exports.
+struct platform_family {
+    bool fmi3;                                      ///< binaries/<platformTuple>, else FMI 2.0's names
+    std::string_view host;                          ///< the folder loaded here: linux64, x86_64-linux
+    const char* windows;                            ///< for the message: win64, x86_64-windows
+    const char* folder_kind;                        ///< for the message: "platform", "platform tuple"
+    std::span<const char* const> dll_exports;       ///< what a win32/win64/x86(_64)-windows DLL exports
+    const char* standard;                           ///< "FMI 2.0", "FMI 3.0"
+    const char *no_file, *format, *exports, *glibc; ///< PL-001..PL-004, PL-301..PL-304
+    const char* no_binary;                          ///< BI-001, BI-301
+};
+/// The platform stage: each platform folder's binary (name, format, DLL exports, glibc), and
+/// BI-001/BI-301 without any binary. Returns the host's binary, when the FMU has one (else a NOTE).
+std::optional<std::filesystem::path> check_platforms(const std::filesystem::path& root, const std::string& id,
+                                                     const options& opts, const platform_family& family,
+                                                     sink& out);
+
 /// A dlopen handle, closed on destruction.
 struct dl_closer {
     void operator()(void* h) const noexcept;
